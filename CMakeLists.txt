@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.25)
+project(hydromech VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+option(HYDROMECH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HYDROMECH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Debian 12 packages: libsundials-dev, libsuitesparse-dev, libeigen3-dev, nlohmann-json3-dev.
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_library(BTF_LIBRARY btf REQUIRED)
+find_library(SUNDIALS_IDA ida NAMES sundials_ida REQUIRED)
+find_library(SUNDIALS_KINSOL NAMES sundials_kinsol REQUIRED)
+find_library(SUNDIALS_NVECSERIAL NAMES sundials_nvecserial REQUIRED)
+find_library(SUNDIALS_SUNLINSOLKLU NAMES sundials_sunlinsolklu REQUIRED)
+find_library(SUNDIALS_SUNMATRIXSPARSE NAMES sundials_sunmatrixsparse REQUIRED)
+find_library(SUNDIALS_GENERIC NAMES sundials_generic)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(hydromech_core STATIC
+  core/component.cpp
+  core/network.cpp
+  core/units.cpp)
+target_include_directories(hydromech_core PUBLIC ${CMAKE_SOURCE_DIR} ${KLU_INCLUDE_DIR})
+target_link_libraries(hydromech_core PUBLIC ${BTF_LIBRARY})
+
+file(GLOB HYDROMECH_COMPONENT_SOURCES CONFIGURE_DEPENDS components/*.cpp components/*/*.cpp)
+add_library(hydromech_components STATIC ${HYDROMECH_COMPONENT_SOURCES})
+target_link_libraries(hydromech_components PUBLIC hydromech_core Eigen3::Eigen)
+
+add_library(hydromech_netlists STATIC
+  netlists/catalog.cpp
+  netlists/expression.cpp
+  netlists/loader.cpp)
+target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
+
+file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)
+add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
+target_link_libraries(hydromech_solvers PUBLIC hydromech_core Eigen3::Eigen
+  ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
+  ${SUNDIALS_NVECSERIAL} ${KLU_LIBRARY} ${BTF_LIBRARY})
+if(SUNDIALS_GENERIC)
+  target_link_libraries(hydromech_solvers PUBLIC ${SUNDIALS_GENERIC})
+endif()
+
+file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
+add_executable(hydromech ${HYDROMECH_CLI_SOURCES})
+target_link_libraries(hydromech PRIVATE hydromech_solvers hydromech_netlists hydromech_components)
+
+# The hand-written reduced brake model (validation oracle and performance baseline).
+find_library(SUNDIALS_CVODE NAMES sundials_cvode REQUIRED)
+find_library(SUNDIALS_SUNLINSOLDENSE NAMES sundials_sunlinsoldense REQUIRED)
+find_library(SUNDIALS_SUNMATRIXDENSE NAMES sundials_sunmatrixdense REQUIRED)
+add_library(hydromech_reference STATIC benchmarks/reference/reduced_brake_reference.cpp)
+target_include_directories(hydromech_reference PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hydromech_reference PUBLIC ${SUNDIALS_CVODE} ${SUNDIALS_SUNLINSOLDENSE}
+  ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_NVECSERIAL})
+if(SUNDIALS_GENERIC)
+  target_link_libraries(hydromech_reference PUBLIC ${SUNDIALS_GENERIC})
+endif()
+
+if(HYDROMECH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HYDROMECH_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmarks)
+  endif()
+endif()

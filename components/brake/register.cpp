@@ -1,0 +1,7 @@
+#include "components/register.hpp"
+
+namespace hydromech {
+
+void RegisterBrake(core::Registry&) {}
+
+}  // namespace hydromech

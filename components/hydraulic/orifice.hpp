@@ -1,0 +1,52 @@
+#pragma once
+#include "core/component.hpp"
+
+namespace hydromech::hydraulic {
+
+/// Laminar-turbulent orifice (3.93-3.99): dp = xi rho q^2 / (2 A^2), xi = k1/Re + k2,
+/// k1 = 1/delta^2, k2 = 1/Cd^2, Re = rho q Dh / (mu A), Dh = sqrt(4 A / pi). Solved for q (3.99)
+/// in the cancellation-free form
+///   q = pi Dh^3 dp / ( sqrt(mu^2 k1^2 + 8 k2 rho Dh^2 |dp|) + k1 mu ),
+/// smooth through dp = 0 with slope pi delta^2 Dh^3 / (2 mu) (3.100), turbulent
+/// limit q = Cd A sqrt(2 |dp| / rho) (3.89).
+template <typename T>
+T OrificeFlow(const T& dp, const T& area, double rho, double mu, double Cd, double delta) {
+  const double k1 = 1.0 / (delta * delta);
+  const double k2 = 1.0 / (Cd * Cd);
+  const T a = area < 0.0 ? T(0.0) : area;
+  const T dh = sqrt(4.0 / 3.14159265358979323846 * a);
+  return 3.14159265358979323846 * dh * dh * dh * dp /
+         (sqrt(mu * mu * k1 * k1 + 8.0 * k2 * rho * dh * dh * abs(dp)) + k1 * mu);
+}
+
+class Orifice final : public core::Component<Orifice> {
+ public:
+  enum { kA, kB, kArea };
+  static inline const core::Declaration kDeclaration{
+      .type = "hydraulic.Orifice",
+      .doc = "Laminar-turbulent orifice (3.99), q from a to b; area A, diameter d, or the signal input area [m^2].",
+      .ports = {{"a", core::Domain::kHydraulic, "inlet"},
+                {"b", core::Domain::kHydraulic, "outlet"},
+                {"area", core::Domain::kSignalIn, "opening area [m^2]", true}},
+      .params = {{"A", "m^2", "opening area", core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
+                 {"d", "m", "diameter (alternative to A)", core::kRequired, 0.0, core::kInf, core::ParamKind::kReal,
+                  "", true},
+                 {"Cd", "1", "discharge coefficient (turbulent limit)", 0.611, 0.0, 1.0},
+                 {"delta", "1", "laminar flow coefficient", 0.137, 0.0, 10.0}},
+      .uses_fluid = true};
+
+  explicit Orifice(const core::Parameters& p);
+
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    const T area = Connected(kArea) ? x.in(kArea) : T(A_);
+    const T q = OrificeFlow(x.across(kA) - x.across(kB), area, rho_, mu_, Cd_, delta_);
+    eq.through(kA) = q;
+    eq.through(kB) = -q;
+  }
+
+ private:
+  double A_, Cd_, delta_, rho_, mu_;
+};
+
+}  // namespace hydromech::hydraulic

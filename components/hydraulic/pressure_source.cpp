@@ -1,0 +1,15 @@
+#include "components/hydraulic/pressure_source.hpp"
+
+namespace hydromech::hydraulic {
+
+PressureSource::PressureSource(const core::Parameters& p) : Component(p), p_(p.Real("p")) {}
+
+void PressureSource::Start(double* y, double*) const {
+  if (!Connected(kIn)) y[kA] = p_;
+}
+
+Tank::Tank(const core::Parameters& p) : Component(p), p_(p.Real("p")) {}
+
+void Tank::Start(double* y, double*) const { y[0] = p_; }
+
+}  // namespace hydromech::hydraulic

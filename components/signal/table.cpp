@@ -1,0 +1,33 @@
+#include "components/signal/table.hpp"
+
+#include <algorithm>
+
+namespace hydromech::signal {
+
+Table::Table(const core::Parameters& p) : Component(p) {
+  const std::string& mode = p.Text("interpolation");
+  if (mode != "hold" && mode != "linear") p.Fail("interpolation", "expected \"hold\" or \"linear\", got \"" + mode + "\"");
+  hold_ = mode == "hold";
+  const core::Table& pts = p.TableValue("points");
+  if (pts.empty()) p.Fail("points", "needs at least one point [t, y]");
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (pts[i].size() != 2) p.Fail("points", "row " + std::to_string(i) + " must be [t, y]");
+    if (i > 0 && !(pts[i][0] > pts[i - 1][0])) p.Fail("points", "times must increase (row " + std::to_string(i) + ")");
+    t_.push_back(pts[i][0]);
+    y_.push_back(pts[i][1]);
+  }
+}
+
+double Table::Value(double t, bool left) const {
+  // Index of the last point at or before t (strictly before when taking the left limit).
+  const auto it = left ? std::lower_bound(t_.begin(), t_.end(), t) : std::upper_bound(t_.begin(), t_.end(), t);
+  if (it == t_.begin()) return y_.front();
+  const size_t i = static_cast<size_t>(it - t_.begin()) - 1;
+  if (hold_ || i + 1 >= t_.size()) return y_[i];
+  const double w = (t - t_[i]) / (t_[i + 1] - t_[i]);
+  return y_[i] + w * (y_[i + 1] - y_[i]);
+}
+
+void Table::Breakpoints(double, double, std::vector<double>& out) const { out.insert(out.end(), t_.begin(), t_.end()); }
+
+}  // namespace hydromech::signal

@@ -1,0 +1,262 @@
+#pragma once
+// The contract between a component and the core. A component declares its
+// ports, parameters and internal variables, and writes one residual as a
+// template on the scalar type. Everything else (index maps, seeding the dual
+// numbers, scattering into the sparse matrix) is the core's.
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/ad.hpp"
+#include "core/errors.hpp"
+#include "core/fluid.hpp"
+
+namespace hydromech::core {
+
+/// A port's domain. Physical ports carry an across variable (a node unknown)
+/// and a through variable (summed to zero at the node); signal ports a real value.
+enum class Domain {
+  kHydraulic,      // pressure p [Pa] / volume flow q [m^3/s], positive into the component
+  kTranslational,  // position s [m] / force f [N], positive into the component (Modelica flange)
+  kRotational,     // angle phi [rad] / torque tau [N m]
+  kSignalIn,       // causal input, reads the value of the connected output
+  kSignalOut       // causal output, the component supplies its equation
+};
+
+bool IsPhysical(Domain d);
+const char* DomainName(Domain d);
+const char* AcrossName(Domain d);   // "p", "s", "phi", "u"
+const char* ThroughName(Domain d);  // "q", "f", "tau", ""
+const char* AcrossUnit(Domain d);
+const char* ThroughUnit(Domain d);
+double AcrossNominal(Domain d);     // magnitude used to scale absolute tolerances
+
+struct PortDecl {
+  std::string name;
+  Domain domain;
+  std::string doc = "";
+  bool optional = false;  // a signal input that may stay unconnected
+};
+
+inline constexpr double kRequired = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class ParamKind { kReal, kText, kTable };
+
+struct ParamDecl {
+  std::string name;
+  std::string unit;  // SI unit of the value; "1" for dimensionless
+  std::string doc;
+  double default_value = kRequired;  // NaN: required (or optional, see below)
+  double lo = -kInf;                 // admissible range, checked at load time
+  double hi = kInf;
+  ParamKind kind = ParamKind::kReal;
+  std::string default_text = "";     // for kText; for kTable a JSON array
+  bool optional = false;             // may stay unset without a default (Parameters::Given)
+};
+
+struct VarDecl {
+  std::string name;
+  std::string unit;
+  std::string doc;
+  double nominal = 1.0;  // magnitude: absolute tolerance = atol * nominal
+};
+
+struct Declaration {
+  std::string type;  // "hydraulic.Volume"
+  std::string doc;   // equations, with thesis equation numbers
+  std::vector<PortDecl> ports;
+  std::vector<ParamDecl> params;
+  std::vector<VarDecl> vars;  // internal unknowns, each with one internal equation
+  bool uses_fluid = false;
+};
+
+/// A table parameter: rows of numbers ([[t, v], ...]).
+using Table = std::vector<std::vector<double>>;
+
+/// Parameter values of one instance, resolved to SI by the loader.
+class Parameters {
+ public:
+  Parameters(std::string instance, std::string path) : instance_(std::move(instance)), path_(std::move(path)) {}
+
+  double Real(const std::string& name) const;
+  int Integer(const std::string& name) const;  // a Real that must be a whole number
+  const std::string& Text(const std::string& name) const;
+  const core::Table& TableValue(const std::string& name) const;
+  bool Given(const std::string& name) const;  // set in the netlist (not a default)
+  const Fluid& fluid() const { return fluid_; }
+  const std::string& instance() const { return instance_; }
+
+  /// An InputError naming the parameter: "components.valve.params.x0: <message>".
+  [[noreturn]] void Fail(const std::string& name, const std::string& message) const;
+
+  void SetReal(const std::string& name, double v, bool given) { reals_[name] = {v, given}; }
+  void SetText(const std::string& name, std::string v, bool given) { texts_[name] = {std::move(v), given}; }
+  void SetTable(const std::string& name, core::Table v, bool given) { tables_[name] = {std::move(v), given}; }
+  void SetFluid(const Fluid& f) { fluid_ = f; }
+
+ private:
+  template <typename V>
+  struct Entry {
+    V value;
+    bool given;
+  };
+  std::string instance_;
+  std::string path_;  // JSON path of the instance: "components.valve"
+  std::map<std::string, Entry<double>> reals_;
+  std::map<std::string, Entry<std::string>> texts_;
+  std::map<std::string, Entry<core::Table>> tables_;
+  Fluid fluid_;
+};
+
+/// What a residual sees: its port values, internal variables and their time derivatives.
+template <typename T>
+class Locals {
+ public:
+  Locals(const T* y, const T* yp, int num_ports, double t, bool left_limit)
+      : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit) {}
+  const T& across(int port) const { return y_[port]; }
+  const T& across_dot(int port) const { return yp_[port]; }
+  const T& in(int port) const { return y_[port]; }  // signal value of a signal port
+  const T& var(int k) const { return y_[num_ports_ + k]; }
+  const T& var_dot(int k) const { return yp_[num_ports_ + k]; }
+  double time() const { return t_; }
+  /// True when t sits exactly on a breakpoint that the solver approaches from
+  /// the left: inputs then return their value before the discontinuity.
+  bool left_limit() const { return left_limit_; }
+  /// t is before tb, or at tb approached from the left.
+  bool Before(double tb) const { return t_ < tb || (t_ == tb && left_limit_); }
+
+ private:
+  const T* y_;
+  const T* yp_;
+  int num_ports_;
+  double t_;
+  bool left_limit_;
+};
+
+/// Where a residual writes: one slot per port (the through variable into the
+/// component for a physical port, the output equation for a signal output,
+/// unused for a signal input) and one per internal variable.
+template <typename T>
+class Equations {
+ public:
+  Equations(T* f, int num_ports) : f_(f), num_ports_(num_ports) {}
+  T& through(int port) { return f_[port]; }
+  T& output(int port) { return f_[port]; }
+  T& internal(int k) { return f_[num_ports_ + k]; }
+
+ private:
+  T* f_;
+  int num_ports_;
+};
+
+inline constexpr int kDualWidth = 8;
+using Jet = Dual<kDualWidth>;
+
+/// Type-erased component as the network sees it. Non-virtual public entry
+/// points; the CRTP Component<Derived> supplies the evaluation.
+class ComponentBase {
+ public:
+  explicit ComponentBase(const Declaration& decl, const Parameters& params);
+  virtual ~ComponentBase() = default;
+
+  const Declaration& declaration() const { return *decl_; }
+  const std::string& name() const { return name_; }
+  int num_ports() const { return static_cast<int>(decl_->ports.size()); }
+  int num_vars() const { return static_cast<int>(vars_.size()); }
+  int num_locals() const { return num_ports() + num_vars(); }
+  const std::vector<VarDecl>& vars() const { return vars_; }
+  bool Connected(int port) const { return connected_[port]; }
+  void SetConnected(int port, bool c) { connected_[port] = c; }
+
+  /// F for the locals y, yp (double).
+  virtual void EvalResidual(double t, bool left, const double* y, const double* yp, double* f) const = 0;
+  /// F and the directional derivatives alpha dF/dy_j + beta dF/dy'_j for the
+  /// local columns j = col0 .. col0+kDualWidth-1. `work` holds 2 num_locals jets.
+  virtual void EvalJets(double t, bool left, const double* y, const double* yp, double alpha, double beta,
+                        int col0, Jet* work, Jet* f) const = 0;
+
+  /// Start values for the locals (NaN = no opinion); y' start values likewise.
+  virtual void Start(double* y, double* yp) const {
+    (void)y;
+    (void)yp;
+  }
+  /// Times in [t0, t1] where an input is discontinuous.
+  virtual void Breakpoints(double t0, double t1, std::vector<double>& out) const {
+    (void)t0;
+    (void)t1;
+    (void)out;
+  }
+  /// Local pattern: true where equation slot r may depend on local r, c. Dense by default.
+  virtual bool MayDepend(int r, int c) const {
+    (void)r;
+    (void)c;
+    return true;
+  }
+
+ protected:
+  /// Internal variables whose number depends on parameters (modal lines).
+  void AddVariable(VarDecl v) { vars_.push_back(std::move(v)); }
+
+ private:
+  const Declaration* decl_;
+  std::string name_;
+  std::vector<VarDecl> vars_;
+  std::vector<bool> connected_;
+};
+
+template <typename Derived>
+class Component : public ComponentBase {
+ public:
+  explicit Component(const Parameters& params) : ComponentBase(Derived::kDeclaration, params) {}
+
+  void EvalResidual(double t, bool left, const double* y, const double* yp, double* f) const final {
+    const int n = num_locals();
+    for (int i = 0; i < n; ++i) f[i] = 0.0;
+    Locals<double> x(y, yp, num_ports(), t, left);
+    Equations<double> eq(f, num_ports());
+    static_cast<const Derived*>(this)->Residual(x, eq);
+  }
+
+  void EvalJets(double t, bool left, const double* y, const double* yp, double alpha, double beta, int col0,
+                Jet* work, Jet* f) const final {
+    const int n = num_locals();
+    Jet* jy = work;
+    Jet* jyp = work + n;
+    for (int i = 0; i < n; ++i) {
+      jy[i] = Jet(y[i]);
+      jyp[i] = Jet(yp[i]);
+      f[i] = Jet(0.0);
+      const int k = i - col0;
+      if (k >= 0 && k < kDualWidth) {
+        jy[i].d[k] = alpha;
+        jyp[i].d[k] = beta;
+      }
+    }
+    Locals<Jet> x(jy, jyp, num_ports(), t, left);
+    Equations<Jet> eq(f, num_ports());
+    static_cast<const Derived*>(this)->Residual(x, eq);
+  }
+};
+
+}  // namespace hydromech::core
+
+namespace hydromech::core {
+
+/// Values of one instance as given (already in SI), before defaults and checks.
+struct GivenValues {
+  std::map<std::string, double> reals;
+  std::map<std::string, std::string> texts;
+  std::map<std::string, Table> tables;
+};
+
+/// Applies defaults, checks required parameters, bounds and unknown names
+/// against the declaration. Errors name "<path>.params.<name>".
+Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
+                           const GivenValues& given, const Fluid& fluid = Fluid{});
+
+}  // namespace hydromech::core

@@ -1,0 +1,412 @@
+#include "core/network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+extern "C" {
+#include <btf.h>
+}
+
+namespace hydromech::core {
+
+namespace {
+std::string PortName(const ComponentBase& c, int port) {
+  return c.name() + "." + c.declaration().ports[port].name;
+}
+}  // namespace
+
+Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections)
+    : instances_(std::move(instances)) {
+  BuildNodes(connections);
+  BuildPattern();
+  ProbeStructure();
+}
+
+void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
+  const int n_inst = num_instances();
+  port_node_.resize(n_inst);
+  std::vector<std::vector<std::string>> connected_at(n_inst);
+  for (int i = 0; i < n_inst; ++i) {
+    port_node_[i].assign(instances_[i].component->num_ports(), -1);
+    connected_at[i].resize(instances_[i].component->num_ports());
+  }
+
+  // One node per connection; ports left unconnected get a node of their own
+  // (a blocked hydraulic port, a free flange, an unused signal output).
+  for (const ConnectionSpec& conn : connections) {
+    const int node = static_cast<int>(node_ports_.size());
+    node_ports_.emplace_back();
+    Domain domain{};
+    for (size_t k = 0; k < conn.ports.size(); ++k) {
+      const PortRef& ref = conn.ports[k];
+      ComponentBase& c = *instances_[ref.instance].component;
+      const Domain d = c.declaration().ports[ref.port].domain;
+      const std::string where = conn.path + "[" + std::to_string(k) + "]";
+      if (port_node_[ref.instance][ref.port] >= 0) {
+        throw InputError(where + ": port " + PortName(c, ref.port) + " is already connected at " +
+                         connected_at[ref.instance][ref.port] +
+                         "; list all ports of one node in a single connection");
+      }
+      const auto signalish = [](Domain x) { return !IsPhysical(x); };
+      if (k == 0) {
+        domain = d;
+      } else if (signalish(d) != signalish(domain) || (IsPhysical(d) && d != domain)) {
+        const PortRef& first = conn.ports[0];
+        throw InputError(where + ": cannot connect " + PortName(c, ref.port) + " (" + DomainName(d) + ") to " +
+                         PortName(*instances_[first.instance].component, first.port) + " (" +
+                         DomainName(domain) + ")");
+      }
+      port_node_[ref.instance][ref.port] = node;
+      connected_at[ref.instance][ref.port] = where;
+      c.SetConnected(ref.port, true);
+      node_ports_[node].push_back(ref);
+    }
+  }
+  for (int i = 0; i < n_inst; ++i) {
+    ComponentBase& c = *instances_[i].component;
+    for (int p = 0; p < c.num_ports(); ++p) {
+      if (port_node_[i][p] >= 0) continue;
+      const PortDecl& decl = c.declaration().ports[p];
+      if (decl.domain == Domain::kSignalIn) {
+        if (decl.optional) continue;  // the component falls back to its parameter
+        throw InputError(instances_[i].path + ": signal input '" + decl.name +
+                         "' is not connected (connect it to a signal output)");
+      }
+      port_node_[i][p] = static_cast<int>(node_ports_.size());
+      node_ports_.push_back({PortRef{i, p}});
+    }
+  }
+  num_nodes_ = static_cast<int>(node_ports_.size());
+
+  // Node unknowns and rows. A signal node needs exactly one producer.
+  std::vector<int> signal_producer(num_nodes_, -1);
+  for (int node = 0; node < num_nodes_; ++node) {
+    const PortRef& first = node_ports_[node][0];
+    const ComponentBase& c0 = *instances_[first.instance].component;
+    const Domain d = c0.declaration().ports[first.port].domain;
+    std::string owners;
+    for (const PortRef& r : node_ports_[node]) {
+      owners += (owners.empty() ? "" : ", ") + PortName(*instances_[r.instance].component, r.port);
+      if (instances_[r.instance].component->declaration().ports[r.port].domain == Domain::kSignalOut) {
+        if (signal_producer[node] >= 0) {
+          throw InputError("connections: signal node (" + owners + ") has more than one output driving it");
+        }
+        signal_producer[node] = static_cast<int>(&r - node_ports_[node].data());
+      }
+    }
+    if (!IsPhysical(d) && signal_producer[node] < 0) {
+      throw InputError("connections: signal node (" + owners + ") has no output driving it");
+    }
+    const PortRef& named = IsPhysical(d) ? first : node_ports_[node][signal_producer[node]];
+    const ComponentBase& cn = *instances_[named.instance].component;
+    const Domain dn = cn.declaration().ports[named.port].domain;
+    var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
+    var_owners_.push_back(owners);
+    nominal_.push_back(AcrossNominal(dn));
+    eq_names_.push_back(IsPhysical(dn) ? "sum of " + std::string(ThroughName(dn)) + " at node (" + owners + ")"
+                                       : "output equation of " + PortName(cn, named.port));
+  }
+
+  maps_.resize(n_inst);
+  for (int i = 0; i < n_inst; ++i) {
+    ComponentBase& c = *instances_[i].component;
+    LocalMap& m = maps_[i];
+    const int np = c.num_ports();
+    for (int p = 0; p < np; ++p) {
+      const int node = port_node_[i][p];
+      m.var.push_back(node);
+      const Domain d = c.declaration().ports[p].domain;
+      if (IsPhysical(d)) {
+        m.row.push_back(node);
+        m.weight.push_back(instances_[i].count);
+      } else if (d == Domain::kSignalOut) {
+        m.row.push_back(node);
+        m.weight.push_back(1.0);
+      } else {
+        m.row.push_back(-1);
+        m.weight.push_back(0.0);
+      }
+    }
+    for (const VarDecl& v : c.vars()) {
+      const int j = static_cast<int>(var_names_.size());
+      m.var.push_back(j);
+      m.row.push_back(j);
+      m.weight.push_back(1.0);
+      var_names_.push_back(c.name() + "." + v.name);
+      var_owners_.push_back(c.name());
+      nominal_.push_back(v.nominal);
+      eq_names_.push_back(c.name() + ": equation of " + v.name);
+    }
+    max_locals_ = std::max(max_locals_, c.num_locals());
+  }
+  ly_.resize(max_locals_);
+  lyp_.resize(max_locals_);
+  lf_.resize(max_locals_);
+  jwork_.resize(2 * max_locals_);
+  jf_.resize(max_locals_);
+}
+
+void Network::BuildPattern() {
+  const int n = size();
+  std::vector<std::set<int>> cols(n);  // column -> rows
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    const LocalMap& m = maps_[i];
+    for (int r = 0; r < c.num_locals(); ++r) {
+      if (m.row[r] < 0) continue;
+      for (int k = 0; k < c.num_locals(); ++k) {
+        if (m.var[k] >= 0 && c.MayDepend(r, k)) cols[m.var[k]].insert(m.row[r]);
+      }
+    }
+  }
+  col_ptr_.assign(n + 1, 0);
+  row_index_.clear();
+  for (int j = 0; j < n; ++j) {
+    row_index_.insert(row_index_.end(), cols[j].begin(), cols[j].end());
+    col_ptr_[j + 1] = static_cast<Index>(row_index_.size());
+  }
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    LocalMap& m = maps_[i];
+    const int nl = c.num_locals();
+    m.pos.assign(static_cast<size_t>(nl) * nl, -1);
+    for (int r = 0; r < nl; ++r) {
+      if (m.row[r] < 0 || m.weight[r] == 0.0) continue;
+      for (int k = 0; k < nl; ++k) {
+        const int j = m.var[k];
+        if (j < 0 || !c.MayDepend(r, k)) continue;
+        const auto begin = row_index_.begin() + col_ptr_[j];
+        const auto end = row_index_.begin() + col_ptr_[j + 1];
+        m.pos[r * nl + k] = std::lower_bound(begin, end, m.row[r]) - row_index_.begin();
+      }
+    }
+  }
+}
+
+void Network::Gather(int i, const double* y, const double* yp) const {
+  const LocalMap& m = maps_[i];
+  const int nl = static_cast<int>(m.var.size());
+  for (int k = 0; k < nl; ++k) {
+    const int j = m.var[k];
+    ly_[k] = j >= 0 ? y[j] : 0.0;
+    lyp_[k] = j >= 0 ? yp[j] : 0.0;
+  }
+}
+
+void Network::Residual(double t, const double* y, const double* yp, double* f) const {
+  const int n = size();
+  for (int r = 0; r < n; ++r) f[r] = 0.0;
+  for (int i = 0; i < num_instances(); ++i) {
+    const LocalMap& m = maps_[i];
+    Gather(i, y, yp);
+    instances_[i].component->EvalResidual(t, left_limit_, ly_.data(), lyp_.data(), lf_.data());
+    const int nl = static_cast<int>(m.var.size());
+    for (int r = 0; r < nl; ++r) {
+      if (m.row[r] >= 0) f[m.row[r]] += m.weight[r] * lf_[r];
+    }
+  }
+}
+
+void Network::Jacobian(double t, const double* y, const double* yp, double alpha, double beta,
+                       double* values) const {
+  std::fill(values, values + nnz(), 0.0);
+  for (int i = 0; i < num_instances(); ++i) {
+    const LocalMap& m = maps_[i];
+    const ComponentBase& c = *instances_[i].component;
+    const int nl = c.num_locals();
+    Gather(i, y, yp);
+    for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
+      c.EvalJets(t, left_limit_, ly_.data(), lyp_.data(), alpha, beta, col0, jwork_.data(), jf_.data());
+      const int ncols = std::min(kDualWidth, nl - col0);
+      for (int r = 0; r < nl; ++r) {
+        if (m.row[r] < 0) continue;
+        const Index* pos = &m.pos[r * nl + col0];
+        for (int k = 0; k < ncols; ++k) {
+          if (pos[k] >= 0) values[pos[k]] += m.weight[r] * jf_[r].d[k];
+        }
+      }
+    }
+  }
+}
+
+void Network::ProbeStructure() {
+  // The pattern of dF/dy and dF/dy' sampled at random points around the start
+  // values: structural rank (is the system solvable at all?) and the
+  // differential/algebraic split for IDA.
+  const int n = size();
+  std::vector<double> y(n), yp(n);
+  Start(y.data(), yp.data());
+  std::vector<double> base = y;
+  std::vector<std::set<int>> pattern(n);  // column -> rows
+  std::vector<char> has_derivative(n, 0);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> vals(nnz());
+  for (int sample = 0; sample < 3; ++sample) {
+    for (int j = 0; j < n; ++j) {
+      y[j] = base[j] + nominal_[j] * u(rng);
+      yp[j] = nominal_[j] * u(rng);
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+      Jacobian(0.0, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, vals.data());
+      for (int j = 0; j < n; ++j) {
+        for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
+          if (vals[k] != 0.0 && std::isfinite(vals[k])) {
+            pattern[j].insert(static_cast<int>(row_index_[k]));
+            if (pass == 1) has_derivative[j] = 1;
+          }
+        }
+      }
+    }
+  }
+  differential_.assign(n, 0.0);
+  for (int j = 0; j < n; ++j) differential_[j] = has_derivative[j] ? 1.0 : 0.0;
+
+  for (int j = 0; j < num_nodes_; ++j) {
+    if (pattern[j].empty()) {
+      throw InputError("floating node (" + var_owners_[j] + "): no equation determines " + var_names_[j] +
+                       "; connect it to a component that sets it (a source, a tank, a volume, a fixed flange)");
+    }
+  }
+  std::vector<Index> ap(n + 1, 0), ai;
+  for (int j = 0; j < n; ++j) {
+    ai.insert(ai.end(), pattern[j].begin(), pattern[j].end());
+    ap[j + 1] = static_cast<Index>(ai.size());
+  }
+  if (ai.empty()) ai.push_back(0);
+  std::vector<Index> match(n), work(5 * static_cast<size_t>(n) + 1);
+  double done = 0.0;
+  const Index rank = n == 0 ? 0 : btf_l_maxtrans(n, n, ap.data(), ai.data(), 0.0, &done, match.data(), work.data());
+  if (rank < n) {
+    std::vector<char> col_matched(n, 0);
+    std::ostringstream rows, cols;
+    int shown_rows = 0, shown_cols = 0;
+    for (int r = 0; r < n; ++r) {
+      if (match[r] >= 0 && match[r] < n) {
+        col_matched[match[r]] = 1;
+      } else if (shown_rows++ < 8) {
+        rows << "\n    " << eq_names_[r];
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      if (!col_matched[j] && shown_cols++ < 8) cols << "\n    " << var_names_[j] << "  (" << var_owners_[j] << ")";
+    }
+    throw InputError("structurally singular netlist: " + std::to_string(n) + " equations and unknowns, structural rank " +
+                     std::to_string(rank) + ".\n  variables no equation determines:" + cols.str() +
+                     "\n  equations left over:" + rows.str());
+  }
+}
+
+void Network::Start(double* y, double* yp) const {
+  const int n = size();
+  std::vector<double> sy(n, std::nan("")), syp(n, std::nan(""));
+  for (int i = 0; i < num_instances(); ++i) {
+    const LocalMap& m = maps_[i];
+    const int nl = static_cast<int>(m.var.size());
+    std::vector<double> ly(nl, std::nan("")), lyp(nl, std::nan(""));
+    instances_[i].component->Start(ly.data(), lyp.data());
+    for (int k = 0; k < nl; ++k) {
+      const int j = m.var[k];
+      if (j < 0) continue;
+      if (std::isnan(sy[j]) && !std::isnan(ly[k])) sy[j] = ly[k];
+      if (std::isnan(syp[j]) && !std::isnan(lyp[k])) syp[j] = lyp[k];
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    y[j] = std::isnan(sy[j]) ? 0.0 : sy[j];
+    yp[j] = std::isnan(syp[j]) ? 0.0 : syp[j];
+  }
+}
+
+std::vector<double> Network::Breakpoints(double t0, double t1) const {
+  std::vector<double> out;
+  for (const InstanceSpec& inst : instances_) inst.component->Breakpoints(t0, t1, out);
+  std::erase_if(out, [&](double t) { return t < t0 || t > t1; });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+int Network::FindInstance(const std::string& name) const {
+  for (int i = 0; i < num_instances(); ++i) {
+    if (instances_[i].component->name() == name) return i;
+  }
+  return -1;
+}
+
+Network::Probe Network::FindProbe(const std::string& name_in) const {
+  std::string name = name_in;
+  bool derivative = false;
+  if (name.rfind("der(", 0) == 0 && name.back() == ')') {
+    derivative = true;
+    name = name.substr(4, name.size() - 5);
+  }
+  // The longest prefix that names an instance (subcircuit instances have dotted names).
+  int i = -1;
+  size_t dot = std::string::npos;
+  for (size_t pos = name.rfind('.'); pos != std::string::npos && pos > 0; pos = name.rfind('.', pos - 1)) {
+    if ((i = FindInstance(name.substr(0, pos))) >= 0) {
+      dot = pos;
+      break;
+    }
+  }
+  if (i < 0) {
+    const size_t first = name.find('.');
+    if (first == std::string::npos) {
+      throw InputError("output '" + name_in + "': expected instance.port, instance.port.<p|q|s|f|...> or instance.variable");
+    }
+    throw InputError("output '" + name_in + "': no component instance named '" + name.substr(0, first) + "'");
+  }
+  const std::string inst_name = name.substr(0, dot);
+  std::string rest = name.substr(dot + 1);
+  const ComponentBase& c = *instances_[i].component;
+  std::string sub;
+  if (const size_t d2 = rest.find('.'); d2 != std::string::npos) {
+    sub = rest.substr(d2 + 1);
+    rest = rest.substr(0, d2);
+  }
+  for (int p = 0; p < c.num_ports(); ++p) {
+    const PortDecl& pd = c.declaration().ports[p];
+    if (pd.name != rest) continue;
+    if (sub.empty() || sub == AcrossName(pd.domain)) {
+      const int j = maps_[i].var[p];
+      if (j < 0) throw InputError("output '" + name_in + "': input port is not connected");
+      return Probe{derivative ? Probe::kDerivative : Probe::kVariable, j, p};
+    }
+    if (IsPhysical(pd.domain) && sub == ThroughName(pd.domain) && !derivative) {
+      return Probe{Probe::kThrough, i, p};
+    }
+    throw InputError("output '" + name_in + "': port " + pd.name + " has '" + AcrossName(pd.domain) + "'" +
+                     (IsPhysical(pd.domain) ? std::string(" and '") + ThroughName(pd.domain) + "'" : std::string()) +
+                     ", not '" + sub + "'");
+  }
+  for (int k = 0; k < c.num_vars(); ++k) {
+    if (c.vars()[k].name == rest && sub.empty()) {
+      return Probe{derivative ? Probe::kDerivative : Probe::kVariable, maps_[i].var[c.num_ports() + k], -1};
+    }
+  }
+  std::string known;
+  for (const PortDecl& pd : c.declaration().ports) known += " " + pd.name;
+  for (const VarDecl& v : c.vars()) known += " " + v.name;
+  throw InputError("output '" + name_in + "': " + c.declaration().type + " '" + inst_name + "' has no port or variable '" +
+                   rest + "' (it has:" + known + ")");
+}
+
+double Network::Evaluate(const Probe& probe, double t, const double* y, const double* yp) const {
+  switch (probe.kind) {
+    case Probe::kVariable: return y[probe.index];
+    case Probe::kDerivative: return yp[probe.index];
+    case Probe::kThrough: {
+      Gather(probe.index, y, yp);
+      instances_[probe.index].component->EvalResidual(t, left_limit_, ly_.data(), lyp_.data(), lf_.data());
+      return instances_[probe.index].count * lf_[probe.port];
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace hydromech::core

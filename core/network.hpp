@@ -1,0 +1,108 @@
+#pragma once
+// A netlist as one DAE F(t, y, y') = 0. Nodes (connected ports) give one across
+// unknown and one conservation equation each (a signal node: the producer's
+// output equation); components add their internal unknowns and equations.
+// The sparsity pattern is built once; every Jacobian evaluation writes values
+// into precomputed CSC positions.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/component.hpp"
+
+namespace hydromech::core {
+
+struct PortRef {
+  int instance;
+  int port;
+};
+
+struct ConnectionSpec {
+  std::vector<PortRef> ports;
+  std::string path;  // "connections[3]", for messages
+};
+
+struct InstanceSpec {
+  std::unique_ptr<ComponentBase> component;
+  double count = 1.0;  // multiplicity: through contributions scale by count
+  std::string path;    // "components.valve", for messages
+};
+
+class Network {
+ public:
+  using Index = int64_t;  // SUNDIALS' sunindextype and KLU's long variant
+
+  /// Builds and checks the network. Throws InputError for a port connected
+  /// twice, mismatched domains, an undriven signal input, a floating node or
+  /// a structurally singular system (naming the unmatched variables/equations).
+  Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections);
+
+  int size() const { return static_cast<int>(var_names_.size()); }
+  const std::vector<std::string>& variable_names() const { return var_names_; }
+  const std::vector<std::string>& equation_names() const { return eq_names_; }
+  /// Components a variable belongs to (one for an internal variable, all on a node).
+  const std::string& variable_owners(int j) const { return var_owners_[j]; }
+  const std::vector<double>& nominal() const { return nominal_; }
+  /// 1 where y' appears in some equation (differential), 0 for algebraic.
+  const std::vector<double>& differential() const { return differential_; }
+
+  void Residual(double t, const double* y, const double* yp, double* f) const;
+  /// values[k] = alpha dF/dy + beta dF/dy' at the pattern's k-th entry.
+  void Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values) const;
+  const std::vector<Index>& col_ptr() const { return col_ptr_; }
+  const std::vector<Index>& row_index() const { return row_index_; }
+  Index nnz() const { return static_cast<Index>(row_index_.size()); }
+
+  /// Start values from the components; unset entries 0.
+  void Start(double* y, double* yp) const;
+  /// Sorted, unique input discontinuities in [t0, t1].
+  std::vector<double> Breakpoints(double t0, double t1) const;
+  /// At t equal to a breakpoint, inputs take their left limit while this is set.
+  void SetLeftLimit(bool left) const { left_limit_ = left; }
+
+  struct Probe {
+    enum Kind { kVariable, kDerivative, kThrough } kind;
+    int index;  // variable, or instance for kThrough
+    int port;
+  };
+  /// "inst.port", "inst.port.p" (across), "inst.port.q" (through x count),
+  /// "inst.var", "der(inst.var)". Throws InputError naming the unknown part.
+  Probe FindProbe(const std::string& name) const;
+  double Evaluate(const Probe& probe, double t, const double* y, const double* yp) const;
+
+  int num_instances() const { return static_cast<int>(instances_.size()); }
+  const ComponentBase& component(int i) const { return *instances_[i].component; }
+  double count(int i) const { return instances_[i].count; }
+  int FindInstance(const std::string& name) const;  // -1 if none
+  /// Global variable index of a local slot of an instance (-1: unconnected input).
+  int LocalVariable(int instance, int local) const { return maps_[instance].var[local]; }
+
+ private:
+  struct LocalMap {
+    std::vector<int> var;        // local slot -> global variable (-1: none)
+    std::vector<int> row;        // local equation slot -> global row (-1: none)
+    std::vector<double> weight;  // count for physical through slots
+    std::vector<Index> pos;      // row-major local (r, c) -> CSC value index (-1: none)
+  };
+  void Gather(int i, const double* y, const double* yp) const;
+  void BuildNodes(const std::vector<ConnectionSpec>& connections);
+  void BuildPattern();
+  void ProbeStructure();
+
+  std::vector<InstanceSpec> instances_;
+  std::vector<LocalMap> maps_;
+  std::vector<std::string> var_names_, eq_names_, var_owners_;
+  std::vector<double> nominal_, differential_;
+  std::vector<Index> col_ptr_, row_index_;
+  std::vector<std::vector<PortRef>> node_ports_;  // node -> its ports
+  std::vector<std::vector<int>> port_node_;       // instance, port -> node
+  int num_nodes_ = 0;
+  int max_locals_ = 0;
+  // Scratch for the hot path, sized once.
+  mutable std::vector<double> ly_, lyp_, lf_;
+  mutable std::vector<Jet> jwork_, jf_;
+  mutable bool left_limit_ = false;
+};
+
+}  // namespace hydromech::core

@@ -1,0 +1,121 @@
+#include "netlists/catalog.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace hydromech::netlists {
+
+namespace {
+
+std::string Default(const core::ParamDecl& p) {
+  if (p.kind == core::ParamKind::kText) return p.default_text.empty() ? "required" : "\"" + p.default_text + "\"";
+  if (p.kind == core::ParamKind::kTable) return p.optional ? "optional" : "required";
+  if (std::isnan(p.default_value)) return p.optional ? "optional" : "required";
+  std::ostringstream s;
+  s << p.default_value;
+  return s.str();
+}
+
+std::string PortKind(const core::PortDecl& p) {
+  std::string k = core::DomainName(p.domain);
+  if (core::IsPhysical(p.domain)) {
+    k += std::string(" (") + core::AcrossName(p.domain) + " [" + core::AcrossUnit(p.domain) + "], " +
+         core::ThroughName(p.domain) + " [" + core::ThroughUnit(p.domain) + "])";
+  }
+  if (p.optional) k += ", optional";
+  return k;
+}
+
+}  // namespace
+
+std::string CatalogText(const core::Registry& registry) {
+  std::ostringstream s;
+  for (const auto& [type, entry] : registry.entries()) {
+    const core::Declaration& d = *entry.declaration;
+    s << type << "\n  " << d.doc << "\n  ports:\n";
+    for (const core::PortDecl& p : d.ports) s << "    " << p.name << "  " << PortKind(p) << "  " << p.doc << "\n";
+    if (!d.params.empty()) s << "  parameters:\n";
+    for (const core::ParamDecl& p : d.params) {
+      s << "    " << p.name << " [" << (p.unit.empty() ? "-" : p.unit) << "] = " << Default(p) << "  " << p.doc << "\n";
+    }
+    if (!d.vars.empty()) s << "  variables:\n";
+    for (const core::VarDecl& v : d.vars) s << "    " << v.name << " [" << v.unit << "]  " << v.doc << "\n";
+    if (d.uses_fluid) s << "  uses the netlist's fluid (\"fluid\": name)\n";
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string CatalogJson(const core::Registry& registry) {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (const auto& [type, entry] : registry.entries()) {
+    const core::Declaration& d = *entry.declaration;
+    nlohmann::ordered_json c;
+    c["type"] = type;
+    c["doc"] = d.doc;
+    c["uses_fluid"] = d.uses_fluid;
+    c["ports"] = nlohmann::ordered_json::array();
+    for (const core::PortDecl& p : d.ports) {
+      nlohmann::ordered_json j{{"name", p.name}, {"domain", core::DomainName(p.domain)}, {"doc", p.doc},
+                               {"optional", p.optional}};
+      if (core::IsPhysical(p.domain)) {
+        j["across"] = {{"name", core::AcrossName(p.domain)}, {"unit", core::AcrossUnit(p.domain)}};
+        j["through"] = {{"name", core::ThroughName(p.domain)}, {"unit", core::ThroughUnit(p.domain)}};
+      }
+      c["ports"].push_back(j);
+    }
+    c["parameters"] = nlohmann::ordered_json::array();
+    for (const core::ParamDecl& p : d.params) {
+      nlohmann::ordered_json j{{"name", p.name}, {"unit", p.unit}, {"doc", p.doc}};
+      j["kind"] = p.kind == core::ParamKind::kReal ? "real" : p.kind == core::ParamKind::kText ? "text" : "table";
+      if (p.kind == core::ParamKind::kReal && !std::isnan(p.default_value)) j["default"] = p.default_value;
+      if (p.kind == core::ParamKind::kText && !p.default_text.empty()) j["default"] = p.default_text;
+      j["required"] = Default(p) == "required";
+      if (std::isfinite(p.lo)) j["min"] = p.lo;
+      if (std::isfinite(p.hi)) j["max"] = p.hi;
+      c["parameters"].push_back(j);
+    }
+    c["variables"] = nlohmann::ordered_json::array();
+    for (const core::VarDecl& v : d.vars) {
+      c["variables"].push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}, {"nominal", v.nominal}});
+    }
+    all.push_back(c);
+  }
+  return all.dump(2) + "\n";
+}
+
+std::string CatalogMarkdown(const core::Registry& registry) {
+  std::ostringstream s;
+  s << "# Component reference\n\n"
+    << "Generated from the component declarations by `hydromech components --markdown`; do not edit by hand.\n"
+    << "Units are SI; netlists may give any unit of the same dimension (`\"145 bar\"`).\n\n";
+  for (const auto& [type, entry] : registry.entries()) s << "- [`" << type << "`](#" << [&] {
+      std::string a;
+      for (char ch : type) {
+        if (std::isalnum(static_cast<unsigned char>(ch))) a += static_cast<char>(std::tolower(ch));
+      }
+      return a;
+    }() << ")\n";
+  for (const auto& [type, entry] : registry.entries()) {
+    const core::Declaration& d = *entry.declaration;
+    s << "\n## " << type << "\n\n" << d.doc << "\n\n";
+    if (d.uses_fluid) s << "Uses the netlist's fluid definition (`\"fluid\": \"name\"`).\n\n";
+    s << "| port | domain | description |\n|---|---|---|\n";
+    for (const core::PortDecl& p : d.ports) s << "| `" << p.name << "` | " << PortKind(p) << " | " << p.doc << " |\n";
+    if (!d.params.empty()) {
+      s << "\n| parameter | unit | default | description |\n|---|---|---|---|\n";
+      for (const core::ParamDecl& p : d.params) {
+        s << "| `" << p.name << "` | " << (p.unit.empty() ? "-" : p.unit) << " | " << Default(p) << " | " << p.doc
+          << " |\n";
+      }
+    }
+    if (!d.vars.empty()) {
+      s << "\n| variable | unit | description |\n|---|---|---|\n";
+      for (const core::VarDecl& v : d.vars) s << "| `" << v.name << "` | " << v.unit << " | " << v.doc << " |\n";
+    }
+  }
+  return s.str();
+}
+
+}  // namespace hydromech::netlists

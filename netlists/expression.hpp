@@ -1,0 +1,19 @@
+#pragma once
+// Arithmetic on netlist parameters with dimensions: "2*N", "PS*0.82", "(Do-Di)/2".
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/units.hpp"
+
+namespace hydromech::netlists {
+
+/// Looks a name up; nullopt if there is no such parameter.
+using NameLookup = std::function<std::optional<core::Quantity>(const std::string&)>;
+
+/// Evaluates + - * / ^ and parentheses over numbers and names, tracking
+/// dimensions (a bare number is dimension-free). Throws core::InputError with a
+/// message without location (the caller prefixes the JSON path).
+core::Quantity EvaluateExpression(const std::string& text, const NameLookup& lookup);
+
+}  // namespace hydromech::netlists

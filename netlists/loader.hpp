@@ -1,0 +1,53 @@
+#pragma once
+// Netlist format v1 (docs/netlist-format.md): JSON -> component instances,
+// nodes and a Network. nlohmann-json stays in this layer.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/network.hpp"
+#include "core/registry.hpp"
+
+namespace hydromech::netlists {
+
+/// `--set NAME=VALUE`: a netlist parameter (`PS`) or a component parameter (`valve.x0`).
+/// VALUE is JSON (number, array, string) or, when it is not JSON, a quantity string.
+struct Override {
+  std::string name;
+  std::string value;
+};
+
+struct SimulationSettings {
+  double t0 = 0.0;
+  double t_end = 1.0;
+  double rtol = 1e-6;
+  double atol = 1e-6;
+  double output_interval = 1e-3;
+  std::string init = "steady";  // steady | given
+  double max_step = 0.0;
+};
+
+struct OutputSpec {
+  std::string name;      // column header (alias or the variable)
+  std::string variable;  // what FindProbe resolves
+};
+
+struct LoadedNetlist {
+  std::string name;
+  std::string description;
+  std::unique_ptr<core::Network> network;
+  SimulationSettings simulation;
+  std::vector<OutputSpec> outputs;
+  std::vector<core::Network::Probe> probes;  // one per output
+};
+
+/// Throws core::InputError with the JSON path of the offending value.
+LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Override>& overrides,
+                              const core::Registry& registry);
+LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                              const core::Registry& registry, const std::string& base_dir = ".");
+
+/// Parses "NAME=VALUE" of the CLI.
+Override ParseOverride(const std::string& arg);
+
+}  // namespace hydromech::netlists

@@ -1,0 +1,27 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "netlists/loader.hpp"
+
+namespace hydromech::cli {
+
+struct RunArguments {
+  std::string netlist;
+  std::string output_file;
+  std::vector<netlists::Override> overrides;
+  std::optional<double> t_end, rtol;
+  std::string outputs;
+  std::string init;
+  std::string stats_json;
+  bool quiet = false;
+};
+
+RunArguments ParseRunArguments(const std::vector<std::string>& args);
+
+/// Linear analysis commands (solvers/linear_analysis).
+int Linearize(const std::vector<std::string>& args);
+int FrequencyResponse(const std::vector<std::string>& args);
+
+}  // namespace hydromech::cli

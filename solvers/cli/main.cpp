@@ -1,0 +1,237 @@
+// hydromech: the netlist solver.
+//   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--t-end T] [--rtol R]
+//                 [--output a,b,...] [--init steady|given] [--stats-json FILE] [--quiet]
+//   hydromech components [--json | --markdown]
+// Exit codes: 0 success, 2 bad input, 3 solver failure, 1 internal error.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/register.hpp"
+#include "core/errors.hpp"
+#include "core/units.hpp"
+#include "netlists/catalog.hpp"
+#include "netlists/loader.hpp"
+#include "solvers/cli/commands.hpp"
+#include "solvers/output_file.hpp"
+#include "solvers/transient.hpp"
+
+namespace hydromech::cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--t-end T] [--rtol R]\n"
+    "                [--output a,b,...] [--init steady|given] [--stats-json FILE] [--quiet]\n"
+    "  hydromech components [--json | --markdown]\n"
+    "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
+    "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
+    "exit codes: 0 success, 2 bad input, 3 solver failure\n";
+
+double ParseTime(const std::string& flag, const std::string& text, const char* unit) {
+  const core::Quantity q = core::ParseQuantity(text);
+  try {
+    return core::ToSi(q, core::ParseUnit(unit), text);
+  } catch (const core::InputError& e) {
+    throw core::InputError(flag + ": " + e.what());
+  }
+}
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+int Run(const std::vector<std::string>& args) {
+  RunArguments a = ParseRunArguments(args);
+  netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
+  solvers::SimulationOptions opt;
+  opt.t0 = net.simulation.t0;
+  opt.t_end = a.t_end ? *a.t_end : net.simulation.t_end;
+  opt.rtol = a.rtol ? *a.rtol : net.simulation.rtol;
+  opt.atol = net.simulation.atol;
+  opt.output_interval = net.simulation.output_interval;
+  opt.max_step = net.simulation.max_step;
+  const std::string init = a.init.empty() ? net.simulation.init : a.init;
+  if (init != "steady" && init != "given") throw core::InputError("--init: expected steady or given, got " + init);
+  opt.init = init == "steady" ? solvers::InitMode::kSteady : solvers::InitMode::kGiven;
+  if (!(opt.t_end > opt.t0)) throw core::InputError("--t-end: must be after t0 = " + std::to_string(opt.t0));
+  if (!(opt.rtol > 0.0)) throw core::InputError("--rtol: must be positive");
+
+  // Columns: the netlist's outputs, or the --output selection (aliases or variables).
+  std::vector<std::string> names;
+  std::vector<core::Network::Probe> probes;
+  if (a.outputs.empty()) {
+    for (size_t i = 0; i < net.outputs.size(); ++i) {
+      names.push_back(net.outputs[i].name);
+      probes.push_back(net.probes[i]);
+    }
+  } else {
+    for (const std::string& want : SplitList(a.outputs)) {
+      bool found = false;
+      for (size_t i = 0; i < net.outputs.size() && !found; ++i) {
+        if (net.outputs[i].name == want) {
+          names.push_back(want);
+          probes.push_back(net.probes[i]);
+          found = true;
+        }
+      }
+      if (!found) {
+        try {
+          probes.push_back(net.network->FindProbe(want));
+        } catch (const core::InputError& e) {
+          throw core::InputError(std::string("--output: ") + e.what());
+        }
+        names.push_back(want);
+      }
+    }
+  }
+
+  const std::string out_path =
+      a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
+  solvers::AtomicFile csv(out_path);
+  std::fprintf(csv.get(), "time");
+  for (const std::string& n : names) std::fprintf(csv.get(), ",%s", n.c_str());
+  std::fprintf(csv.get(), "\n");
+  const core::Network& network = *net.network;
+  const auto write = [&](double t, const double* y, const double* yp) {
+    std::fprintf(csv.get(), "%.10g", t);
+    for (const core::Network::Probe& p : probes) std::fprintf(csv.get(), ",%.12g", network.Evaluate(p, t, y, yp));
+    std::fprintf(csv.get(), "\n");
+  };
+  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
+  double last_shown = -1.0;
+  const auto progress = [&](double t) {
+    const int pct = static_cast<int>(100.0 * (t - opt.t0) / (opt.t_end - opt.t0));
+    if (pct == last_shown) return;
+    last_shown = pct;
+    std::fprintf(stderr, "\r%s: t = %.4g s (%d %%)", net.name.c_str(), t, pct);
+  };
+  solvers::SolverStats stats;
+  try {
+    stats = solvers::Simulate(network, opt, write, tty ? solvers::ProgressFn(progress) : nullptr);
+  } catch (...) {
+    if (tty) std::fprintf(stderr, "\n");
+    throw;
+  }
+  if (tty) std::fprintf(stderr, "\r\033[K");
+  csv.Commit();
+  if (!a.quiet) {
+    std::fprintf(stderr,
+                 "%s: t = %g..%g s, %d unknowns, %ld nonzeros\n"
+                 "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
+                 "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
+                 "breakpoint re-initialisations %ld\n"
+                 "  wall time %.3f s\nwrote %s\n",
+                 net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.nonzeros, stats.steps,
+                 stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
+                 stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.wall_seconds,
+                 out_path.c_str());
+  }
+  if (!a.stats_json.empty()) {
+    solvers::AtomicFile js(a.stats_json);
+    std::fprintf(js.get(),
+                 "{\n  \"netlist\": \"%s\",\n  \"unknowns\": %d,\n  \"nonzeros\": %ld,\n  \"steps\": %ld,\n"
+                 "  \"residual_evals\": %ld,\n  \"jacobian_evals\": %ld,\n  \"klu_factorizations\": %ld,\n"
+                 "  \"nonlinear_iterations\": %ld,\n  \"error_test_failures\": %ld,\n"
+                 "  \"convergence_failures\": %ld,\n  \"reinitialisations\": %ld,\n"
+                 "  \"steady_iterations\": %ld,\n  \"wall_seconds\": %.6f\n}\n",
+                 net.name.c_str(), stats.unknowns, stats.nonzeros, stats.steps, stats.residual_evals,
+                 stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations, stats.error_test_failures,
+                 stats.convergence_failures, stats.reinitialisations, stats.steady_iterations, stats.wall_seconds);
+    js.Commit();
+  }
+  return 0;
+}
+
+int Components(const std::vector<std::string>& args) {
+  if (args.empty()) {
+    std::cout << netlists::CatalogText(DefaultRegistry());
+  } else if (args.size() == 1 && args[0] == "--json") {
+    std::cout << netlists::CatalogJson(DefaultRegistry());
+  } else if (args.size() == 1 && args[0] == "--markdown") {
+    std::cout << netlists::CatalogMarkdown(DefaultRegistry());
+  } else {
+    throw core::InputError("components: unexpected argument " + args[0] + " (expected --json or --markdown)");
+  }
+  return 0;
+}
+
+}  // namespace
+
+RunArguments ParseRunArguments(const std::vector<std::string>& args) {
+  RunArguments a;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
+      return args[++i];
+    };
+    if (s == "-o" || s == "--out") {
+      a.output_file = value();
+    } else if (s == "--set") {
+      a.overrides.push_back(netlists::ParseOverride(value()));
+    } else if (s == "--t-end") {
+      a.t_end = ParseTime(s, value(), "s");
+    } else if (s == "--rtol") {
+      a.rtol = ParseTime(s, value(), "1");
+    } else if (s == "--output") {
+      a.outputs = value();
+    } else if (s == "--init") {
+      a.init = value();
+    } else if (s == "--stats-json") {
+      a.stats_json = value();
+    } else if (s == "--quiet" || s == "-q") {
+      a.quiet = true;
+    } else if (!s.empty() && s[0] == '-') {
+      throw core::InputError("unknown option " + s);
+    } else if (a.netlist.empty()) {
+      a.netlist = s;
+    } else {
+      throw core::InputError("unexpected argument " + s + " (one netlist per run)");
+    }
+  }
+  if (a.netlist.empty()) throw core::InputError("run: missing NETLIST");
+  return a;
+}
+
+int Main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+      std::fputs(kUsage, args.empty() ? stderr : stdout);
+      return args.empty() ? 2 : 0;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] == "run") return Run(rest);
+    if (args[0] == "components") return Components(rest);
+    if (args[0] == "linearize") return Linearize(rest);
+    if (args[0] == "freqresp") return FrequencyResponse(rest);
+    throw core::InputError("unknown command " + args[0] + "\n" + kUsage);
+  } catch (const core::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const core::SolverError& e) {
+    std::fprintf(stderr, "solver failure: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace hydromech::cli
+
+int main(int argc, char** argv) { return hydromech::cli::Main(argc, argv); }

@@ -1,0 +1,110 @@
+#include "solvers/steady_state.hpp"
+
+#include <kinsol/kinsol.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "solvers/sundials_adapter.hpp"
+
+namespace hydromech::solvers {
+
+namespace {
+
+struct SteadyData {
+  const SundialsWorkspace* ws;
+  double t;
+  std::vector<double> zeros;
+};
+
+int KinResidual(N_Vector u, N_Vector f, void* user) {
+  auto* d = static_cast<SteadyData*>(user);
+  d->ws->network().Residual(d->t, N_VGetArrayPointer(u), d->zeros.data(), N_VGetArrayPointer(f));
+  for (sunindextype i = 0, n = N_VGetLength(f); i < n; ++i) {
+    if (!std::isfinite(N_VGetArrayPointer(f)[i])) return 1;  // recoverable: line search backs off
+  }
+  return 0;
+}
+
+int KinJacobian(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
+  auto* d = static_cast<SteadyData*>(user);
+  d->ws->FillJacobian(J, d->t, N_VGetArrayPointer(u), d->zeros.data(), 1.0, 0.0);
+  return 0;
+}
+
+// Row scales: each equation divided by the largest |dF_r/dy_j| * nominal_j, so
+// a flow balance in m^3/s and a force balance in N weigh alike.
+std::vector<double> RowScales(const core::Network& net, double t, const std::vector<double>& y) {
+  const int n = net.size();
+  std::vector<double> zeros(n, 0.0), vals(net.nnz()), scale(n, 0.0);
+  net.Jacobian(t, y.data(), zeros.data(), 1.0, 0.0, vals.data());
+  for (int j = 0; j < n; ++j) {
+    for (auto k = net.col_ptr()[j]; k < net.col_ptr()[j + 1]; ++k) {
+      const auto r = net.row_index()[k];
+      scale[r] = std::max(scale[r], std::abs(vals[k]) * net.nominal()[j]);
+    }
+  }
+  for (double& s : scale) s = (s > 0.0 && std::isfinite(s)) ? 1.0 / s : 1.0;
+  return scale;
+}
+
+}  // namespace
+
+SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y) {
+  const int n = net.size();
+  SundialsWorkspace ws(net);
+  SteadyData data{&ws, t, std::vector<double>(n, 0.0)};
+  N_Vector u = ws.NewVector();
+  N_Vector uscale = ws.NewVector();
+  N_Vector fscale = ws.NewVector();
+  std::copy(y.begin(), y.end(), N_VGetArrayPointer(u));
+  const std::vector<double> rows = RowScales(net, t, y);
+  for (int j = 0; j < n; ++j) {
+    N_VGetArrayPointer(uscale)[j] = 1.0 / net.nominal()[j];
+    N_VGetArrayPointer(fscale)[j] = rows[j];
+  }
+  void* kin = KINCreate(ws.context());
+  std::string sundials_error;
+  KINSetErrHandlerFn(kin, CaptureSundialsError, &sundials_error);
+  KINInit(kin, KinResidual, u);
+  KINSetUserData(kin, &data);
+  KINSetLinearSolver(kin, ws.klu(), ws.matrix());
+  KINSetJacFn(kin, KinJacobian);
+  KINSetFuncNormTol(kin, 1e-11);
+  KINSetScaledStepTol(kin, 1e-13);
+  KINSetNumMaxIters(kin, 500);
+  KINSetMaxSetupCalls(kin, 1);  // exact Newton: refactor every iteration
+  const int flag = KINSol(kin, u, KIN_LINESEARCH, uscale, fscale);
+  SteadyStateStats stats;
+  long v = 0;
+  KINGetNumNonlinSolvIters(kin, &v);
+  stats.iterations = v;
+  KINGetNumFuncEvals(kin, &v);
+  stats.residual_evals = v;
+  KINGetFuncNorm(kin, &stats.residual_norm);
+  std::copy(N_VGetArrayPointer(u), N_VGetArrayPointer(u) + n, y.begin());
+  KINFree(&kin);
+  if (flag < 0) {
+    std::vector<double> f(n);
+    net.Residual(t, y.data(), data.zeros.data(), f.data());
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return std::abs(f[a] * rows[a]) > std::abs(f[b] * rows[b]); });
+    std::ostringstream msg;
+    msg << "steady-state initialisation at t = " << t << " s failed (" << KINGetReturnFlagName(flag) << ")";
+    if (!sundials_error.empty()) msg << ": " << sundials_error;
+    msg << "\n  largest scaled residuals:";
+    for (int k = 0; k < std::min(n, 5); ++k) {
+      msg << "\n    " << net.equation_names()[order[k]] << " = " << f[order[k]];
+    }
+    msg << "\n  try \"init\": \"given\" with start values, or check that a steady state exists for the inputs at t0";
+    throw core::SolverError(msg.str());
+  }
+  return stats;
+}
+
+}  // namespace hydromech::solvers

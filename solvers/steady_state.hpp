@@ -1,0 +1,20 @@
+#pragma once
+// Steady state: F(t, y, 0) = 0, all derivatives zero for the inputs at t.
+// KINSOL (SUNDIALS' Newton solver with line search) on the exact dF/dy, KLU.
+#include <vector>
+
+#include "core/network.hpp"
+
+namespace hydromech::solvers {
+
+struct SteadyStateStats {
+  long iterations = 0;
+  long residual_evals = 0;
+  double residual_norm = 0.0;  // scaled max-norm at the solution
+};
+
+/// Solves in place from the start guess y. Throws SolverError naming the
+/// equations with the largest scaled residual when Newton fails.
+SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y);
+
+}  // namespace hydromech::solvers

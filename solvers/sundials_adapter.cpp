@@ -1,0 +1,49 @@
+#include "solvers/sundials_adapter.hpp"
+
+#include <algorithm>
+
+#include "core/errors.hpp"
+
+namespace hydromech::solvers {
+
+SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) {
+  if (SUNContext_Create(nullptr, &ctx_) != 0) throw core::SolverError("cannot create a SUNDIALS context");
+  const sunindextype n = net.size();
+  template_ = N_VNew_Serial(n, ctx_);
+  matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(net.nnz(), 1), CSC_MAT, ctx_);
+  klu_ = SUNLinSol_KLU(template_, matrix_, ctx_);
+  if (template_ == nullptr || matrix_ == nullptr || klu_ == nullptr) {
+    throw core::SolverError("cannot allocate the sparse matrix and KLU solver");
+  }
+}
+
+SundialsWorkspace::~SundialsWorkspace() {
+  for (N_Vector v : vectors_) N_VDestroy(v);
+  if (klu_) SUNLinSolFree(klu_);
+  if (matrix_) SUNMatDestroy(matrix_);
+  if (template_) N_VDestroy(template_);
+  if (ctx_) SUNContext_Free(&ctx_);
+}
+
+N_Vector SundialsWorkspace::NewVector() const {
+  vectors_.push_back(N_VClone(template_));
+  N_VConst(0.0, vectors_.back());
+  return vectors_.back();
+}
+
+void SundialsWorkspace::FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha,
+                                     double beta) const {
+  const auto& cp = net_.col_ptr();
+  const auto& ri = net_.row_index();
+  std::copy(cp.begin(), cp.end(), SUNSparseMatrix_IndexPointers(J));
+  std::copy(ri.begin(), ri.end(), SUNSparseMatrix_IndexValues(J));
+  net_.Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+}
+
+void CaptureSundialsError(int error_code, const char* module, const char* function, char* msg, void* user_data) {
+  auto* out = static_cast<std::string*>(user_data);
+  if (out == nullptr) return;
+  *out = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
+}
+
+}  // namespace hydromech::solvers

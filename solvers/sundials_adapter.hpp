@@ -1,0 +1,44 @@
+#pragma once
+// The one place SUNDIALS types appear: RAII owners for the context, vectors,
+// the CSC matrix and the KLU solver, and the copy of the network's pattern
+// into a matrix that IDA/KINSOL zeroed (pattern included) before a Jacobian call.
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <string>
+
+#include "core/network.hpp"
+
+namespace hydromech::solvers {
+
+class SundialsWorkspace {
+ public:
+  explicit SundialsWorkspace(const core::Network& net);
+  ~SundialsWorkspace();
+  SundialsWorkspace(const SundialsWorkspace&) = delete;
+  SundialsWorkspace& operator=(const SundialsWorkspace&) = delete;
+
+  SUNContext context() const { return ctx_; }
+  N_Vector NewVector() const;  // owned by the workspace
+  SUNMatrix matrix() const { return matrix_; }
+  SUNLinearSolver klu() const { return klu_; }
+  /// Writes alpha dF/dy + beta dF/dy' into J, restoring the pattern first.
+  void FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha, double beta) const;
+  const core::Network& network() const { return net_; }
+
+ private:
+  const core::Network& net_;
+  SUNContext ctx_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver klu_ = nullptr;
+  N_Vector template_ = nullptr;
+  mutable std::vector<N_Vector> vectors_;
+};
+
+/// Collects SUNDIALS error messages so that failures are reported by our own
+/// exception rather than printed to stderr.
+void CaptureSundialsError(int error_code, const char* module, const char* function, char* msg, void* user_data);
+
+}  // namespace hydromech::solvers

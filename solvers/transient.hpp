@@ -1,0 +1,53 @@
+#pragma once
+// Transient simulation of a network with SUNDIALS IDA, sparse exact Jacobian
+// factored by KLU. Output at fixed times through IDA's interpolation (IDAGetDky);
+// the integrator stops exactly at input breakpoints and re-initialises there.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/network.hpp"
+
+namespace hydromech::solvers {
+
+enum class InitMode { kSteady, kGiven };
+
+struct SimulationOptions {
+  double t0 = 0.0;
+  double t_end = 1.0;
+  double rtol = 1e-6;
+  double atol = 1e-6;  // scale: absolute tolerance of variable j = atol * nominal_j
+  double output_interval = 1e-3;
+  InitMode init = InitMode::kSteady;
+  double max_step = 0.0;  // 0: no limit
+};
+
+struct SolverStats {
+  long steps = 0;
+  long residual_evals = 0;
+  long jacobian_evals = 0;
+  long factorizations = 0;  // KLU numeric factorisations (linear solver setups)
+  long nonlinear_iterations = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  long reinitialisations = 0;  // at breakpoints
+  long steady_iterations = 0;
+  double wall_seconds = 0.0;
+  int unknowns = 0;
+  long nonzeros = 0;
+};
+
+/// Called at every output time with the interpolated y and y'.
+using OutputFn = std::function<void(double t, const double* y, const double* yp)>;
+using ProgressFn = std::function<void(double t)>;
+
+/// Throws SolverError (time, variables with the largest weighted error, their
+/// components) when IDA fails.
+SolverStats Simulate(const core::Network& net, const SimulationOptions& options, const OutputFn& output,
+                     const ProgressFn& progress = nullptr);
+
+/// Consistent initial values at t0 in the chosen mode (used by Simulate and by linear analysis).
+void InitialState(const core::Network& net, const SimulationOptions& options, std::vector<double>& y,
+                  std::vector<double>& yp, SolverStats* stats = nullptr);
+
+}  // namespace hydromech::solvers

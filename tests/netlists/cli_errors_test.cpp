@@ -1,0 +1,144 @@
+// Bad input, through the CLI: each mistake has its own message naming the
+// place, exit code 2, and no output file is left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_support.hpp"
+
+namespace hydromech {
+namespace {
+
+struct BadNetlist {
+  const char* name;
+  std::string json;
+  std::string expected;  // a part of the message
+};
+
+void PrintTo(const BadNetlist& c, std::ostream* os) { *os << c.name; }
+
+std::string Circuit(const std::string& components, const std::string& connections) {
+  return R"({"components": {)" + components + R"(}, "connections": [)" + connections +
+         R"(], "simulation": {"t_end": 0.1, "output_interval": 0.01, "init": "given"}})";
+}
+
+const std::string kSrc = R"("src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}})";
+const std::string kVol = R"("vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}})";
+const std::string kRes = R"("r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}})";
+
+std::vector<BadNetlist> Cases() {
+  return {
+      {"bad_value", Circuit(kSrc + "," + kVol + R"(, "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": "abc"}})",
+                            R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       R"(components.r.params.G: expected a number or quantity, got "abc")"},
+      {"wrong_dimension", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume", "params": {"V": "3 bar"}})",
+                                  R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       "components.vol.params.V: expected volume [m^3], got pressure [Pa]"},
+      {"unknown_unit", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume", "params": {"V": "3 furlongs"}})",
+                               R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       "components.vol.params.V:"},
+      {"unknown_type", Circuit(kSrc + R"(, "x": {"type": "hydraulic.Flux"})", R"(["src.a", "x.a"])"),
+       R"(components.x.type: unknown component type "hydraulic.Flux")"},
+      {"unknown_parameter", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "Vol": 2}})",
+                                    R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       "components.vol.params.Vol: hydraulic.Volume has no parameter 'Vol'"},
+      {"missing_required", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume"})",
+                                   R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       "components.vol.params.V: missing required parameter"},
+      {"unknown_port", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.c", "vol.a"])"),
+       "connections[1][0]: hydraulic.LaminarRestriction 'r' has no port 'c' (ports: a b)"},
+      {"unknown_instance", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "volume.a"])"),
+       "connections[1][1]: no component named 'volume'"},
+      {"port_connected_twice", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"], ["vol.a", "r.a"])"),
+       "connections[2][0]: port vol.a is already connected at connections[1][1]"},
+      {"domain_mismatch",
+       Circuit(kSrc + R"(, "m": {"type": "mechanical.Mass", "params": {"m": 1}})", R"(["src.a", "m.flange"])"),
+       "connections[0][1]: cannot connect m.flange (translational) to src.a (hydraulic)"},
+      {"floating_node",
+       Circuit(R"("f": {"type": "mechanical.ForceSource", "params": {"F": 10}})", ""),
+       "floating node (f.flange): no equation determines f.flange.s"},
+      {"structurally_singular",
+       Circuit(kSrc + R"(, "src2": {"type": "hydraulic.PressureSource", "params": {"p": "20 bar"}})", R"(["src.a", "src2.a"])"),
+       "structurally singular netlist"},
+      {"undriven_input", Circuit(R"("src": {"type": "hydraulic.PressureSource"}, "o": {"type": "hydraulic.Orifice"}, )" + kVol,
+                                 R"(["src.a", "o.a"], ["o.b", "vol.a"], ["src.p_in", "o.area"])"),
+       "has no output driving it"},
+      {"malformed_json", R"({"components": {"a": {"type": "hydraulic.Tank",}})", "test.json:1:"},
+      {"out_of_range", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume", "params": {"V": "-1 L"}})",
+                               R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
+       "components.vol.params.V: -0.001 m^3 is outside the admissible range"},
+      {"unknown_top_level_key", R"({"component": {}})", "component: unknown key"},
+      {"bad_output", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])").insert(1, R"("outputs": ["vol.b"], )"),
+       "outputs[0]: output 'vol.b': hydraulic.Volume 'vol' has no port or variable 'b'"},
+  };
+}
+
+class CliErrors : public ::testing::TestWithParam<BadNetlist> {};
+
+TEST_P(CliErrors, ClearMessageExitCode2NoOutput) {
+  const BadNetlist& c = GetParam();
+  testing::TempDir dir;
+  dir.Write("test.json", c.json);
+  const testing::CliResult r = testing::RunCli("run test.json -o out.csv", dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(c.expected), std::string::npos) << "expected \"" << c.expected << "\" in:\n" << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename(), "test.json") << "left behind: " << entry.path();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Netlists, CliErrors, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<BadNetlist>& info) { return std::string(info.param.name); });
+
+TEST(CliErrors, BadSetOverride) {
+  testing::TempDir dir;
+  dir.Write("test.json", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])"));
+  auto r = testing::RunCli("run test.json -o out.csv --set PS=150bar", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--set PS: the netlist has no parameter 'PS'"), std::string::npos) << r.out;
+  r = testing::RunCli("run test.json -o out.csv --set vol.V=12bar", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("components.vol.params.V: expected volume [m^3], got pressure [Pa]"), std::string::npos) << r.out;
+  r = testing::RunCli("run test.json --bogus", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("unknown option --bogus"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+}
+
+TEST(Cli, RunWritesCsvWithHeaderAndSetOverrides) {
+  testing::TempDir dir;
+  dir.Write("test.json", R"({"name": "t", "parameters": {"P": "10 bar"},
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "P"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
+    "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": {"t_end": 1, "output_interval": 0.1, "init": "given"},
+    "outputs": [{"name": "p", "var": "vol.a.p"}]})");
+  const auto r = testing::RunCli("run test.json -o out.csv --set P=20bar --stats-json stats.json", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  const auto rows = testing::ReadCsv(dir.path() + "/out.csv", &header);
+  EXPECT_EQ(header, "time,p");
+  ASSERT_EQ(rows.size(), 11u);
+  EXPECT_NEAR(rows.back()[1], 20e5, 1e3);  // tau = 56 ms: charged to the overridden 20 bar
+  EXPECT_TRUE(std::filesystem::exists(dir.path() + "/stats.json"));
+  EXPECT_NE(r.out.find("KLU factorisations"), std::string::npos);
+}
+
+TEST(Cli, ComponentsListsTheCoreTypes) {
+  const auto r = testing::RunCli("components");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* type : {"hydraulic.PressureSource", "hydraulic.Tank", "hydraulic.Volume", "hydraulic.LaminarRestriction",
+                           "hydraulic.Orifice", "mechanical.Fixed", "mechanical.Mass", "mechanical.Spring",
+                           "mechanical.Damper", "mechanical.ForceSource", "signal.Constant", "signal.Step",
+                           "signal.Table"}) {
+    EXPECT_NE(r.out.find(type), std::string::npos) << type;
+  }
+  const auto j = testing::RunCli("components --json");
+  ASSERT_EQ(j.exit_code, 0);
+  EXPECT_NE(j.out.find("\"unit\": \"m^3\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydromech

@@ -1,0 +1,138 @@
+// Circuits with closed-form solutions, end to end: netlist text -> network -> IDA + KLU.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "components/hydraulic/orifice.hpp"
+#include "test_support.hpp"
+
+namespace hydromech {
+namespace {
+
+using testing::Load;
+using testing::OptionsOf;
+
+// A volume charged through a laminar restriction from a pressure source:
+// p(t) = P (1 - exp(-t / tau)), tau = R V / beta = V / (G beta).
+constexpr const char* kCharge = R"({
+  "name": "rc",
+  "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+  "components": {
+    "src": {"type": "hydraulic.PressureSource", "params": {"p": "100 bar"}},
+    "r":   {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+    "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}
+  },
+  "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
+  "simulation": {"t_end": 0.5, "rtol": 1e-8, "atol": 1e-8, "output_interval": "10 ms", "init": "given"},
+  "outputs": [{"name": "p", "var": "vol.a.p"}, "r.a.q"]
+})";
+
+TEST(AnalyticCircuits, VolumeChargedThroughLaminarRestriction) {
+  const auto net = Load(kCharge);
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  const double tau = 1e-3 / (1e-11 * 1.8e9);  // 0.0556 s
+  ASSERT_EQ(tr.t.size(), 51u);
+  double worst = 0.0;
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const double exact = 100e5 * (1.0 - std::exp(-tr.t[i] / tau));
+    worst = std::max(worst, std::abs(tr[0][i] - exact) / 100e5);
+    // The flow through the restriction is G (P - p).
+    EXPECT_NEAR(tr[1][i], 1e-11 * (100e5 - tr[0][i]), 1e-9 * 1e-11 * 100e5);
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+std::string MassSpring(double damping) {
+  return std::string(R"({
+  "components": {
+    "wall": {"type": "mechanical.Fixed"},
+    "k": {"type": "mechanical.Spring", "params": {"c": "4 kN/m"}},
+    "d": {"type": "mechanical.Damper", "params": {"d": )") +
+         std::to_string(damping) + R"(}},
+    "m": {"type": "mechanical.Mass", "params": {"m": "1 kg", "s0": "10 mm"}}
+  },
+  "connections": [["wall.flange", "k.a", "d.a"], ["k.b", "d.b", "m.flange"]],
+  "simulation": {"t_end": 0.5, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
+  "outputs": ["m.flange.s", "m.v"]
+})";
+}
+
+TEST(AnalyticCircuits, UndampedMassSpring) {
+  const auto net = Load(MassSpring(0.0));
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  const double w = std::sqrt(4000.0);
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    ASSERT_NEAR(tr[0][i], 0.01 * std::cos(w * tr.t[i]), 2e-7) << "t = " << tr.t[i];
+    ASSERT_NEAR(tr[1][i], -0.01 * w * std::sin(w * tr.t[i]), 2e-5) << "t = " << tr.t[i];
+  }
+}
+
+TEST(AnalyticCircuits, DampedMassSpring) {
+  const double d = 20.0;  // zeta = d / (2 sqrt(k m)) = 0.158
+  const auto net = Load(MassSpring(d));
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  const double w0 = std::sqrt(4000.0), zeta = d / (2.0 * w0), wd = w0 * std::sqrt(1.0 - zeta * zeta);
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const double t = tr.t[i];
+    const double exact = 0.01 * std::exp(-zeta * w0 * t) * (std::cos(wd * t) + zeta * w0 / wd * std::sin(wd * t));
+    ASSERT_NEAR(tr[0][i], exact, 2e-7) << "t = " << t;
+  }
+}
+
+// Steady orifice flow against the printed form of (3.99).
+TEST(AnalyticCircuits, SteadyOrificeFlowMatchesEquation399) {
+  const auto net = Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt"}},
+    "components": {
+      "src": {"type": "hydraulic.PressureSource", "params": {"p": "35 bar"}},
+      "o": {"type": "hydraulic.Orifice", "params": {"d": "1 mm", "Cd": 0.63, "delta": 0.1}},
+      "tank": {"type": "hydraulic.Tank", "params": {"p": "2 bar"}}
+    },
+    "connections": [["src.a", "o.a"], ["o.b", "tank.a"]],
+    "simulation": {"t_end": 0.01, "output_interval": 0.01},
+    "outputs": ["o.a.q"]
+  })");
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  const double rho = 876, mu = 46e-6 * 876, dp = 33e5, Dh = 1e-3;
+  const double k1 = 1 / (0.1 * 0.1), k2 = 1 / (0.63 * 0.63);
+  const double q399 = std::numbers::pi * Dh / (8 * rho * k2) *
+                      (-k1 * mu + std::sqrt(mu * mu * k1 * k1 + 8 * k2 * rho * Dh * Dh * dp));
+  EXPECT_NEAR(tr[0].front(), q399, 1e-9 * q399);
+  EXPECT_NEAR(tr[0].back(), q399, 1e-9 * q399);
+}
+
+// A step at t = 0.5 s: the output at 0.5 s is the exact pre-step value and the response starts at 0.5 s.
+TEST(Breakpoints, StepInputIsNotSmeared) {
+  const auto net = Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "u": {"type": "signal.Step", "params": {"offset": "10 bar", "height": "90 bar", "t_step": 0.5}},
+      "src": {"type": "hydraulic.PressureSource"},
+      "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}
+    },
+    "connections": [["u.y", "src.p_in"], ["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": {"t_end": 0.6, "rtol": 1e-8, "atol": 1e-8, "output_interval": 0.05},
+    "outputs": ["u.y", "vol.a.p"]
+  })");
+  solvers::SolverStats stats;
+  const auto tr = testing::Simulate(net, OptionsOf(net), &stats);
+  const double tau = 1e-3 / (1e-11 * 1.8e9);
+  EXPECT_EQ(stats.reinitialisations, 1);
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const double t = tr.t[i];
+    if (t <= 0.5 + 1e-12) {
+      EXPECT_EQ(tr[0][i], 10e5) << "t = " << t;
+      EXPECT_NEAR(tr[1][i], 10e5, 1e-6 * 10e5) << "t = " << t;  // at rest: steady start
+    } else {
+      EXPECT_EQ(tr[0][i], 100e5) << "t = " << t;
+      const double exact = 100e5 - 90e5 * std::exp(-(t - 0.5) / tau);
+      EXPECT_NEAR(tr[1][i], exact, 1e-5 * 100e5) << "t = " << t;
+    }
+  }
+  ASSERT_NEAR(tr.t[10], 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace hydromech
