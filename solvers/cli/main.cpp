@@ -134,7 +134,7 @@ int Run(const std::vector<std::string>& args) {
                  "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
                  "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
                  "breakpoint re-initialisations %ld\n"
-                 "  wall time %.3f s\nwrote %s\n",
+                 "  wall time %.4f s\nwrote %s\n",
                  net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.nonzeros, stats.steps,
                  stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
                  stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.wall_seconds,

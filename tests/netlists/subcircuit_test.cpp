@@ -1,0 +1,87 @@
+// Subcircuits: flattening, exposed ports, parameter scopes and multiplicity.
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "test_support.hpp"
+
+namespace hydromech {
+namespace {
+
+// Two identical branches (restriction + volume) fed from one source: as two
+// subcircuit instances, as one instance with count 2, and flat.
+const char* kSub = R"(
+  "subcircuits": {"lib.Branch": {
+    "ports": {"in": "r.a", "out": "vol.a"},
+    "parameters": {"G": 1e-11, "V": "1 L"},
+    "components": {"r": {"type": "hydraulic.LaminarRestriction", "params": {"G": "G"}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "V", "p0": 0}}},
+    "connections": [["r.b", "vol.a"]]}},
+)";
+const char* kTail = R"(
+  "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+  "simulation": {"t_end": 0.2, "rtol": 1e-8, "atol": 1e-8, "output_interval": 0.02, "init": "given"})";
+
+TEST(Subcircuit, CountEqualsSeparateInstancesAndFlatNetlist) {
+  const auto two = testing::Load(std::string("{") + kSub + R"(
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "b1": {"type": "lib.Branch", "params": {"G": "2e-11"}},
+                   "b2": {"type": "lib.Branch", "params": {"G": "2e-11"}}},
+    "connections": [["src.a", "b1.in", "b2.in"]],
+    "outputs": ["b1.out.p", "src.a.q", "b2.vol.a.p"],)" + kTail + "}");
+  const auto counted = testing::Load(std::string("{") + kSub + R"(
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "b": {"type": "lib.Branch", "count": 2, "params": {"G": "2e-11"}}},
+    "connections": [["src.a", "b.in"]],
+    "outputs": ["b.out.p", "src.a.q", "b.vol.a.p"],)" + kTail + "}");
+  const auto flat = testing::Load(std::string("{") + R"(
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 4e-11}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "2 L", "p0": 0}}},
+    "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
+    "outputs": ["vol.a.p", "src.a.q", "vol.a.p"],)" + kTail + "}");
+  EXPECT_EQ(two.network->size(), 4);
+  EXPECT_EQ(counted.network->size(), 3);
+  const auto a = testing::Simulate(two, testing::OptionsOf(two));
+  const auto b = testing::Simulate(counted, testing::OptionsOf(counted));
+  const auto c = testing::Simulate(flat, testing::OptionsOf(flat));
+  ASSERT_EQ(a.t.size(), c.t.size());
+  for (size_t i = 0; i < a.t.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(a[k][i], c[k][i], 1e-7 * std::abs(c[k][i]) + 1e-12) << "column " << k << " t " << a.t[i];
+      EXPECT_NEAR(b[k][i], c[k][i], 1e-7 * std::abs(c[k][i]) + 1e-12) << "column " << k << " t " << a.t[i];
+    }
+  }
+  EXPECT_GT(c[0].back(), 5e5);  // it did charge
+}
+
+TEST(Subcircuit, UnknownSubcircuitParameterIsNamed) {
+  try {
+    testing::Load(std::string("{") + kSub + R"(
+      "components": {"src": {"type": "hydraulic.PressureSource"}, "b": {"type": "lib.Branch", "params": {"GG": 1}}},
+      "connections": [["src.a", "b.in"]],)" + kTail + "}");
+    FAIL() << "expected an error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.b.params.GG: subcircuit lib.Branch has no parameter 'GG'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Expressions, ParametersWithDimensions) {
+  const auto net = testing::Load(R"({
+    "parameters": {"N": 4, "A": "74.6 cm^2", "V0": "4.44 L", "L": "2 mm", "Vtot": "V0 + 2*N*A*L"},
+    "components": {"t": {"type": "hydraulic.Tank"}, "vol": {"type": "hydraulic.Volume", "params": {"V": "V0*2"}}},
+    "connections": [["t.a", "vol.a"]], "simulation": {"t_end": 1, "output_interval": 1}})");
+  EXPECT_EQ(net.network->size(), 2);
+  try {
+    testing::Load(R"({"parameters": {"A": "1 m^2", "p": "1 bar", "x": "A + p"},
+      "components": {"t": {"type": "hydraulic.Tank"}}})");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameters.x:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("adds area [m^2] and pressure [Pa]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hydromech
