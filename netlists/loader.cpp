@@ -526,11 +526,12 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
       if (o[i].is_string()) {
         spec.name = spec.variable = o[i].get<std::string>();
       } else if (o[i].is_object() && o[i].contains("var") && o[i]["var"].is_string()) {
-        CheckKeys(o[i], op, {"name", "var", "doc"});
+        CheckKeys(o[i], op, {"name", "var", "scale", "doc"});
         spec.variable = o[i]["var"].get<std::string>();
+        if (o[i].contains("scale")) spec.scale = RealValue(o[i]["scale"], op + ".scale", top, "");
         spec.name = o[i].contains("name") ? o[i]["name"].get<std::string>() : spec.variable;
       } else {
-        throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\"}");
+        throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\", \"scale\": factor}");
       }
       out.outputs.push_back(spec);
     }

@@ -30,6 +30,7 @@ struct SimulationSettings {
 struct OutputSpec {
   std::string name;      // column header (alias or the variable)
   std::string variable;  // what FindProbe resolves
+  double scale = 1.0;    // column = scale * value (a sign flip, or a unit for plotting)
 };
 
 struct LoadedNetlist {

@@ -32,7 +32,7 @@ inline Trajectory Simulate(const netlists::LoadedNetlist& net, solvers::Simulati
   tr.columns.resize(net.probes.size());
   const auto sink = [&](double t, const double* y, const double* yp) {
     tr.t.push_back(t);
-    for (size_t k = 0; k < net.probes.size(); ++k) tr.columns[k].push_back(net.network->Evaluate(net.probes[k], t, y, yp));
+    for (size_t k = 0; k < net.probes.size(); ++k) tr.columns[k].push_back(net.outputs[k].scale * net.network->Evaluate(net.probes[k], t, y, yp));
   };
   solvers::SolverStats s = solvers::Simulate(*net.network, opt, sink);
   if (stats) *stats = s;

@@ -73,10 +73,12 @@ int Run(const std::vector<std::string>& args) {
   // Columns: the netlist's outputs, or the --output selection (aliases or variables).
   std::vector<std::string> names;
   std::vector<core::Network::Probe> probes;
+  std::vector<double> scales;
   if (a.outputs.empty()) {
     for (size_t i = 0; i < net.outputs.size(); ++i) {
       names.push_back(net.outputs[i].name);
       probes.push_back(net.probes[i]);
+      scales.push_back(net.outputs[i].scale);
     }
   } else {
     for (const std::string& want : SplitList(a.outputs)) {
@@ -85,6 +87,7 @@ int Run(const std::vector<std::string>& args) {
         if (net.outputs[i].name == want) {
           names.push_back(want);
           probes.push_back(net.probes[i]);
+          scales.push_back(net.outputs[i].scale);
           found = true;
         }
       }
@@ -95,6 +98,7 @@ int Run(const std::vector<std::string>& args) {
           throw core::InputError(std::string("--output: ") + e.what());
         }
         names.push_back(want);
+        scales.push_back(1.0);
       }
     }
   }
@@ -108,7 +112,9 @@ int Run(const std::vector<std::string>& args) {
   const core::Network& network = *net.network;
   const auto write = [&](double t, const double* y, const double* yp) {
     std::fprintf(csv.get(), "%.10g", t);
-    for (const core::Network::Probe& p : probes) std::fprintf(csv.get(), ",%.12g", network.Evaluate(p, t, y, yp));
+    for (size_t k = 0; k < probes.size(); ++k) {
+      std::fprintf(csv.get(), ",%.12g", scales[k] * network.Evaluate(probes[k], t, y, yp));
+    }
     std::fprintf(csv.get(), "\n");
   };
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
