@@ -8,8 +8,4 @@ void PressureSource::Start(double* y, double*) const {
   if (!Connected(kIn)) y[kA] = p_;
 }
 
-Tank::Tank(const core::Parameters& p) : Component(p), p_(p.Real("p")) {}
-
-void Tank::Start(double* y, double*) const { y[0] = p_; }
-
 }  // namespace hydromech::hydraulic

@@ -1,6 +1,7 @@
 #include "components/hydraulic/laminar_restriction.hpp"
 #include "components/hydraulic/orifice.hpp"
 #include "components/hydraulic/pressure_source.hpp"
+#include "components/hydraulic/tank.hpp"
 #include "components/hydraulic/volume.hpp"
 #include "components/register.hpp"
 
