@@ -105,7 +105,7 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
     const ComponentBase& cn = *instances_[named.instance].component;
     const Domain dn = cn.declaration().ports[named.port].domain;
     var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
-    var_owners_.push_back(owners);
+    var_owners_.push_back("node " + owners);
     nominal_.push_back(AcrossNominal(dn));
     eq_names_.push_back(IsPhysical(dn) ? "sum of " + std::string(ThroughName(dn)) + " at node (" + owners + ")"
                                        : "output equation of " + PortName(cn, named.port));
@@ -137,7 +137,7 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
       m.row.push_back(j);
       m.weight.push_back(1.0);
       var_names_.push_back(c.name() + "." + v.name);
-      var_owners_.push_back(c.name());
+      var_owners_.push_back("component " + c.name());
       nominal_.push_back(v.nominal);
       eq_names_.push_back(c.name() + ": equation of " + v.name);
     }
@@ -268,7 +268,7 @@ void Network::ProbeStructure() {
 
   for (int j = 0; j < num_nodes_; ++j) {
     if (pattern[j].empty()) {
-      throw InputError("floating node (" + var_owners_[j] + "): no equation determines " + var_names_[j] +
+      throw InputError("floating " + var_owners_[j] + ": no equation determines " + var_names_[j] +
                        "; connect it to a component that sets it (a source, a tank, a volume, a fixed flange)");
     }
   }

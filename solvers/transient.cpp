@@ -74,7 +74,7 @@ std::string DescribeFailure(const core::Network& net, const Ida& ida, const Sund
   if (!ida.error().empty()) msg << "\n  " << ida.error();
   msg << "\n  variables with the largest weighted local error:";
   for (int k = 0; k < std::min(n, 5); ++k) {
-    msg << "\n    " << net.variable_names()[order[k]] << " (component " << net.variable_owners(order[k])
+    msg << "\n    " << net.variable_names()[order[k]] << " (" << net.variable_owners(order[k])
         << "): weighted error " << werr[order[k]];
   }
   return msg.str();

@@ -56,7 +56,7 @@ std::vector<BadNetlist> Cases() {
        "connections[0][1]: cannot connect m.flange (translational) to src.a (hydraulic)"},
       {"floating_node",
        Circuit(R"("f": {"type": "mechanical.ForceSource", "params": {"F": 10}})", ""),
-       "floating node (f.flange): no equation determines f.flange.s"},
+       "floating node f.flange: no equation determines f.flange.s"},
       {"structurally_singular",
        Circuit(kSrc + R"(, "src2": {"type": "hydraulic.PressureSource", "params": {"p": "20 bar"}})", R"(["src.a", "src2.a"])"),
        "structurally singular netlist"},
@@ -138,6 +138,52 @@ TEST(Cli, ComponentsListsTheCoreTypes) {
   const auto j = testing::RunCli("components --json");
   ASSERT_EQ(j.exit_code, 0);
   EXPECT_NE(j.out.find("\"unit\": \"m^3\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// More accuracy than double precision can give: IDA fails; the message names
+// the time and the variables with their components, exit code 3, no CSV.
+TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
+  testing::TempDir dir;
+  dir.Write("t.json", R"({
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
+    "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": {"t_end": 1, "output_interval": 0.1, "init": "given", "rtol": 1e-18, "atol": 1e-18}})");
+  const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("solver failure: IDA failed at t = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("src.q (component src)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(node r.b, vol.a)"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+}
+
+TEST(Cli, OutputSelectionAndInitOverride) {
+  testing::TempDir dir;
+  dir.Write("t.json", R"({
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
+    "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": {"t_end": 0.1, "output_interval": 0.05, "init": "given"},
+    "outputs": [{"name": "p", "var": "vol.a.p"}]})");
+  auto r = testing::RunCli("run t.json -o a.csv --output r.a.q,p --t-end 0.2 --quiet", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  auto rows = testing::ReadCsv(dir.path() + "/a.csv", &header);
+  EXPECT_EQ(header, "time,r.a.q,p");
+  EXPECT_EQ(rows.size(), 5u);
+  EXPECT_NEAR(rows[0][1], 1e-11 * 10e5, 1e-12);  // given: p0 = 0, full flow at t = 0
+  r = testing::RunCli("run t.json -o b.csv --init steady --quiet", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  rows = testing::ReadCsv(dir.path() + "/b.csv");
+  EXPECT_NEAR(rows[0][1], 10e5, 1.0);  // steady: the volume starts at the source pressure
 }
 
 }  // namespace
