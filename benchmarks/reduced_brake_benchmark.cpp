@@ -1,0 +1,136 @@
+// Work-precision benchmark of scenario 1 of the reduced brake system: the
+// netlist (framework: IDA + KLU, AD Jacobian) against the hand-written
+// reference (CVODE, dense, hand-derived Jacobian) at rtol 1e-4, 1e-6, 1e-8.
+// Prints, per tolerance, the time ratio netlist/reference, steps, Jacobian
+// evaluations and the error against a tight-tolerance (1e-10) reference.
+//   build/bin/bench_reduced_brake [--benchmark_min_time=...]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "benchmarks/reference/reduced_brake_reference.hpp"
+#include "benchmarks/reference/scenario1.hpp"
+#include "components/register.hpp"
+#include "netlists/loader.hpp"
+#include "solvers/transient.hpp"
+
+namespace hydromech {
+namespace {
+
+constexpr double kOutputInterval = 0.01;
+const double kTolerances[] = {1e-4, 1e-6, 1e-8};
+
+struct Run {
+  std::vector<double> p, x;
+  long steps = 0, jacobians = 0;
+};
+
+const netlists::LoadedNetlist& Netlist() {
+  static const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
+      std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
+      {{"u.points", reference::Scenario1PointsJson()}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
+  return net;
+}
+
+Run RunNetlist(double rtol) {
+  const netlists::LoadedNetlist& net = Netlist();
+  size_t ip = 0, ix = 0;
+  for (size_t k = 0; k < net.outputs.size(); ++k) {
+    if (net.outputs[k].name == "p_brake") ip = k;
+    if (net.outputs[k].name == "x_piston") ix = k;
+  }
+  solvers::SimulationOptions opt;
+  opt.t_end = reference::kScenario1End;
+  opt.rtol = rtol;
+  opt.atol = rtol;
+  opt.output_interval = kOutputInterval;
+  Run run;
+  const auto sink = [&](double t, const double* y, const double* yp) {
+    run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp));
+    run.x.push_back(net.outputs[ix].scale * net.network->Evaluate(net.probes[ix], t, y, yp));
+  };
+  const solvers::SolverStats s = solvers::Simulate(*net.network, opt, sink);
+  run.steps = s.steps;
+  run.jacobians = s.jacobian_evals;
+  return run;
+}
+
+Run RunReference(double rtol) {
+  const reference::ReferenceResult r = reference::SimulateReference(
+      reference::ReferenceParameters{}, reference::kScenario1Input, reference::kScenario1End, kOutputInterval, rtol);
+  return Run{r.p, r.x, r.steps, r.jac_evals};
+}
+
+const Run& Tight() {
+  static const Run tight = RunReference(1e-10);
+  return tight;
+}
+
+double MaxError(const std::vector<double>& a, const std::vector<double>& b) {
+  double e = 0.0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) e = std::max(e, std::abs(a[i] - b[i]));
+  return e;
+}
+
+template <bool kNetlist>
+void BM_Scenario1(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  Run run;
+  for (auto _ : state) run = kNetlist ? RunNetlist(rtol) : RunReference(rtol);
+  state.counters["steps"] = static_cast<double>(run.steps);
+  state.counters["jacobians"] = static_cast<double>(run.jacobians);
+  state.counters["err_p_bar"] = MaxError(run.p, Tight().p) * 1e-5;
+  state.counters["err_x_um"] = MaxError(run.x, Tight().x) * 1e6;
+}
+
+BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_Scenario1, false)->Name("reference")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
+
+/// Keeps each run's time and counters to print the work-precision table at the end.
+class TableReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    benchmark::ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration) continue;
+      rows_[r.benchmark_name()] = {r.GetAdjustedRealTime(), r.counters};
+    }
+  }
+  void PrintTable() const {
+    std::printf("\nwork-precision, scenario 1 (t = 0..%g s):\n", reference::kScenario1End);
+    std::printf("%-6s | %12s %9s %6s %10s %9s | %12s %9s %6s %10s %9s | %6s\n", "rtol", "netlist ms", "steps", "jac",
+                "err p bar", "err x um", "reference ms", "steps", "jac", "err p bar", "err x um", "ratio");
+    for (int e = 4; e <= 8; e += 2) {
+      const auto n = rows_.find("netlist/" + std::to_string(e));
+      const auto r = rows_.find("reference/" + std::to_string(e));
+      if (n == rows_.end() || r == rows_.end()) continue;
+      const auto c = [](const auto& row, const char* k) { return static_cast<double>(row.second.counters.at(k)); };
+      std::printf("1e-%-3d | %12.1f %9.0f %6.0f %10.4f %9.3f | %12.1f %9.0f %6.0f %10.4f %9.3f | %6.2f\n", e,
+                  n->second.time, c(*n, "steps"), c(*n, "jacobians"), c(*n, "err_p_bar"), c(*n, "err_x_um"),
+                  r->second.time, c(*r, "steps"), c(*r, "jacobians"), c(*r, "err_p_bar"), c(*r, "err_x_um"),
+                  n->second.time / r->second.time);
+    }
+  }
+
+ private:
+  struct Row {
+    double time;
+    benchmark::UserCounters counters;
+  };
+  std::map<std::string, Row> rows_;
+};
+
+}  // namespace
+}  // namespace hydromech
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  hydromech::TableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintTable();
+  benchmark::Shutdown();
+  return 0;
+}
