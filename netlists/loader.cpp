@@ -157,6 +157,17 @@ core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string
     f.air = it->second;
   }
   if (f.rho <= 0.0 || f.nu <= 0.0 || f.beta_l <= 0.0) throw InputError(path + ": rho, nu and beta_l must be positive");
+  const auto require = [&](bool ok, const char* key, const char* what) {
+    if (!ok) throw InputError(path + "." + key + ": " + what);
+  };
+  require(f.K0 > 0.0, "K0", "must be positive (bulk modulus at P = 0, 3.17)");
+  require(std::isfinite(f.m), "m", "must be finite");
+  require(f.R >= 0.0 && std::isfinite(f.R), "R", "must be >= 0 (air volume fraction at P0, 3.48)");
+  require(f.gamma > 0.0, "gamma", "must be positive");
+  require(f.P0 > 0.0, "P0", "must be positive (absolute atmospheric pressure)");
+  require(f.T > 0.0, "T", "must be an absolute temperature > 0 K");
+  require(f.T0 > 0.0, "T0", "must be an absolute temperature > 0 K");
+  require(std::isfinite(f.lambda), "lambda", "must be finite");
   return f;
 }
 
@@ -538,22 +549,29 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   } else {
     for (const std::string& v : out.network->variable_names()) out.outputs.push_back({v, v});
   }
-  // Probes resolve against the flattened names; exposed subcircuit ports are translated.
+  // Probes resolve against the flattened names; an exposed subcircuit port
+  // ("stand.p") is translated to its inner port when the name does not resolve as is.
   for (size_t i = 0; i < out.outputs.size(); ++i) {
-    std::string var = out.outputs[i].variable;
-    for (const auto& [outer, inner] : b.exposed) {
-      const bool der = var.rfind("der(", 0) == 0;
-      const std::string body = der ? var.substr(4) : var;
-      if (body.rfind(outer, 0) == 0 && (body.size() == outer.size() || body[outer.size()] == '.' ||
-                                        body[outer.size()] == ')')) {
-        var = (der ? "der(" : "") + b.ResolveExposed(outer) + body.substr(outer.size());
-        break;
-      }
-    }
+    const std::string& var = out.outputs[i].variable;
     try {
       out.probes.push_back(out.network->FindProbe(var));
-    } catch (const InputError& e) {
-      throw InputError("outputs[" + std::to_string(i) + "]: " + e.what());
+      continue;
+    } catch (const InputError& direct) {
+      const bool der = var.rfind("der(", 0) == 0;
+      const std::string body = der ? var.substr(4) : var;
+      for (const auto& [outer, inner] : b.exposed) {
+        if (body.rfind(outer, 0) != 0 || !(body.size() == outer.size() || body[outer.size()] == '.' ||
+                                           body[outer.size()] == ')')) {
+          continue;
+        }
+        try {
+          out.probes.push_back(
+              out.network->FindProbe((der ? "der(" : "") + b.ResolveExposed(outer) + body.substr(outer.size())));
+          break;
+        } catch (const InputError&) {
+        }
+      }
+      if (out.probes.size() != i + 1) throw InputError("outputs[" + std::to_string(i) + "]: " + direct.what());
     }
   }
   return out;

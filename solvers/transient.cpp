@@ -125,7 +125,6 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
   Check(IDASetLinearSolver(mem, ws.klu(), ws.matrix()), "IDASetLinearSolver", ida);
   Check(IDASetJacFn(mem, IdaJacobian), "IDASetJacFn", ida);
   Check(IDASetId(mem, id), "IDASetId", ida);
-  Check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg", ida);
   Check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps", ida);
   if (options.max_step > 0.0) Check(IDASetMaxStep(mem, options.max_step), "IDASetMaxStep", ida);
 
