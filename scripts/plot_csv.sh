@@ -35,7 +35,7 @@ xi=$(index_of "$x")
 n=${#cols[@]}
 height=$((multi == 1 ? 260 * n + 80 : 600))
 {
-  echo "set terminal pngcairo size 1000,$height font 'sans,10'"
+  echo "set terminal pngcairo size 1000,$height font 'sans,10' noenhanced"
   echo "set output '$out'"
   echo "set datafile separator ','"
   echo "set grid"
