@@ -154,6 +154,16 @@ class Equations {
   int num_ports_;
 };
 
+/// What the network found at a physical port's node, from the other ports there,
+/// at the start values (see ComponentBase::CheckTermination).
+struct Termination {
+  bool index_problem = false;   // the node is part of a structurally index-2 (or higher) subsystem
+  bool blocked = false;         // no other port on the node
+  bool across_imposed = false;  // another component fixes the across variable by an equation of its own (a source)
+  double conductance = 0.0;     // |sum over the other ports of d through / d across|
+  double capacitance = 0.0;     // sum over the other ports of d through / d across'
+};
+
 inline constexpr int kDualWidth = 8;
 using Jet = Dual<kDualWidth>;
 
@@ -191,11 +201,33 @@ class ComponentBase {
     (void)t1;
     (void)out;
   }
+  /// Magnitude of a signal output's value (absolute tolerance = atol * nominal);
+  /// NaN: the domain's default (1). Sources override it with the size of their values.
+  virtual double OutputNominal(int port) const {
+    (void)port;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   /// Local pattern: true where equation slot r may depend on local r, c. Dense by default.
   virtual bool MayDepend(int r, int c) const {
     (void)r;
     (void)c;
     return true;
+  }
+  /// Entries that exist but are too weak to make the DAE solvable (a static
+  /// correction's small feedthrough): the network's index-1 check ignores them.
+  virtual bool WeakDependence(int r, int c) const {
+    (void)r;
+    (void)c;
+    return false;
+  }
+  /// Judges a physical port's termination (what the network found at its node):
+  /// set `error` to reject the netlist (InputError) or `warning` to print one.
+  /// Default: any termination is fine.
+  virtual void CheckTermination(int port, const Termination& t, std::string& error, std::string& warning) const {
+    (void)port;
+    (void)t;
+    (void)error;
+    (void)warning;
   }
 
  protected:

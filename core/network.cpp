@@ -11,6 +11,8 @@ extern "C" {
 #include <btf.h>
 }
 
+#include <cstdio>
+
 namespace hydromech::core {
 
 namespace {
@@ -106,7 +108,10 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
     const Domain dn = cn.declaration().ports[named.port].domain;
     var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
     var_owners_.push_back("node " + owners);
-    nominal_.push_back(AcrossNominal(dn));
+    const double out_nominal = IsPhysical(dn) ? std::nan("") : cn.OutputNominal(named.port);
+    const bool given = std::isfinite(out_nominal) && out_nominal > 0.0;
+    nominal_.push_back(given ? out_nominal : AcrossNominal(dn));
+    signal_nominal_given_.push_back(given);
     eq_names_.push_back(IsPhysical(dn) ? "sum of " + std::string(ThroughName(dn)) + " at node (" + owners + ")"
                                        : "output equation of " + PortName(cn, named.port));
   }
@@ -241,11 +246,20 @@ void Network::ProbeStructure() {
   std::vector<double> y(n), yp(n);
   Start(y.data(), yp.data());
   std::vector<double> base = y;
+  // A signal without a declared magnitude takes that of its start value (at least 1).
+  for (int j = 0; j < num_nodes_; ++j) {
+    const PortRef& first = node_ports_[j][0];
+    if (!IsPhysical(instances_[first.instance].component->declaration().ports[first.port].domain) &&
+        !signal_nominal_given_[j]) {
+      nominal_[j] = std::max(1.0, std::abs(y[j]));
+    }
+  }
   std::vector<std::set<int>> pattern(n);  // column -> rows
   std::vector<char> has_derivative(n, 0);
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<double> vals(nnz());
+  std::vector<char> nz_y(nnz(), 0), nz_yp(nnz(), 0);  // sampled nonzeros of dF/dy and dF/dy'
   for (int sample = 0; sample < 3; ++sample) {
     for (int j = 0; j < n; ++j) {
       y[j] = base[j] + nominal_[j] * u(rng);
@@ -257,6 +271,7 @@ void Network::ProbeStructure() {
         for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
           if (vals[k] != 0.0 && std::isfinite(vals[k])) {
             pattern[j].insert(static_cast<int>(row_index_[k]));
+            (pass == 0 ? nz_y : nz_yp)[k] = 1;
             if (pass == 1) has_derivative[j] = 1;
           }
         }
@@ -299,6 +314,176 @@ void Network::ProbeStructure() {
                      std::to_string(rank) + ".\n  variables no equation determines:" + cols.str() +
                      "\n  equations left over:" + rows.str());
   }
+  CheckIndexAndTerminations(nz_y, nz_yp);
+}
+
+void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp) {
+  // Structural index 1: the system must be solvable for (y'_d, y_a), the
+  // derivatives of the differential variables and the algebraic variables,
+  // given the differential ones; i.e. [dF/dy'(:, d) | dF/dy(:, a)] is
+  // structurally nonsingular. Entries a component calls weak do not count.
+  const int n = size();
+  std::vector<char> strong(nnz(), 0);
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    const LocalMap& m = maps_[i];
+    const int nl = c.num_locals();
+    for (int r = 0; r < nl; ++r) {
+      for (int k = 0; k < nl; ++k) {
+        const Index pos = m.pos[r * nl + k];
+        if (pos >= 0 && !c.WeakDependence(r, k)) strong[pos] = 1;
+      }
+    }
+  }
+  std::vector<Index> ap(n + 1, 0), ai;
+  for (int j = 0; j < n; ++j) {
+    for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
+      if (differential_[j] != 0.0 ? nz_yp[k] != 0 : (nz_y[k] != 0 && strong[k] != 0)) ai.push_back(row_index_[k]);
+    }
+    ap[j + 1] = static_cast<Index>(ai.size());
+  }
+  if (ai.empty()) ai.push_back(0);
+  std::vector<Index> match(n), work(5 * static_cast<size_t>(n) + 1);
+  double done = 0.0;
+  const Index rank = n == 0 ? 0 : btf_l_maxtrans(n, n, ap.data(), ai.data(), 0.0, &done, match.data(), work.data());
+  // Nodes next to an unmatched equation or variable (a node's, or a component's internal one).
+  std::vector<char> suspect(num_nodes_, 0);
+  if (rank < n) {
+    // The structurally singular part (Dulmage-Mendelsohn): everything reachable by
+    // alternating paths from an unmatched equation or an unmatched variable.
+    std::vector<Index> row_match_col(n, -1), col_match_row(n, -1);
+    for (int r = 0; r < n; ++r) {
+      if (match[r] >= 0 && match[r] < n) {
+        row_match_col[r] = match[r];
+        col_match_row[match[r]] = r;
+      }
+    }
+    std::vector<std::vector<int>> row_cols(n);
+    for (int j = 0; j < n; ++j) {
+      for (Index k = ap[j]; k < ap[j + 1]; ++k) row_cols[ai[k]].push_back(j);
+    }
+    std::vector<char> row_seen(n, 0), col_seen(n, 0);
+    std::vector<int> stack;
+    for (int r = 0; r < n; ++r) {  // over-determined part: row -> its columns -> their matched rows
+      if (row_match_col[r] >= 0 || row_seen[r]) continue;
+      stack.assign(1, r);
+      row_seen[r] = 1;
+      while (!stack.empty()) {
+        const int rr = stack.back();
+        stack.pop_back();
+        for (int j : row_cols[rr]) {
+          col_seen[j] = 1;
+          const Index r2 = col_match_row[j];
+          if (r2 >= 0 && !row_seen[r2]) {
+            row_seen[r2] = 1;
+            stack.push_back(static_cast<int>(r2));
+          }
+        }
+      }
+    }
+    for (int j = 0; j < n; ++j) {  // under-determined part: column -> its rows -> their matched columns
+      if (col_match_row[j] >= 0 || col_seen[j] == 2) continue;
+      stack.assign(1, j);
+      col_seen[j] = 2;
+      while (!stack.empty()) {
+        const int jj = stack.back();
+        stack.pop_back();
+        for (Index k = ap[jj]; k < ap[jj + 1]; ++k) {
+          const Index r = ai[k];
+          row_seen[r] = 1;
+          const Index j2 = row_match_col[r];
+          if (j2 >= 0 && col_seen[j2] != 2) {
+            col_seen[j2] = 2;
+            stack.push_back(static_cast<int>(j2));
+          }
+        }
+      }
+    }
+    std::vector<int> internal_owner(n, -1);
+    for (int i = 0; i < num_instances(); ++i) {
+      const LocalMap& m = maps_[i];
+      for (size_t k = instances_[i].component->num_ports(); k < m.var.size(); ++k) internal_owner[m.var[k]] = i;
+    }
+    const auto mark = [&](int index) {
+      if (index < num_nodes_) {
+        suspect[index] = 1;
+        return;
+      }
+      const int i = internal_owner[index];
+      for (int p = 0; i >= 0 && p < instances_[i].component->num_ports(); ++p) {
+        if (port_node_[i][p] >= 0) suspect[port_node_[i][p]] = 1;
+      }
+    };
+    for (int j = 0; j < n; ++j) {
+      if (row_seen[j] || col_seen[j]) mark(j);  // rows and variables share indices: node j, internal variable j
+    }
+  }
+
+  // Terminations at the start values: each physical port's view of the rest of its node.
+  std::vector<double> y(n), yp(n);
+  Start(y.data(), yp.data());
+  std::fill(yp.begin(), yp.end(), 0.0);
+  // Per instance: the rows of its port slots (through) against every local, and
+  // every row against its port slots (does an equation of its own read the across?).
+  std::vector<std::vector<double>> jy(num_instances()), jyp(num_instances()), jcol(num_instances());
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    const int nl = c.num_locals(), np = c.num_ports();
+    jy[i].assign(static_cast<size_t>(np) * nl, 0.0);
+    jyp[i].assign(static_cast<size_t>(np) * nl, 0.0);
+    jcol[i].assign(static_cast<size_t>(nl) * np, 0.0);
+    Gather(i, y.data(), yp.data());
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
+        c.EvalJets(0.0, false, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
+                   jwork_.data(), jf_.data());
+        for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
+          for (int r = 0; r < nl; ++r) {
+            double v = jf_[r].d[k - col0];
+            if (!std::isfinite(v)) v = 0.0;
+            if (r < np) (pass == 0 ? jy[i] : jyp[i])[static_cast<size_t>(r) * nl + k] = v;
+            if (pass == 0 && k < np) jcol[i][static_cast<size_t>(r) * np + k] = v;
+          }
+        }
+      }
+    }
+  }
+  std::string errors;
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    for (int p = 0; p < c.num_ports(); ++p) {
+      const int node = port_node_[i][p];
+      if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
+      Termination t;
+      t.index_problem = suspect[node] != 0;
+      t.blocked = node_ports_[node].size() == 1;
+      double g = 0.0;
+      for (const PortRef& other : node_ports_[node]) {
+        if (other.instance == i && other.port == p) continue;
+        const ComponentBase& o = *instances_[other.instance].component;
+        const LocalMap& m = maps_[other.instance];
+        const int nl = o.num_locals(), np = o.num_ports();
+        const double w = instances_[other.instance].count;
+        bool reads_across = false, through_from_internal = false;
+        const size_t row = static_cast<size_t>(other.port) * nl;
+        for (int k = 0; k < nl; ++k) {
+          if (m.var[k] == node) {
+            g += w * jy[other.instance][row + k];
+            t.capacitance += w * jyp[other.instance][row + k];
+            for (int r = np; r < nl && k < np; ++r) reads_across |= jcol[other.instance][static_cast<size_t>(r) * np + k] != 0.0;
+          }
+          if (k >= np) through_from_internal |= jy[other.instance][row + k] != 0.0;
+        }
+        t.across_imposed |= reads_across && through_from_internal;
+      }
+      t.conductance = std::abs(g);
+      std::string error, warning;
+      c.CheckTermination(p, t, error, warning);
+      if (!warning.empty()) std::fprintf(stderr, "warning: %s: %s\n", instances_[i].path.c_str(), warning.c_str());
+      if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
+    }
+  }
+  if (!errors.empty()) throw InputError(errors);
 }
 
 void Network::Start(double* y, double* yp) const {

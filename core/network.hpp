@@ -89,11 +89,13 @@ class Network {
   void BuildNodes(const std::vector<ConnectionSpec>& connections);
   void BuildPattern();
   void ProbeStructure();
+  void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
   std::vector<std::string> var_names_, eq_names_, var_owners_;
   std::vector<double> nominal_, differential_;
+  std::vector<char> signal_nominal_given_;  // per node
   std::vector<Index> col_ptr_, row_index_;
   std::vector<std::vector<PortRef>> node_ports_;  // node -> its ports
   std::vector<std::vector<int>> port_node_;       // instance, port -> node

@@ -396,6 +396,99 @@ void ApplyOverrides(Json& root, const std::vector<Override>& overrides) {
   }
 }
 
+
+/// "extends": a netlist that starts from another and changes parts of it.
+/// Parameters, fluids, subcircuits and simulation keys override; a component
+/// entry replaces the base's (or, without a new "type", merges its params);
+/// null deletes a component and its ports from the connections; a connection
+/// that names a port already connected in the base joins that node; outputs
+/// replace the base's.
+Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
+  if (!root.contains("extends")) return root;
+  if (depth > 8) throw InputError("extends: nested too deeply (a cycle?)");
+  if (!root["extends"].is_string()) throw InputError("extends: expected the path of a netlist");
+  const std::filesystem::path path = std::filesystem::path(base_dir) / root["extends"].get<std::string>();
+  const std::string dir = path.parent_path().string();
+  Json base = ParseJson(ReadFile(path.string(), "extends"), path.string());
+  if (!base.is_object()) throw InputError(path.string() + ": the netlist must be a JSON object");
+  base = ResolveExtends(std::move(base), dir.empty() ? "." : dir, depth + 1);
+  if (base.contains("subcircuits")) {
+    for (auto& [name, def] : base["subcircuits"].items()) {
+      if (def.is_string()) {
+        def = std::filesystem::absolute(std::filesystem::path(dir) / def.get<std::string>()).lexically_normal().string();
+      }
+    }
+  }
+  Json merged = base;
+  merged.erase("extends");
+  for (const char* key : {"name", "description", "notes", "outputs"}) {
+    if (root.contains(key)) merged[key] = root[key];
+  }
+  for (const char* key : {"parameters", "fluids", "subcircuits", "simulation"}) {
+    if (!root.contains(key)) continue;
+    if (!root[key].is_object()) throw InputError(std::string(key) + ": expected an object");
+    for (const auto& [k, v] : root[key].items()) merged[key][k] = v;
+  }
+  Json& conns = merged["connections"];
+  if (!conns.is_array()) conns = Json::array();
+  if (root.contains("components")) {
+    if (!root["components"].is_object()) throw InputError("components: expected an object");
+    for (const auto& [name, comp] : root["components"].items()) {
+      Json& comps = merged["components"];
+      if (comp.is_null()) {
+        if (!comps.contains(name)) throw InputError("components." + name + ": null deletes a component of the base, but it has none named '" + name + "'");
+        comps.erase(name);
+        Json kept = Json::array();
+        for (const Json& c : conns) {
+          Json node = Json::array();
+          for (const Json& port : c) {
+            const std::string s = port.is_string() ? port.get<std::string>() : "";
+            if (s.rfind(name + ".", 0) != 0) node.push_back(port);
+          }
+          if (node.size() > 1) kept.push_back(node);
+        }
+        conns = kept;
+      } else if (comps.contains(name) && comp.is_object() &&
+                 (!comp.contains("type") || comp["type"] == comps[name]["type"])) {
+        for (const auto& [k, v] : comp.items()) {
+          if (k == "params" && v.is_object()) {
+            for (const auto& [pk, pv] : v.items()) comps[name]["params"][pk] = pv;
+          } else {
+            comps[name][k] = v;
+          }
+        }
+      } else {
+        comps[name] = comp;
+      }
+    }
+  }
+  if (root.contains("connections")) {
+    if (!root["connections"].is_array()) throw InputError("connections: expected an array");
+    for (const Json& c : root["connections"]) {
+      Json node = c;
+      Json rest = Json::array();
+      for (const Json& old : conns) {
+        bool shares = false;
+        for (const Json& port : old) {
+          for (const Json& q : c) shares |= port == q;
+        }
+        if (!shares) {
+          rest.push_back(old);
+          continue;
+        }
+        for (const Json& port : old) {
+          bool dup = false;
+          for (const Json& q : node) dup |= port == q;
+          if (!dup) node.push_back(port);
+        }
+      }
+      rest.push_back(node);
+      conns = rest;
+    }
+  }
+  return merged;
+}
+
 }  // namespace
 
 Override ParseOverride(const std::string& arg) {
@@ -415,8 +508,9 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
                               const core::Registry& registry, const std::string& base_dir) {
   Json root = ParseJson(text, source);
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
-  CheckKeys(root, "", {"name", "description", "version", "parameters", "fluids", "subcircuits", "components",
-                       "connections", "simulation", "outputs", "notes"});
+  CheckKeys(root, "", {"name", "description", "version", "extends", "parameters", "fluids", "subcircuits",
+                       "components", "connections", "simulation", "outputs", "notes"});
+  root = ResolveExtends(std::move(root), base_dir, 0);
   ApplyOverrides(root, overrides);
 
   LoadedNetlist out;

@@ -1,5 +1,7 @@
+#include "components/hydraulic/chamber.hpp"
 #include "components/hydraulic/laminar_restriction.hpp"
 #include "components/hydraulic/orifice.hpp"
+#include "components/hydraulic/piston.hpp"
 #include "components/hydraulic/pressure_source.hpp"
 #include "components/hydraulic/tank.hpp"
 #include "components/hydraulic/volume.hpp"
@@ -13,6 +15,8 @@ void RegisterHydraulic(core::Registry& r) {
   r.Add<hydraulic::Volume>();
   r.Add<hydraulic::LaminarRestriction>();
   r.Add<hydraulic::Orifice>();
+  r.Add<hydraulic::Piston>();
+  r.Add<hydraulic::Chamber>();
 }
 
 }  // namespace hydromech

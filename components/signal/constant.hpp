@@ -1,4 +1,6 @@
 #pragma once
+#include <cmath>
+
 #include "core/component.hpp"
 
 namespace hydromech::signal {
@@ -19,6 +21,7 @@ class Constant final : public core::Component<Constant> {
     eq.output(0) = x.in(0) - k_;
   }
   void Start(double* y, double*) const override { y[0] = k_; }
+  double OutputNominal(int) const override { return k_ != 0.0 ? std::abs(k_) : 1.0; }
 
  private:
   double k_;

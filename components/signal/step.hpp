@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <cmath>
+
 #include "core/component.hpp"
 
 namespace hydromech::signal {
@@ -24,6 +27,10 @@ class Step final : public core::Component<Step> {
   }
   void Start(double* y, double*) const override { y[0] = offset_; }
   void Breakpoints(double, double, std::vector<double>& out) const override { out.push_back(t_step_); }
+  double OutputNominal(int) const override {
+    const double m = std::max(std::abs(offset_), std::abs(offset_ + height_));
+    return m > 0.0 ? m : 1.0;
+  }
 
  private:
   double offset_, height_, t_step_;

@@ -1,6 +1,7 @@
 #include "components/signal/table.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hydromech::signal {
 
@@ -26,6 +27,12 @@ double Table::Value(double t, bool left) const {
   if (hold_ || i + 1 >= t_.size()) return y_[i];
   const double w = (t - t_[i]) / (t_[i + 1] - t_[i]);
   return y_[i] + w * (y_[i + 1] - y_[i]);
+}
+
+double Table::OutputNominal(int) const {
+  double m = 0.0;
+  for (double v : y_) m = std::max(m, std::abs(v));
+  return m > 0.0 ? m : 1.0;
 }
 
 void Table::Breakpoints(double, double, std::vector<double>& out) const { out.insert(out.end(), t_.begin(), t_.end()); }

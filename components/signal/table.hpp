@@ -29,6 +29,7 @@ class Table final : public core::Component<Table> {
   double Value(double t, bool left) const;
   void Start(double* y, double*) const override { y[0] = Value(t_.front(), false); }
   void Breakpoints(double t0, double t1, std::vector<double>& out) const override;
+  double OutputNominal(int) const override;
 
  private:
   std::vector<double> t_, y_;
