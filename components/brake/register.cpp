@@ -1,7 +1,8 @@
+#include "components/brake/disc.hpp"
 #include "components/register.hpp"
 
 namespace hydromech {
 
-void RegisterBrake(core::Registry&) {}
+void RegisterBrake(core::Registry& r) { r.Add<brake::Disc>(); }
 
 }  // namespace hydromech

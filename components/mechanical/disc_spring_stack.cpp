@@ -1,0 +1,39 @@
+#include "components/mechanical/disc_spring_stack.hpp"
+
+#include <numbers>
+
+#include "components/mechanical/preload.hpp"
+
+namespace hydromech::mechanical {
+
+DiscSpringStack::DiscSpringStack(const core::Parameters& p)
+    : Component(p),
+      t_(p.Real("t")),
+      h0_(p.Real("h0")),
+      h_(h0_ / t_),
+      nd_(p.Integer("Nd")),
+      wR_(p.Real("wR")),
+      v_eps_(p.Real("v_eps")) {
+  const double E = p.Real("E"), nu = p.Real("nu"), Do = p.Real("Do"), Di = p.Real("Di");
+  if (!(Di > 0.0 && Di < Do)) p.Fail("Di", "must be positive and smaller than Do");
+  if (!(t_ > 0.0)) p.Fail("t", "must be positive");
+  if (!(v_eps_ > 0.0)) p.Fail("v_eps", "must be positive");
+  const double d = Do / Di;
+  alpha_ = (1.0 / std::numbers::pi) * std::pow((d - 1.0) / d, 2) / ((d + 1.0) / (d - 1.0) - 2.0 / std::log(d));
+  coefficient_ = 4.0 * E * std::pow(t_, 4) / ((1.0 - nu * nu) * alpha_ * Do * Do);
+
+  // The rising branch of one disc ends at the flat position s = h0 or, for h0/t > sqrt(2),
+  // earlier at the force maximum where (3.134) vanishes.
+  double s_max = h0_;
+  std::string limit = "the discs are flat";
+  if (h0_ * h0_ > 2.0 * t_ * t_) {
+    s_max = h0_ - std::sqrt((h0_ * h0_ - 2.0 * t_ * t_) / 3.0);
+    limit = "the force maximum of a disc with h0/t > sqrt(2)";
+  }
+  const double S_max = nd_ * s_max;
+  limit += " at S = " + std::to_string(S_max * 1e3) + " mm";
+  s_pre_ = PreloadDeflection(p, "s_pre", "F_pre", [this](const auto& S) { return StackForce(S); }, 0.0, S_max, limit);
+  if (s_pre_ > nd_ * h0_) p.Fail("s_pre", "the stack is flat at S = Nd h0 = " + std::to_string(nd_ * h0_) + " m");
+}
+
+}  // namespace hydromech::mechanical

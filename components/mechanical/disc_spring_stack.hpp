@@ -1,0 +1,87 @@
+#pragma once
+#include "core/component.hpp"
+
+namespace hydromech::mechanical {
+
+/// Stack of Nd identical disc springs in series (Almen-Laszlo, thesis 3.130-3.137).
+///   one disc (3.130):  F(s) = C (s/t) ((h0/t - s/t)(h0/t - s/(2t)) + 1),  C = 4 E t^4 / ((1-nu^2) alpha Do^2)
+///   (3.131):           alpha = (1/pi) ((d-1)/d)^2 / ((d+1)/(d-1) - 2/ln d),  d = Do/Di
+///   (3.134):           dF/ds = C/(2 t^3) (3 s^2 - 6 h0 s + 2 (t^2 + h0^2))
+///   stack (3.133):     S = Nd s,  F_stack(S) = F(S/Nd),  k_stack = F'(S/Nd)/Nd
+/// Flange a sits on the -s side, b on the +s side; the compression is
+///   S = S_pre + (s_a - s_b)
+/// and the stack pushes the flanges apart: a towards -s, b towards +s
+/// (through(a) = F, through(b) = -F). In the caliper, a is the housing and b the
+/// shoe, so the stack pushes the shoe towards the disc: S = s20 - x (3.144).
+/// A stack cannot pull: F = 0 for S <= 0. The law holds up to the flat stack S = Nd h0.
+/// Edge friction, DIN 2092 for series stacks (3.135-3.137): F/(1 -+ wR), the upper sign
+/// while compressing; regularised as F/(1 - wR tanh(v/v_eps)), v = dS/dt.
+class DiscSpringStack final : public core::Component<DiscSpringStack> {
+ public:
+  static inline const core::Declaration kDeclaration{
+      .type = "mechanical.DiscSpringStack",
+      .doc = "Nd disc springs in series (Almen-Laszlo 3.130-3.134): F(s) = C (s/t)((h0/t - s/t)(h0/t - s/(2t)) + 1), "
+             "C = 4 E t^4/((1-nu^2) alpha Do^2), alpha = (1/pi)((d-1)/d)^2/((d+1)/(d-1) - 2/ln d), d = Do/Di (3.131); "
+             "stack F_stack(S) = F(S/Nd) (3.133), stiffness F'(S/Nd)/Nd with "
+             "F'(s) = C/(2t^3)(3s^2 - 6 h0 s + 2(t^2 + h0^2)) (3.134). Compression S = S_pre + (s_a - s_b): a on the "
+             "-s side, b on the +s side, the stack pushes them apart (through(a) = F, through(b) = -F); F = 0 for "
+             "S <= 0 (no tension); valid up to the flat stack S = Nd h0. Preload: s_pre, or F_pre solved for "
+             "F_stack(s_pre) = F_pre. Edge friction DIN 2092 (3.135-3.137): F/(1 - wR tanh(v/v_eps)), v = dS/dt, "
+             "i.e. F/(1 - wR) while compressing and F/(1 + wR) while extending; off for wR = 0.",
+      .ports = {{"a", core::Domain::kTranslational, "end on the -s side (pushed towards -s)"},
+                {"b", core::Domain::kTranslational, "end on the +s side (pushed towards +s)"}},
+      .params = {{"E", "Pa", "Young's modulus", 206e9, 0.0},
+                 {"nu", "1", "Poisson's ratio", 0.3, 0.0, 0.5},
+                 {"Do", "m", "outer diameter", core::kRequired, 0.0},
+                 {"Di", "m", "inner diameter", core::kRequired, 0.0},
+                 {"h0", "m", "free cone height of one disc (inner height minus t)", core::kRequired, 0.0},
+                 {"t", "m", "disc thickness", core::kRequired, 0.0},
+                 {"Nd", "1", "number of discs in series", 1.0, 1.0},
+                 {"s_pre", "m", "stack deflection at zero flange displacement (default 0)", core::kRequired,
+                  -core::kInf, core::kInf, core::ParamKind::kReal, "", true},
+                 {"F_pre", "N", "stack force at zero flange displacement (instead of s_pre)", core::kRequired, 0.0,
+                  core::kInf, core::ParamKind::kReal, "", true},
+                 {"wR", "1", "DIN 2092 edge friction coefficient (0.03-0.05 for series C discs)", 0.0, 0.0, 0.5},
+                 {"v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)", 1e-4, 0.0}}};
+
+  explicit DiscSpringStack(const core::Parameters& p);
+
+  /// Force of one disc at deflection s (3.130).
+  template <typename T>
+  T DiscForce(const T& s) const {
+    const T r = s / t_;
+    return coefficient_ * r * ((h_ - r) * (h_ - 0.5 * r) + 1.0);
+  }
+  /// Tangent stiffness of one disc (3.134).
+  double DiscStiffness(double s) const {
+    return coefficient_ / (2.0 * t_ * t_ * t_) * (3.0 * s * s - 6.0 * h0_ * s + 2.0 * (t_ * t_ + h0_ * h0_));
+  }
+  /// Force of the stack at stack deflection S (3.133); zero when unloaded.
+  template <typename T>
+  T StackForce(const T& S) const {
+    if (S <= 0.0) return T(0.0);
+    return DiscForce(S / static_cast<double>(nd_));
+  }
+  double StackStiffness(double S) const { return S <= 0.0 ? 0.0 : DiscStiffness(S / nd_) / nd_; }
+
+  double alpha() const { return alpha_; }
+  double coefficient() const { return coefficient_; }  // C of (3.130) [N]
+  double preload() const { return s_pre_; }             // S_pre [m]
+
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    T f = StackForce(s_pre_ + x.across(0) - x.across(1));
+    if (wR_ > 0.0) f = f / (1.0 - wR_ * tanh((x.across_dot(0) - x.across_dot(1)) / v_eps_));
+    eq.through(0) = f;
+    eq.through(1) = -f;
+  }
+
+ private:
+  double t_, h0_, h_;  // h_ = h0/t
+  int nd_;
+  double alpha_, coefficient_;
+  double wR_, v_eps_;
+  double s_pre_;
+};
+
+}  // namespace hydromech::mechanical
