@@ -5,6 +5,13 @@
 #include "components/hydraulic/pressure_source.hpp"
 #include "components/hydraulic/tank.hpp"
 #include "components/hydraulic/volume.hpp"
+#include "components/hydraulic/accumulator.hpp"
+#include "components/hydraulic/check_valve.hpp"
+#include "components/hydraulic/directional_valve22.hpp"
+#include "components/hydraulic/flow_control_valve.hpp"
+#include "components/hydraulic/pump.hpp"
+#include "components/hydraulic/relief_valve.hpp"
+#include "components/hydraulic/relief_valve_dynamic.hpp"
 #include "components/register.hpp"
 
 namespace hydromech {
@@ -17,6 +24,13 @@ void RegisterHydraulic(core::Registry& r) {
   r.Add<hydraulic::Orifice>();
   r.Add<hydraulic::Piston>();
   r.Add<hydraulic::Chamber>();
+  r.Add<hydraulic::Accumulator>();
+  r.Add<hydraulic::ReliefValve>();
+  r.Add<hydraulic::ReliefValveDynamic>();
+  r.Add<hydraulic::CheckValve>();
+  r.Add<hydraulic::DirectionalValve22>();
+  r.Add<hydraulic::FlowControlValve>();
+  r.Add<hydraulic::Pump>();
 }
 
 }  // namespace hydromech

@@ -1,0 +1,104 @@
+#pragma once
+#include "components/hydraulic/valve_laws.hpp"
+#include "core/component.hpp"
+
+namespace hydromech::hydraulic {
+
+/// Gas-charged (bladder/piston) accumulator, spec valves-accumulator.md 2.2
+/// (structure of Simscape "Gas-Charged Accumulator (IL)"; accumulator 6 of the
+/// thesis's fig. 2.2, 21 of fig. 2.1). State: the liquid volume V_L.
+///   V_G  = max(V_T - P+(V_L), V_dead/2)                  gas volume (P+ = SmoothPositive, width dV)
+///   p_G  = (p_pr + p_atm) (V_T / V_G)^n - p_atm          polytropic gas, absolute inside
+///   p_HS = -P(-V_L; K_s, dV) + P(V_L - V_C; K_s, dV)     C1 one-sided hard stops (StopPenalty),
+///                                                        V_C = V_T - V_dead
+///   p_L  = p_G + p_HS,   q_a = dV_L/dt
+///   port: p_a = p_L (capacitive port, no inlet resistance) or, with G_in,
+///         dV_L/dt = G_in (p_a - p_L).
+/// Below the pre-charge the separator sits on the empty stop: V_L <= 0, the
+/// accumulator holds no fluid and only the stop compliance 1/K_s remains.
+/// Optional thermal time constant tau_th (Pourmovahed & Otis 1990, spec 2.2):
+/// theta = T_g/T_w, dtheta/dt = -(n - 1) theta (dV_G/dt)/V_G + (1 - theta)/tau_th,
+/// p_G + p_atm = (p_pr + p_atm)(V_T/V_G) theta; n is then the ratio of specific
+/// heats (adiabatic for tau_th -> inf, isothermal for tau_th -> 0). Written with
+/// the second state phi = theta (V_G/V_T)^(n-1) (constant along an adiabat), the
+/// energy equation needs no dV_G/dt:  theta dphi/dt = phi (1 - theta)/tau_th,
+/// p_G + p_atm = (p_pr + p_atm) phi (V_T/V_G)^n.
+class Accumulator final : public core::Component<Accumulator> {
+ public:
+  enum { kA };
+  static inline const core::Declaration kDeclaration{
+      .type = "hydraulic.Accumulator",
+      .doc = "Gas-charged accumulator (spec valves-accumulator 2.2, Simscape Gas-Charged Accumulator (IL)): "
+             "state V_L; p_G = (p_pr + p_atm)(V_T/V_G)^n - p_atm with V_G = V_T - P+(V_L); C1 hard stops "
+             "p_HS = -P(-V_L; K_s, dV) + P(V_L - V_C; K_s, dV), V_C = V_T - V_dead; p_a = p_G + p_HS "
+             "(or dV_L/dt = G_in (p_a - p_L) with G_in); q_a = dV_L/dt. Below the pre-charge it holds no fluid "
+             "(V_L <= 0 on the empty stop). Optional gas heat transfer tau_th: theta = T_g/T_w, "
+             "dtheta/dt = -(n-1) theta dV_G/dt / V_G + (1-theta)/tau_th, p_G + p_atm = (p_pr + p_atm)(V_T/V_G) theta, "
+             "solved with the extra state phi = theta (V_G/V_T)^(n-1): theta dphi/dt = phi (1 - theta)/tau_th.",
+      .ports = {{"a", core::Domain::kHydraulic, "liquid port (q > 0 charges)"}},
+      .params = {{"V0", "m^3", "total volume V_T (gas volume at pre-charge)", core::kRequired, 0.0},
+                 {"p_pre", "Pa", "gas pre-charge pressure p_pr (gauge)", core::kRequired, 0.0},
+                 {"n", "1", "polytropic index (1.4 adiabatic N2, 1.0 isothermal); with tau_th the ratio of "
+                            "specific heats", 1.4, 1.0, 2.0},
+                 {"V_dead", "m^3", "minimum gas volume (separator fully compressed); default 0.05 V0",
+                  core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
+                 {"K_s", "Pa/m^3", "hard-stop stiffness; default 1e3 (p_full + p_atm)/V_C (penetration "
+                                   "<= 1e-3 V_C at the full pressure)",
+                  core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
+                 {"stop_width", "1", "stop smoothing width dV relative to V_C", 1e-4, 1e-8, 0.1},
+                 {"G_in", "m^3/s/Pa", "inlet (neck) conductance; unset: no inlet resistance", core::kRequired, 0.0,
+                  core::kInf, core::ParamKind::kReal, "", true},
+                 {"tau_th", "s", "gas heat-transfer time constant; unset: polytropic law", core::kRequired, 0.0,
+                  core::kInf, core::ParamKind::kReal, "", true},
+                 {"p_atm", "Pa", "atmospheric pressure (the gas law is absolute)", 101325.0, 0.0},
+                 {"p0", "Pa", "start pressure (init given): V_L from the charging curve", core::kRequired,
+                  -core::kInf, core::kInf, core::ParamKind::kReal, "", true}},
+      .vars = {{"V", "m^3", "liquid volume V_L", 1e-3}}};
+
+  explicit Accumulator(const core::Parameters& p);
+
+  template <typename T>
+  T GasVolume(const T& v_l) const {
+    return Max(T(v_t_) - SmoothPositive(v_l, dv_), T(0.5 * v_dead_));
+  }
+  template <typename T>
+  T StopPressure(const T& v_l) const {
+    return StopPenalty(v_l - v_c_, k_s_, dv_) - StopPenalty(-v_l, k_s_, dv_);
+  }
+  /// Liquid-side pressure p_L for the liquid volume and the adiabat variable phi (1 without tau_th).
+  template <typename T>
+  T LiquidPressure(const T& v_l, const T& phi) const {
+    const T v_g = GasVolume(v_l);
+    return p_pre_abs_ * phi * pow(v_t_ / v_g, n_) - p_atm_ + StopPressure(v_l);
+  }
+
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    const T& v_l = x.var(0);
+    const T phi = thermal_ ? x.var(1) : T(1.0);
+    const T p_l = LiquidPressure(v_l, phi);
+    eq.through(kA) = x.var_dot(0);
+    if (g_in_ > 0.0) {
+      eq.internal(0) = (x.var_dot(0) - g_in_ * (x.across(kA) - p_l)) / (g_in_ * 1e5);
+    } else {
+      eq.internal(0) = (x.across(kA) - p_l) / 1e5;
+    }
+    if (thermal_) {
+      const T theta = phi * pow(v_t_ / GasVolume(v_l), n_ - 1.0);  // T_g / T_w
+      eq.internal(1) = theta * x.var_dot(1) - phi * (1.0 - theta) / tau_th_;
+    }
+  }
+
+  void Start(double* y, double* yp) const override;
+
+  /// Charging curve inverted: V_L with p_L(V_L, phi) = p, by bisection (p_L increases with V_L).
+  double VolumeAt(double p, double phi = 1.0) const;
+  double liquid_capacity() const { return v_c_; }
+  double stop_stiffness() const { return k_s_; }
+
+ private:
+  double v_t_, p_pre_, p_pre_abs_, n_, v_dead_, v_c_, k_s_, dv_, g_in_, tau_th_, p_atm_, p0_;
+  bool thermal_;
+};
+
+}  // namespace hydromech::hydraulic

@@ -1,0 +1,68 @@
+#pragma once
+#include "components/hydraulic/valve_laws.hpp"
+#include "core/component.hpp"
+
+namespace hydromech::hydraulic {
+
+/// Pressure-compensated 2-way flow control valve (spec valves-accumulator.md 3.6,
+/// structure of Wolfram/Modelica TwoWayFlowControlValve; valve 8 of the thesis's
+/// fig. 2.2): a metering orifice a -> M in series with a normally open
+/// compensator M -> b that closes as the metering drop grows.
+///   dp_o = p_a - p_M,   X_c = (dp_o - dp_set) / dp_range
+///   A_c  = A_leak + (A_c,max - A_leak) (1 - X_c,s)          (X_c,s: C1 smoothing 3.2a)
+///   q    = OrificeFlow(dp_o, A_o) = OrificeFlow(p_M - p_b, A_c)
+/// The internal unknown is the metering drop dp_m = p_a - p_M itself, not p_M: the
+/// compensator area is steep in it, and p_M near the supply pressure would carry the
+/// rounding of p_a into A_c.
+/// Regulated flow above the minimum drop dp_set (1 + (A_o/A_c,max)^2) approx.: the metering
+/// drop stays within [dp_set, dp_set + dp_range], so q is between OrificeFlow(dp_set, A_o) and
+/// q_set = OrificeFlow(dp_set + dp_range, A_o) (A_o sized from q_set when given). Below it, or
+/// in reverse (compensator fully open), an orifice. A_o from q_set, A_o, or the input area.
+class FlowControlValve final : public core::Component<FlowControlValve> {
+ public:
+  enum { kA, kB, kArea };
+  static inline const core::Declaration kDeclaration{
+      .type = "hydraulic.FlowControlValve",
+      .doc = "Pressure-compensated flow control valve (spec 3.6, valve 8 of fig. 2.2): metering orifice a -> M "
+             "(A_o), normally open compensator M -> b with A_c = A_leak + (A_c_max - A_leak)(1 - X_s), "
+             "X = (p_a - p_M - dp_set)/dp_range; OrificeFlow(p_a - p_M, A_o) = OrificeFlow(p_M - p_b, A_c) "
+             "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown). Holds q_set = OrificeFlow(dp_set + dp_range, A_o) "
+             "within sqrt(1 + dp_range/dp_set) above the minimum drop; an orifice below it and in reverse.",
+      .ports = {{"a", core::Domain::kHydraulic, "inlet"},
+                {"b", core::Domain::kHydraulic, "outlet"},
+                {"area", core::Domain::kSignalIn, "metering area A_o [m^2] (adjustable throttle)", true}},
+      .params = {OptionalParam("q_set", "m^3/s", "regulated flow (sizes A_o)"),
+                 OptionalParam("A_o", "m^2", "metering orifice area (alternative to q_set)"),
+                 {"dp_set", "Pa", "compensator set drop across the metering orifice", 5e5, 0.0},
+                 {"dp_range", "Pa", "compensator regulation range", 0.5e5, 0.0},
+                 OptionalParam("A_c_max", "m^2", "fully open compensator area; default 3 A_o"),
+                 OptionalParam("A_leak", "m^2", "compensator leakage area; default 1e-6 A_c_max"),
+                 CdParam(),
+                 DeltaParam(),
+                 SmoothingParam()},
+      .vars = {{"dp_m", "Pa", "metering-orifice drop p_a - p_M (p_M between orifice and compensator)", 1e5}},
+      .uses_fluid = true};
+
+  explicit FlowControlValve(const core::Parameters& p);
+
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    const T area = Connected(kArea) ? x.in(kArea) : T(a_o_);
+    const T& dp_o = x.var(0);
+    const T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - SmoothUnitClamp((dp_o - dp_set_) / dp_range_, f_));
+    const T q_o = law_(dp_o, area);
+    const T q_c = law_(x.across(kA) - dp_o - x.across(kB), a_c);
+    eq.internal(0) = (q_o - q_c) / q_scale_;
+    eq.through(kA) = q_o;
+    eq.through(kB) = -q_c;
+  }
+
+  double metering_area() const { return a_o_; }
+  double regulated_flow() const { return q_scale_; }
+
+ private:
+  FlowLaw law_;
+  double a_o_, dp_set_, dp_range_, a_c_max_, a_leak_, f_, q_scale_;
+};
+
+}  // namespace hydromech::hydraulic

@@ -1,0 +1,60 @@
+#pragma once
+#include "components/hydraulic/valve_laws.hpp"
+#include "core/component.hpp"
+
+namespace hydromech::hydraulic {
+
+/// Variable-displacement pressure-compensated pump as a flow source (thesis
+/// section 2.1: piston pump 4 whose built-in mechanical regulator sets the
+/// swash plate, "the pump can thus be seen as a flow source"; drain leakage to
+/// tank; the check valve 29 is a separate hydraulic.CheckValve). With the
+/// pressure rise dp = p_p - p_t and the displacement fraction eps (swash plate):
+///   eps_ss(dp) = 1 - X_s((dp - p_set + p_band) / p_band)   (full flow up to p_set - p_band, none at p_set;
+///                                                            X_s the C1 smoothing 3.2a)
+///   tau deps/dt = eps_ss(dp) - eps                          (tau = 0: eps = eps_ss, no swash-plate lag)
+///   q_out = q_max eps - G_leak dp,   G_leak = (1 - eta_v) q_max / p_set unless given
+/// Ports: p delivers q_out (through(p) = -q_out), t supplies it (through(t) = q_out).
+class Pump final : public core::Component<Pump> {
+ public:
+  enum { kP, kT };
+  static inline const core::Declaration kDeclaration{
+      .type = "hydraulic.Pump",
+      .doc = "Variable-displacement pressure-compensated pump, flow source (thesis 2.1): displacement fraction eps, "
+             "tau deps/dt = eps_ss - eps with eps_ss = 1 - X_s((p_p - p_t - p_set + p_band)/p_band) (full flow "
+             "below p_set - p_band, deadhead at p_set; tau = 0: algebraic), delivered flow "
+             "q = q_max eps - G_leak (p_p - p_t) (drain leakage, G_leak = (1 - eta_v) q_max/p_set by default).",
+      .ports = {{"p", core::Domain::kHydraulic, "pressure port (delivers the flow)"},
+                {"t", core::Domain::kHydraulic, "suction / drain (tank)"}},
+      .params = {{"q_max", "m^3/s", "maximum geometric flow (displacement x speed)", core::kRequired, 0.0},
+                 {"p_set", "Pa", "compensator setting (deadhead pressure rise)", core::kRequired, 0.0},
+                 {"p_band", "Pa", "regulation band: full flow up to p_set - p_band", 5e5, 0.0},
+                 OptionalParam("G_leak", "m^3/s/Pa", "drain leakage conductance; default (1 - eta_v) q_max / p_set"),
+                 {"eta_v", "1", "volumetric efficiency at p_set (sets the default G_leak)", 0.98, 0.0, 1.0},
+                 {"tau", "s", "swash-plate (compensator) time constant; 0: instantaneous", 0.0, 0.0},
+                 {"eps0", "1", "start displacement fraction (init given, tau > 0)", 1.0, 0.0, 1.0},
+                 SmoothingParam()},
+      .vars = {{"eps", "1", "displacement fraction (swash-plate angle / maximum)", 1.0}}};
+
+  explicit Pump(const core::Parameters& p);
+
+  template <typename T>
+  T SteadyFraction(const T& dp) const {
+    return 1.0 - SmoothUnitClamp((dp - p_set_ + p_band_) / p_band_, f_);
+  }
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    const T dp = x.across(kP) - x.across(kT);
+    const T& eps = x.var(0);
+    eq.internal(0) = tau_ * x.var_dot(0) - (SteadyFraction(dp) - eps);
+    const T q = q_max_ * eps - g_leak_ * dp;
+    eq.through(kP) = -q;
+    eq.through(kT) = q;
+  }
+  void Start(double* y, double* yp) const override;
+  double leakage_conductance() const { return g_leak_; }
+
+ private:
+  double q_max_, p_set_, p_band_, g_leak_, tau_, eps0_, f_;
+};
+
+}  // namespace hydromech::hydraulic

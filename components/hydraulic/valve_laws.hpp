@@ -1,0 +1,104 @@
+#pragma once
+// Smoothing primitives shared by the valves, the accumulator and the pump
+// (spec valves-accumulator.md, 3.2 and 2.2). All are C1 (value and slope
+// continuous) and written once for double and core::Jet.
+#include <cmath>
+
+#include "components/hydraulic/orifice.hpp"
+#include "core/component.hpp"
+
+namespace hydromech::hydraulic {
+
+/// Simscape R2023a "Numerical Smoothing" of a normalised opening X (spec 3.2a):
+/// the unique C1 quadratic-linear-quadratic blend of the clamp to [0, 1] with
+/// smoothing factor f in (0, 1] (f = 0: the plain clamp):
+///   0                               X < 0
+///   2/(2f - f^2) X^2                0 <= X < f/2
+///   2/(2 - f) X + f/(2f - 4)        f/2 <= X < 1 - f/2
+///   1 - 2/(2f - f^2) (1 - X)^2      1 - f/2 <= X < 1
+///   1                               X >= 1
+template <typename T>
+T SmoothUnitClamp(const T& x, double f) {
+  if (x <= 0.0) return T(0.0);
+  if (x >= 1.0) return T(1.0);
+  if (f <= 0.0) return x;
+  const double c = 2.0 / (2.0 * f - f * f);
+  if (x < 0.5 * f) return c * x * x;
+  if (x < 1.0 - 0.5 * f) return 2.0 / (2.0 - f) * x + f / (2.0 * f - 4.0);
+  const T r = 1.0 - x;
+  return 1.0 - c * r * r;
+}
+
+/// C1 one-sided penalty of a penetration d (spec 2.2): exactly zero for d <= 0,
+/// K d^2 / (2 delta) on (0, delta), K (d - delta/2) beyond.
+template <typename T>
+T StopPenalty(const T& d, double K, double delta) {
+  if (d <= 0.0) return T(0.0);
+  if (d < delta) return K * d * d / (2.0 * delta);
+  return K * (d - 0.5 * delta);
+}
+
+/// C1 positive part that is exact outside (0, delta): 0 for x <= 0,
+/// 2 x^2/delta - x^3/delta^2 on (0, delta), x beyond. 0 <= result <= x.
+template <typename T>
+T SmoothPositive(const T& x, double delta) {
+  if (x <= 0.0) return T(0.0);
+  if (x >= delta) return x;
+  return x * x * (2.0 / delta - x / (delta * delta));
+}
+
+/// Valve area between leakage and full opening for a normalised opening (spec 3.2):
+/// A = A_leak + (A_max - A_leak) X_s.
+template <typename T>
+T ValveArea(const T& opening, double a_leak, double a_max, double f) {
+  return a_leak + (a_max - a_leak) * SmoothUnitClamp(opening, f);
+}
+
+/// Orifice area that passes flow q at pressure drop dp according to OrificeFlow
+/// (bisection on the monotone law; for sizing valves from catalogue flows).
+double AreaForFlow(double q, double dp, double rho, double mu, double Cd, double delta);
+
+/// The flow law of every valve: OrificeFlow (3.99) with Cd, delta and the fluid's rho, mu.
+struct FlowLaw {
+  double rho = 876.0, mu = 0.04, cd = 0.611, delta = 0.137;
+  template <typename T>
+  T operator()(const T& dp, const T& area) const {
+    return OrificeFlow(dp, area, rho, mu, cd, delta);
+  }
+  double AreaFor(double q, double dp) const { return AreaForFlow(q, dp, rho, mu, cd, delta); }
+};
+/// Reads Cd and delta (declared with CdParam, DeltaParam) and the instance's fluid.
+FlowLaw ReadFlowLaw(const core::Parameters& p);
+
+// Parameter declarations shared by the valves.
+core::ParamDecl CdParam();
+core::ParamDecl DeltaParam();
+core::ParamDecl SmoothingParam();  // "f"
+core::ParamDecl OptionalParam(const char* name, const char* unit, const char* doc);
+
+/// Full-open area from exactly one of A_max, d (A = pi d^2/4) or q_nom (the flow
+/// at the pressure drop dp_nom through the full opening). Fails naming the
+/// parameter when none or several are given, or when q_nom has no dp_nom > 0.
+double ReadMaxArea(const core::Parameters& p, const FlowLaw& law, double dp_nom);
+/// A_leak if given, otherwise rel * A_max; checked against A_max.
+double ReadLeakArea(const core::Parameters& p, double a_max, double rel = 1e-6);
+
+/// Pressure-opened valve (spec 3.3 relief, 3.5 check; Simscape linear parameterisation):
+///   p_ctrl = p_a - p_b (or p_a, gauge), X = (p_ctrl - p_crack)/p_range,
+///   A = A_leak + (A_max - A_leak) X_s,   q = OrificeFlow(p_a - p_b, A).
+struct PressureOpenedOrifice {
+  FlowLaw law;
+  double a_max = 0.0, a_leak = 0.0, f = 0.01, p_range = 1e5;
+  bool gauge = false;
+  template <typename T>
+  T Area(const T& p_a, const T& p_b, const T& p_crack) const {
+    const T ctrl = gauge ? p_a : p_a - p_b;
+    return ValveArea((ctrl - p_crack) / p_range, a_leak, a_max, f);
+  }
+  template <typename T>
+  T Flow(const T& p_a, const T& p_b, const T& p_crack) const {
+    return law(p_a - p_b, Area(p_a, p_b, p_crack));
+  }
+};
+
+}  // namespace hydromech::hydraulic

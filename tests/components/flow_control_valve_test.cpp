@@ -1,0 +1,100 @@
+// hydraulic.FlowControlValve (spec valves-accumulator.md 3.6; valve 8 of fig. 2.2):
+// constant flow over its pressure range, an orifice pair below the minimum drop
+// and in reverse, and the discharge of an accumulator at constant flow (valves
+// 15/8 at an emergency stop), all through the solver.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "component_eval.hpp"
+#include "components/hydraulic/flow_control_valve.hpp"
+#include "components/hydraulic/orifice.hpp"
+#include "test_support.hpp"
+
+namespace hydromech {
+namespace {
+
+using testing::MakeComponent;
+
+double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
+
+constexpr double kQset = 10.0 / 60000.0;
+
+// Steady flow from a source at P through the valve to tank.
+double SteadyFlow(double p) {
+  const auto net = testing::Load(R"({
+    "parameters": {"P": "100 bar"},
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "src": {"type": "hydraulic.PressureSource", "params": {"p": "P"}},
+      "fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min"}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["src.a", "fcv.a"], ["fcv.b", "tank.a"]],
+    "simulation": {"t_end": 1e-3, "output_interval": 1e-3},
+    "outputs": ["fcv.a.q", "fcv.dp_m"]
+  })",
+                                 {{"P", std::to_string(p)}});
+  return testing::Simulate(net, testing::OptionsOf(net))[0][0];
+}
+
+TEST(FlowControlValve, HoldsTheSetFlowOverItsPressureRange) {
+  // Above the minimum drop the metering drop stays in [dp_set, dp_set + dp_range]:
+  // q in [sqrt(dp_set/(dp_set + dp_range)) q_set, q_set] = [0.953, 1] q_set.
+  double q_min = 1e9, q_max = 0.0;
+  for (double p : {10e5, 20e5, 50e5, 100e5, 145e5, 200e5, 300e5}) {
+    const double q = SteadyFlow(p);
+    EXPECT_GT(q, 0.95 * kQset) << p;
+    EXPECT_LE(q, kQset * (1.0 + 1e-9)) << p;
+    if (p >= 20e5) {
+      q_min = std::min(q_min, q);
+      q_max = std::max(q_max, q);
+    }
+  }
+  EXPECT_LT((q_max - q_min) / kQset, 0.01);  // within 1 % from 20 to 300 bar
+}
+
+TEST(FlowControlValve, IsAnOrificePairBelowTheMinimumDropAndInReverse) {
+  const auto fcv = MakeComponent<hydraulic::FlowControlValve>({{{"q_set", kQset}}, {}, {}});
+  const double a_o = fcv.metering_area(), a_c = 3.0 * a_o;
+  EXPECT_NEAR(Q(5.5e5, a_o), kQset, 1e-9 * kQset);  // A_o sized at dp_set + dp_range
+  for (double p : {2e5, 4e5, -20e5, -100e5}) {
+    // Compensator fully open (metering drop below dp_set): the series pair A_o, A_c,max.
+    double lo = std::min(0.0, p), hi = std::max(0.0, p);
+    for (int i = 0; i < 200; ++i) {
+      const double pm = 0.5 * (lo + hi);
+      (Q(p - pm, a_o) > Q(pm, a_c) ? lo : hi) = pm;  // the metering flow falls as p_M rises
+    }
+    EXPECT_NEAR(SteadyFlow(p), Q(lo, a_c), 1e-6 * std::abs(Q(lo, a_c))) << p;
+  }
+}
+
+// Valves 15/8 discharging the accumulator at an emergency stop: the liquid volume
+// falls linearly at about q_set until the drop reaches the minimum.
+TEST(FlowControlValve, DischargesAnAccumulatorAtConstantFlow) {
+  const auto net = testing::Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "acc": {"type": "hydraulic.Accumulator", "params": {"V0": "4 L", "p_pre": "90 bar", "p0": "150 bar"}},
+      "fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min"}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["acc.a", "fcv.a"], ["fcv.b", "tank.a"]],
+    "simulation": {"t_end": 12, "rtol": 1e-8, "atol": 1e-8, "output_interval": "0.5 s", "init": "given"},
+    "outputs": ["acc.V", "acc.a.p", "fcv.a.q"]
+  })");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  const double v0 = tr[0][0];
+  ASSERT_GT(v0, 1e-3);
+  size_t i = 1;
+  for (; i < tr.t.size() && tr[1][i] > 10e5; ++i) {
+    EXPECT_NEAR(tr[0][i], v0 - kQset * tr.t[i], 0.05 * kQset * tr.t[i]) << tr.t[i];
+  }
+  EXPECT_GT(i, 8u);             // held its flow for several seconds
+  EXPECT_LT(tr[1].back(), 1e5);  // and emptied the accumulator: V_L = 1.5 L at 10 l/min takes 9 s
+  EXPECT_LE(tr[0].back(), 0.0);
+}
+
+}  // namespace
+}  // namespace hydromech

@@ -1,0 +1,230 @@
+// hydraulic.ReliefValve (static, spec valves-accumulator.md 3.3) and
+// hydraulic.ReliefValveDynamic (poppet, spec 3.4): the static area law, its
+// sizing options, pressure limiting through the solver with the cracking
+// pressure from a signal (the prime-application valve 10 of fig. 2.2), and the
+// poppet's spring balance, natural frequency, stroke stops and agreement with
+// the static valve of the same p_range = k x_max / A_s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "component_eval.hpp"
+#include "components/hydraulic/orifice.hpp"
+#include "components/hydraulic/relief_valve.hpp"
+#include "components/hydraulic/relief_valve_dynamic.hpp"
+#include "test_support.hpp"
+
+namespace hydromech {
+namespace {
+
+using hydraulic::OrificeFlow;
+using testing::MakeComponent;
+using testing::Residual;
+
+constexpr double kRho = 876.0, kMu = 876.0 * 46e-6, kCd = 0.611, kDelta = 0.137;
+constexpr const char* kOil = R"("fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}})";
+
+double Q(double dp, double area) { return OrificeFlow(dp, area, kRho, kMu, kCd, kDelta); }
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+TEST(ReliefValve, StaticCharacteristicIsTheLinearAreaLaw) {
+  const double a_max = 1e-5, a_leak = 1e-11;
+  const auto v = MakeComponent<hydraulic::ReliefValve>(
+      {{{"p_crack", 100e5}, {"p_full", 110e5}, {"A_max", a_max}, {"A_leak", a_leak}}, {}, {}});
+  const auto q_at = [&](double pa, double pb) { return Residual(v, {pa, pb})[0]; };
+  // Closed: leakage only, a laminar-turbulent orifice of A_leak.
+  EXPECT_NEAR(q_at(50e5, 0.0), Q(50e5, a_leak), 1e-12 * Q(50e5, a_leak));
+  EXPECT_NEAR(q_at(99.9e5, 0.0), Q(99.9e5, a_leak), 1e-12 * Q(99.9e5, a_leak));
+  // Half way through the range: half the area (the smoothing 3.2a is symmetric).
+  EXPECT_NEAR(q_at(105e5, 0.0), Q(105e5, a_leak + 0.5 * (a_max - a_leak)), 1e-12);
+  // Linear in between (outside the smoothing zones f/2 = 0.5 % of the range).
+  for (double x : {0.1, 0.3, 0.7, 0.9}) {
+    const double f = 0.01, xs = 2.0 / (2.0 - f) * x + f / (2.0 * f - 4.0);
+    const double p = 100e5 + x * 10e5;
+    EXPECT_NEAR(q_at(p, 0.0), Q(p, a_leak + xs * (a_max - a_leak)), 1e-12) << x;
+  }
+  // Fully open above p_full; differential control: only p_a - p_b counts.
+  EXPECT_NEAR(q_at(150e5, 0.0), Q(150e5, a_max), 1e-12);
+  EXPECT_NEAR(q_at(160e5, 10e5), Q(150e5, a_max), 1e-12);
+  EXPECT_NEAR(q_at(105e5, 50e5), Q(55e5, a_leak), 1e-15);
+  // Monotone in the inlet pressure.
+  double last = -1.0;
+  for (double p = 90e5; p < 120e5; p += 0.1e5) {
+    const double q = q_at(p, 0.0);
+    EXPECT_GT(q, last) << p;
+    last = q;
+  }
+}
+
+TEST(ReliefValve, SizedFromNominalFlowOrGradient) {
+  const double q_nom = 40.0 / 60000.0;
+  const auto a = MakeComponent<hydraulic::ReliefValve>({{{"p_crack", 100e5}, {"q_nom", q_nom}}, {}, {}});
+  EXPECT_NEAR(a.law().p_range, 5e5, 1e-6);  // default 5 % of p_crack
+  EXPECT_NEAR(Residual(a, {105e5, 0.0})[0], q_nom, 1e-9 * q_nom);
+  // Pressure-flow gradient: p_range = q_nom / gradient.
+  const auto g = MakeComponent<hydraulic::ReliefValve>(
+      {{{"p_crack", 100e5}, {"q_nom", q_nom}, {"gradient", q_nom / 8e5}}, {}, {}});
+  EXPECT_NEAR(g.law().p_range, 8e5, 1e-6);
+  EXPECT_NEAR(Residual(g, {108e5, 0.0})[0], q_nom, 1e-9 * q_nom);
+  // Gauge control reads p_a alone.
+  const auto gauge = MakeComponent<hydraulic::ReliefValve>(
+      {{{"p_crack", 100e5}, {"A_max", 1e-5}}, {{"control", "gauge"}}, {}});
+  EXPECT_NEAR(Residual(gauge, {110e5, 20e5})[0], Q(90e5, 1e-5), 1e-12);
+  EXPECT_THROW(MakeComponent<hydraulic::ReliefValve>({{{"p_crack", 100e5}}, {}, {}}), core::InputError);
+  EXPECT_THROW(MakeComponent<hydraulic::ReliefValve>({{{"A_max", 1e-5}}, {}, {}}), core::InputError);
+}
+
+// A flow source (a pump far below its compensator setting, no leakage) feeding a volume that only the relief valve drains: the pressure
+// rises and is limited where the valve passes the source flow. The cracking
+// pressure comes from a signal (the electrically set valve 10).
+TEST(ReliefValve, LimitsThePressureAtTheSignalSetting) {
+  const double q_in = 20.0 / 60000.0, a_max = 1e-5;
+  const auto net = testing::Load(std::string("{") + kOil + R"(,
+    "components": {
+      "pump": {"type": "hydraulic.Pump", "params": {"q_max": "20 l/min", "p_set": "1000 bar", "G_leak": 0}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "0.5 L", "p0": 0}},
+      "set": {"type": "signal.Constant", "params": {"k": 80e5}},
+      "rv": {"type": "hydraulic.ReliefValve", "params": {"p_range": "4 bar", "A_max": 1e-5}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"], ["set.y", "rv.p_set"]],
+    "simulation": {"t_end": 1.0, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
+    "outputs": ["vol.a.p", "rv.a.q"]
+  })");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  // The pressure first rises as q_in beta / V, then settles.
+  EXPECT_NEAR(tr[0][5], q_in * 1.8e9 / 0.5e-3 * 0.005, 1e-4 * q_in * 1.8e9 / 0.5e-3 * 0.005);
+  // Steady state from the static law: the area that passes q_in at p is A(p).
+  double lo = 80e5, hi = 84e5;
+  for (int i = 0; i < 100; ++i) {
+    const double p = 0.5 * (lo + hi), x = (p - 80e5) / 4e5, f = 0.01;
+    const double xs = 2.0 / (2.0 - f) * x + f / (2.0 * f - 4.0);
+    (Q(p, 1e-6 * a_max + xs * (a_max - 1e-6 * a_max)) < q_in ? lo : hi) = p;
+  }
+  EXPECT_NEAR(tr[0].back(), lo, 1.0);
+  EXPECT_NEAR(tr[1].back(), q_in, 1e-6 * q_in);
+}
+
+std::string PoppetNetlist(const std::string& pa, const std::string& extra, double t_end = 0.05) {
+  return std::string("{") + kOil + R"(,
+    "components": {
+      "pa": {"type": "hydraulic.PressureSource")" + pa + R"(},
+      "rv": {"type": "hydraulic.ReliefValveDynamic",
+             "params": {"d_s": "8 mm", "p_crack": "100 bar", "k": 5e4, "m": 0.02, "x_max": "1 mm")" + extra + R"(}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["pa.a", "rv.a"], ["rv.b", "tank.a"]],
+    "simulation": {"t_end": )" + std::to_string(t_end) + R"(, "rtol": 1e-9, "atol": 1e-9, "output_interval": "10 us"},
+    "outputs": ["rv.x", "rv.v", "rv.a.q"]
+  })";
+}
+
+constexpr double kSeat = std::numbers::pi / 4.0 * 8e-3 * 8e-3;
+
+TEST(ReliefValveDynamic, StaticLiftIsTheSpringBalance) {
+  // x_eq = A_s (dp - p_crack) / k  (spec 3.4, no flow force), q = OrificeFlow(dp, pi d_s x).
+  for (double dp : {102e5, 105e5, 108e5}) {
+    const auto net = testing::Load(PoppetNetlist(R"(, "params": {"p": )" + std::to_string(dp) + "}", ""));
+    auto opt = testing::OptionsOf(net);
+    opt.t_end = 1e-3;
+    const auto tr = testing::Simulate(net, opt);
+    const double x_eq = kSeat * (dp - 100e5) / 5e4;
+    EXPECT_NEAR(tr[0][0], x_eq, 1e-9) << dp;
+    const double a = std::numbers::pi * 8e-3 * x_eq;
+    EXPECT_NEAR(tr[2][0], Q(dp, a + 1e-6 * std::numbers::pi * 8e-3 * 1e-3), 1e-6 * Q(dp, a)) << dp;
+  }
+}
+
+TEST(ReliefValveDynamic, RingsAtItsNaturalFrequency) {
+  // A pressure step inside the regulation range with light damping (zeta = 0.02):
+  // the lift rings at w_d = w_n sqrt(1 - zeta^2), w_n = sqrt(k / m_eq), m_eq = m + m_spring/3.
+  const double k = 5e4, m_eq = 0.02 + 0.009 / 3.0, wn = std::sqrt(k / m_eq), zeta = 0.02;
+  const double b = 2.0 * zeta * std::sqrt(k * m_eq);
+  const auto net = testing::Load(std::string("{") + kOil + R"(,
+    "components": {
+      "step": {"type": "signal.Step", "params": {"offset": 103e5, "height": 2e5, "t_step": 0.001}},
+      "pa": {"type": "hydraulic.PressureSource"},
+      "rv": {"type": "hydraulic.ReliefValveDynamic",
+             "params": {"d_s": "8 mm", "p_crack": "100 bar", "k": 5e4, "m": 0.02, "m_spring": 0.009, "x_max": "1 mm",
+                        "b": )" + Num(b) + R"(}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["step.y", "pa.p_in"], ["pa.a", "rv.a"], ["rv.b", "tank.a"]],
+    "simulation": {"t_end": 0.03, "rtol": 1e-9, "atol": 1e-9, "output_interval": "2 us"},
+    "outputs": ["rv.x"]
+  })");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  const double x_eq = kSeat * 5e5 / k;
+  std::vector<double> crossings;  // upward crossings of x_eq after the step, interpolated
+  for (size_t i = 1; i < tr.t.size(); ++i) {
+    if (tr.t[i - 1] > 0.001 && tr[0][i - 1] < x_eq && tr[0][i] >= x_eq) {
+      const double w = (x_eq - tr[0][i - 1]) / (tr[0][i] - tr[0][i - 1]);
+      crossings.push_back(tr.t[i - 1] + w * (tr.t[i] - tr.t[i - 1]));
+    }
+  }
+  ASSERT_GE(crossings.size(), 5u);
+  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
+  EXPECT_NEAR(2.0 * std::numbers::pi / period, wd, 1e-3 * wd);
+  // Logarithmic decrement: successive peaks of x - x_eq shrink by exp(-2 pi zeta / sqrt(1 - zeta^2)).
+  std::vector<double> peaks;
+  for (size_t c = 0; c + 1 < crossings.size(); ++c) {
+    double peak = 0.0;
+    for (size_t i = 0; i < tr.t.size(); ++i) {
+      if (tr.t[i] > crossings[c] && tr.t[i] < crossings[c + 1]) peak = std::max(peak, tr[0][i] - x_eq);
+    }
+    peaks.push_back(peak);
+  }
+  const double ratio = std::pow(peaks.back() / peaks.front(), 1.0 / (peaks.size() - 1));
+  EXPECT_NEAR(ratio, std::exp(-2.0 * std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta)), 2e-3);
+}
+
+TEST(ReliefValveDynamic, StrokeIsLimitedByTheStop) {
+  // 30 bar over the cracking pressure wants x = 3 x_max: the stop holds it at x_max
+  // plus the penetration (A_s dp - k (x_max + x_pre))/K_c.
+  const auto net = testing::Load(PoppetNetlist(R"(, "params": {"p": 130e5})", ""));
+  auto opt = testing::OptionsOf(net);
+  opt.t_end = 1e-3;
+  const auto tr = testing::Simulate(net, opt);
+  const double excess = kSeat * 30e5 - 5e4 * 1e-3;
+  EXPECT_NEAR(tr[0][0], 1e-3 + excess / 1e8 + 0.5e-6, 1e-8);
+}
+
+// The poppet valve and the static valve with the same characteristic
+// (A_max = pi d_s x_max, p_range = k x_max / A_s) relieve the same flow at nearly
+// the same pressure.
+TEST(ReliefValveDynamic, AgreesWithTheStaticValveInSteadyFlow) {
+  const double q_in = 10.0 / 60000.0, p_range = 5e4 * 1e-3 / kSeat, a_max = std::numbers::pi * 8e-3 * 1e-3;
+  const auto steady = [&](const std::string& valve) {
+    const auto net = testing::Load(std::string("{") + kOil + R"(,
+      "components": {
+        "pump": {"type": "hydraulic.Pump", "params": {"q_max": )" + Num(q_in) + R"(, "p_set": "1000 bar", "G_leak": 0}},
+        "vol": {"type": "hydraulic.Volume", "params": {"V": "0.1 L", "p0": "101 bar"}},
+        "rv": )" + valve + R"(,
+        "tank": {"type": "hydraulic.Tank"}
+      },
+      "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"]],
+      "simulation": {"t_end": 1e-3, "output_interval": 1e-3},
+      "outputs": ["vol.a.p"]
+    })");
+    return testing::Simulate(net, testing::OptionsOf(net))[0][0];
+  };
+  const double p_dyn = steady(R"({"type": "hydraulic.ReliefValveDynamic",
+      "params": {"d_s": "8 mm", "p_crack": "100 bar", "k": 5e4, "m": 0.02, "x_max": "1 mm", "x0": "0.1 mm"}})");
+  const double p_static = steady(R"({"type": "hydraulic.ReliefValve", "params": {"p_crack": "100 bar", "p_range": )" +
+                                 Num(p_range) + R"(, "A_max": )" + Num(a_max) + R"(, "f": 0}})");
+  EXPECT_GT(p_dyn, 100e5);
+  EXPECT_LT(p_dyn, 100e5 + p_range);
+  EXPECT_NEAR(p_dyn, p_static, 1e-4 * p_range);
+}
+
+}  // namespace
+}  // namespace hydromech
