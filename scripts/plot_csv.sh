@@ -32,6 +32,9 @@ index_of() {
   exit 2
 }
 xi=$(index_of "$x")
+xf=${scale[$x]:-1}
+xlabel=$x
+[ "$xf" != 1 ] && xlabel="$x x $xf"
 n=${#cols[@]}
 height=$((multi == 1 ? 260 * n + 80 : 600))
 {
@@ -47,14 +50,14 @@ height=$((multi == 1 ? 260 * n + 80 : 600))
     echo "set title '$title'"
     [ -n "$ylabel" ] && echo "set ylabel '$ylabel'"
   fi
-  echo "set xlabel '$x'"
+  echo "set xlabel '$xlabel'"
   plots=()
   for c in "${cols[@]}"; do
     ci=$(index_of "$c")
     f=${scale[$c]:-1}
     label=$c
     [ "$f" != 1 ] && label="$c x $f"
-    p="'$in' every ::1 using $xi:(\$$ci*$f) with lines lw 1.5 title '$label'"
+    p="'$in' every ::1 using (\$$xi*$xf):(\$$ci*$f) with lines lw 1.5 title '$label'"
     if [ $multi = 1 ]; then echo "plot $p"; else plots+=("$p"); fi
   done
   if [ $multi = 1 ]; then

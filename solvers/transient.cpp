@@ -142,6 +142,31 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
     Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + h), "IDACalcIC", ida);
     Check(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC", ida);
   };
+  // IDACalcIC leaves y' of the algebraic variables as it was; IDA's first step
+  // predicts with it, and a wrong one (an input ramping from t) fails the error
+  // test. It is the difference quotient of a second consistent solve a moment later.
+  N_Vector y2 = ws.NewVector(), yp2 = ws.NewVector();
+  const auto algebraic_derivatives = [&](double t, double t_next) {
+    const double delta = std::min(1e-7 * (t_next - t), 1e-6 * dt_out);
+    const double* d = N_VGetArrayPointer(id);
+    double* a = N_VGetArrayPointer(y);
+    double* ap = N_VGetArrayPointer(yp);
+    double* b = N_VGetArrayPointer(y2);
+    bool any = false;
+    for (int j = 0; j < n; ++j) {
+      b[j] = d[j] != 0.0 ? a[j] + delta * ap[j] : a[j];
+      any |= d[j] == 0.0;
+    }
+    if (!any) return;
+    N_VScale(1.0, yp, yp2);
+    Check(IDAReInit(mem, t + delta, y2, yp2), "IDAReInit", ida);
+    Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + 2.0 * delta), "IDACalcIC", ida);
+    Check(IDAGetConsistentIC(mem, y2, nullptr), "IDAGetConsistentIC", ida);
+    for (int j = 0; j < n; ++j) {
+      if (d[j] == 0.0) ap[j] = (b[j] - a[j]) / delta;
+    }
+    Check(IDAReInit(mem, t, y, yp), "IDAReInit", ida);
+  };
 
   // IDAReInit resets IDA's counters: add them up per segment.
   const auto accumulate = [&] {
@@ -171,6 +196,7 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
   if (options.init == InitMode::kGiven || (!breaks.empty() && std::abs(breaks.front() - options.t0) <= t_eps)) {
     consistent_ic(options.t0, segment_ends.front());
   }
+  algebraic_derivatives(options.t0, segment_ends.front());
   output(options.t0, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
   k_out = 1;
 
@@ -196,6 +222,7 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
       accumulate();
       Check(IDAReInit(mem, tb, y, yp), "IDAReInit", ida);
       consistent_ic(tb, segment_ends[s + 1]);
+      algebraic_derivatives(tb, segment_ends[s + 1]);
       ++stats.reinitialisations;
     }
   }

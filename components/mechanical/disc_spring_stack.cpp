@@ -18,6 +18,14 @@ DiscSpringStack::DiscSpringStack(const core::Parameters& p)
   if (!(Di > 0.0 && Di < Do)) p.Fail("Di", "must be positive and smaller than Do");
   if (!(t_ > 0.0)) p.Fail("t", "must be positive");
   if (!(v_eps_ > 0.0)) p.Fail("v_eps", "must be positive");
+  const std::string& model = p.Text("friction_model");
+  if (model != "hysteresis" && model != "tanh") p.Fail("friction_model", "expected hysteresis or tanh, got " + model);
+  hysteresis_ = wR_ > 0.0 && model == "hysteresis";
+  s_eps_ = p.Real("s_eps");
+  if (hysteresis_) {
+    if (!(s_eps_ > 0.0)) p.Fail("s_eps", "must be positive");
+    AddVariable({"phi", "1", "friction direction state (+1 compressing, -1 extending)", 1.0});
+  }
   const double d = Do / Di;
   alpha_ = (1.0 / std::numbers::pi) * std::pow((d - 1.0) / d, 2) / ((d + 1.0) / (d - 1.0) - 2.0 / std::log(d));
   coefficient_ = 4.0 * E * std::pow(t_, 4) / ((1.0 - nu * nu) * alpha_ * Do * Do);

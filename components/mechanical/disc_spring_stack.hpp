@@ -15,7 +15,14 @@ namespace hydromech::mechanical {
 /// shoe, so the stack pushes the shoe towards the disc: S = s20 - x (3.144).
 /// A stack cannot pull: F = 0 for S <= 0. The law holds up to the flat stack S = Nd h0.
 /// Edge friction, DIN 2092 for series stacks (3.135-3.137): F/(1 -+ wR), the upper sign
-/// while compressing; regularised as F/(1 - wR tanh(v/v_eps)), v = dS/dt.
+/// while compressing. Two regularisations of the direction sign(dS/dt):
+///  - "hysteresis" (default): a rate-independent (Dahl-type) direction state phi in [-1, 1],
+///      s_eps dphi/dt = v - |v| phi - lambda phi,   v = dS/dt,   F/(1 - wR phi),
+///    phi reaches +-1 within a few s_eps of travel whatever the speed, so a quasi-static
+///    loop (figs. 3.43c, 4.2) has the full DIN band; lambda = 1e-9 m/s only makes the
+///    state determined at rest (phi = 0 at a steady start) and fades it over s_eps/lambda.
+///  - "tanh": F/(1 - wR tanh(v/v_eps)), no state, but the band needs |v| >> v_eps and
+///    small v_eps makes the model stiff.
 class DiscSpringStack final : public core::Component<DiscSpringStack> {
  public:
   static inline const core::Declaration kDeclaration{
@@ -27,7 +34,9 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
              "-s side, b on the +s side, the stack pushes them apart (through(a) = F, through(b) = -F); F = 0 for "
              "S <= 0 (no tension); valid up to the flat stack S = Nd h0. Preload: s_pre, or F_pre solved for "
              "F_stack(s_pre) = F_pre. Edge friction DIN 2092 (3.135-3.137): F/(1 - wR tanh(v/v_eps)), v = dS/dt, "
-             "i.e. F/(1 - wR) while compressing and F/(1 + wR) while extending; off for wR = 0.",
+             "i.e. F/(1 - wR) while compressing and F/(1 + wR) while extending; off for wR = 0. friction_model "
+             "\"hysteresis\" (default): rate-independent direction state s_eps phi' = v - |v| phi - 1e-9 phi, "
+             "force F/(1 - wR phi); \"tanh\": phi = tanh(v/v_eps).",
       .ports = {{"a", core::Domain::kTranslational, "end on the -s side (pushed towards -s)"},
                 {"b", core::Domain::kTranslational, "end on the +s side (pushed towards +s)"}},
       .params = {{"E", "Pa", "Young's modulus", 206e9, 0.0},
@@ -42,7 +51,10 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
                  {"F_pre", "N", "stack force at zero flange displacement (instead of s_pre)", core::kRequired, 0.0,
                   core::kInf, core::ParamKind::kReal, "", true},
                  {"wR", "1", "DIN 2092 edge friction coefficient (0.03-0.05 for series C discs)", 0.0, 0.0, 0.5},
-                 {"v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)", 1e-4, 0.0}}};
+                 {"v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)", 1e-4, 0.0},
+                 {"friction_model", "", "hysteresis (rate-independent state) or tanh", core::kRequired, -core::kInf,
+                  core::kInf, core::ParamKind::kText, "hysteresis"},
+                 {"s_eps", "m", "travel over which the hysteresis direction state settles", 1e-5, 0.0}}};
 
   explicit DiscSpringStack(const core::Parameters& p);
 
@@ -71,7 +83,14 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     T f = StackForce(s_pre_ + x.across(0) - x.across(1));
-    if (wR_ > 0.0) f = f / (1.0 - wR_ * tanh((x.across_dot(0) - x.across_dot(1)) / v_eps_));
+    const T v = x.across_dot(0) - x.across_dot(1);
+    if (hysteresis_) {
+      const T& phi = x.var(0);
+      eq.internal(0) = (s_eps_ * x.var_dot(0) - (v - abs(v) * phi - kRelax * phi)) / 1e-3;
+      f = f / (1.0 - wR_ * phi);
+    } else if (wR_ > 0.0) {
+      f = f / (1.0 - wR_ * tanh(v / v_eps_));
+    }
     eq.through(0) = f;
     eq.through(1) = -f;
   }
@@ -80,8 +99,11 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
   double t_, h0_, h_;  // h_ = h0/t
   int nd_;
   double alpha_, coefficient_;
+  static constexpr double kRelax = 1e-9;  // m/s, see the class comment
   double wR_, v_eps_;
   double s_pre_;
+  bool hysteresis_ = false;
+  double s_eps_ = 0.0;
 };
 
 }  // namespace hydromech::mechanical

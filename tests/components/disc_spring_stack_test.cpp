@@ -88,7 +88,9 @@ TEST(DiscSpringStack, NoTensionAndPreloadBeyondTheFlatStackIsAnError) {
 
 TEST(DiscSpringStack, Equation3136EdgeFrictionByDirectionOfMotion) {
   const double wR = 0.04;
-  const auto stack = MakeComponent<DiscSpringStack>(Table44({{"F_pre", 75.6e3}, {"wR", wR}, {"v_eps", 1e-4}}));
+  core::GivenValues values = Table44({{"F_pre", 75.6e3}, {"wR", wR}, {"v_eps", 1e-4}});
+  values.texts["friction_model"] = "tanh";
+  const auto stack = MakeComponent<DiscSpringStack>(values);
   // Compressing (s_a - s_b growing) well above v_eps: F/(1 - wR); extending: F/(1 + wR).
   EXPECT_NEAR(Residual(stack, {0.0, 0.0}, {0.0, -0.01})[0], 75.6e3 / (1.0 - wR), 1e-6);
   EXPECT_NEAR(Residual(stack, {0.0, 0.0}, {0.0, 0.01})[0], 75.6e3 / (1.0 + wR), 1e-6);
