@@ -13,8 +13,9 @@ f=0.5
 for arg in "$@"; do case $arg in f_exc=*) f=$(echo "${arg#f_exc=}" | sed 's/ *Hz$//');; esac; done
 for w in sine triangle square; do
   name=scenario2_cyclic_$w
-  $hm run examples/cyclic_$w.json -o "$out/$name.csv" --quiet "${@/#/--set=}" 2>/dev/null ||
-    $hm run examples/cyclic_$w.json -o "$out/$name.csv" --quiet $(printf -- '--set %s ' "$@")
+  sets=()
+  for a in "$@"; do sets+=(--set "$a"); done
+  $hm run examples/cyclic_$w.json -o "$out/$name.csv" --quiet "${sets[@]}"
   lag=$(scripts/csv_metrics.sh phase "$out/$name.csv" u p_brake "$f" 4)
   scripts/plot_csv.sh "$out/$name.csv" "$out/$name.png" \
     "Scenario 2, $w input at $f Hz: p_brake lags u by $lag deg" --multi --scale p_brake=1e-5 u p_brake q_valve
