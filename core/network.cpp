@@ -472,7 +472,10 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
             t.capacitance += w * jyp[other.instance][row + k];
             for (int r = np; r < nl && k < np; ++r) reads_across |= jcol[other.instance][static_cast<size_t>(r) * np + k] != 0.0;
           }
-          if (k >= np) through_from_internal |= jy[other.instance][row + k] != 0.0;
+          // An algebraic internal variable in the through slot (a source's flow), not a state.
+          if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !o.WeakDependence(other.port, k)) {
+            through_from_internal |= jy[other.instance][row + k] != 0.0;
+          }
         }
         t.across_imposed |= reads_across && through_from_internal;
       }

@@ -1,5 +1,8 @@
 #include "components/hydraulic/chamber.hpp"
+#include "components/hydraulic/flow_source.hpp"
 #include "components/hydraulic/laminar_restriction.hpp"
+#include "components/hydraulic/lumped_line.hpp"
+#include "components/hydraulic/modal_line.hpp"
 #include "components/hydraulic/orifice.hpp"
 #include "components/hydraulic/piston.hpp"
 #include "components/hydraulic/pressure_source.hpp"
@@ -19,6 +22,9 @@ namespace hydromech {
 void RegisterHydraulic(core::Registry& r) {
   r.Add<hydraulic::PressureSource>();
   r.Add<hydraulic::Tank>();
+  r.Add<hydraulic::FlowSource>();
+  r.Add<hydraulic::ModalLine>();
+  r.Add<hydraulic::LumpedLine>();
   r.Add<hydraulic::Volume>();
   r.Add<hydraulic::LaminarRestriction>();
   r.Add<hydraulic::Orifice>();

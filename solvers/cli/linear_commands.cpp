@@ -1,11 +1,366 @@
+// hydromech linearize / freqresp (docs/linear-analysis.md).
+//   hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]
+//   hydromech freqresp NETLIST --input NAME --output NAME (--f-min F --f-max F [--points N] | --frequencies F,...)
+//                      -o bode.csv [--plot bode.png] [--title TEXT] [--at steady|T] [--set ...]
+// An input is a signal (a signal output such as u.y, or the signal input it drives) or a
+// real parameter of a component that enters its equations affinely (a source's set value:
+// src.p, pump.q); an output is a netlist output alias or a probe (vol.a.p, line.a.q, an
+// internal variable, der(...)).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "components/register.hpp"
 #include "core/errors.hpp"
+#include "core/units.hpp"
+#include "netlists/loader.hpp"
 #include "solvers/cli/commands.hpp"
+#include "solvers/linear_analysis.hpp"
+#include "solvers/output_file.hpp"
 
 namespace hydromech::cli {
 
-int Linearize(const std::vector<std::string>&) { throw core::InputError("linearize: not available in this build yet"); }
-int FrequencyResponse(const std::vector<std::string>&) {
-  throw core::InputError("freqresp: not available in this build yet");
+namespace {
+
+struct LinearArguments {
+  std::string netlist;
+  std::string input, output;
+  std::string at = "steady";
+  std::string out_file;
+  std::string plot, title;
+  std::vector<netlists::Override> overrides;
+  std::optional<double> f_min, f_max;
+  std::vector<double> f_list;
+  int points = 400;
+  int max_pole_states = 3000;
+};
+
+double Parse(const std::string& flag, const std::string& text, const char* unit) {
+  try {
+    return core::ToSi(core::ParseQuantity(text), core::ParseUnit(unit), text);
+  } catch (const core::InputError& e) {
+    throw core::InputError(flag + ": " + e.what());
+  }
+}
+
+LinearArguments ParseArguments(const std::string& command, const std::vector<std::string>& args) {
+  LinearArguments a;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    const auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
+      return args[++i];
+    };
+    if (s == "--input") {
+      a.input = value();
+    } else if (s == "--output") {
+      a.output = value();
+    } else if (s == "--at") {
+      a.at = value();
+    } else if (s == "-o" || s == "--out") {
+      a.out_file = value();
+    } else if (s == "--set") {
+      a.overrides.push_back(netlists::ParseOverride(value()));
+    } else if (command == "freqresp" && s == "--f-min") {
+      a.f_min = Parse(s, value(), "Hz");
+    } else if (command == "freqresp" && s == "--f-max") {
+      a.f_max = Parse(s, value(), "Hz");
+    } else if (command == "freqresp" && s == "--frequencies") {
+      std::stringstream in(value());
+      std::string item;
+      while (std::getline(in, item, ',')) {
+        const double f = Parse(s, item, "Hz");
+        if (!(f > 0.0)) throw core::InputError("--frequencies: " + item + " is not a positive frequency");
+        a.f_list.push_back(f);
+      }
+    } else if (command == "freqresp" && s == "--points") {
+      const double v = Parse(s, value(), "1");
+      if (!(v >= 2.0) || v != std::floor(v) || v > 1e6) throw core::InputError("--points: expected a whole number >= 2");
+      a.points = static_cast<int>(v);
+    } else if (command == "freqresp" && s == "--plot") {
+      a.plot = value();
+    } else if (command == "freqresp" && s == "--title") {
+      a.title = value();
+    } else if (command == "linearize" && s == "--max-pole-states") {
+      const double v = Parse(s, value(), "1");
+      if (!(v >= 0.0) || v != std::floor(v)) throw core::InputError("--max-pole-states: expected a whole number");
+      a.max_pole_states = static_cast<int>(v);
+    } else if (!s.empty() && s[0] == '-') {
+      throw core::InputError(command + ": unknown option " + s);
+    } else if (a.netlist.empty()) {
+      a.netlist = s;
+    } else {
+      throw core::InputError(command + ": unexpected argument " + s + " (one netlist)");
+    }
+  }
+  if (a.netlist.empty()) throw core::InputError(command + ": missing NETLIST");
+  if (a.input.empty()) throw core::InputError(command + ": missing --input NAME (a signal such as u.y, or src.p)");
+  if (a.output.empty()) throw core::InputError(command + ": missing --output NAME (an output alias or a probe)");
+  if (command == "freqresp") {
+    if (a.f_list.empty()) {
+      if (!a.f_min || !a.f_max) throw core::InputError("freqresp: --f-min and --f-max are required (or --frequencies)");
+      if (!(*a.f_min > 0.0)) throw core::InputError("--f-min: must be positive");
+      if (!(*a.f_max > *a.f_min)) throw core::InputError("--f-max: must be above --f-min");
+    }
+    if (a.out_file.empty()) throw core::InputError("freqresp: missing -o bode.csv");
+  }
+  return a;
+}
+
+solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) {
+  solvers::SimulationOptions o;
+  o.t0 = net.simulation.t0;
+  o.t_end = net.simulation.t_end;
+  o.rtol = net.simulation.rtol;
+  o.atol = net.simulation.atol;
+  o.output_interval = net.simulation.output_interval;
+  o.init = net.simulation.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
+  o.max_step = net.simulation.max_step;
+  return o;
+}
+
+/// The linearised system with one input and one output, as the CLI names them.
+struct Model {
+  netlists::LoadedNetlist net;
+  solvers::DescriptorSystem sys;
+  std::string input_kind;  // "signal" or "parameter"
+  std::string operating_point;
+};
+
+Model Build(const LinearArguments& a) {
+  Model m{netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry()), {}, "", ""};
+  const core::Network& net = *m.net.network;
+  double at = -1.0;
+  if (a.at != "steady") {
+    at = Parse("--at", a.at, "s");
+    m.operating_point = "t = " + a.at;
+  } else {
+    m.operating_point = "steady";
+  }
+  double t = 0.0;
+  std::vector<double> y, yp;
+  solvers::OperatingPoint(net, OptionsOf(m.net), at, t, y, yp);
+  m.sys = solvers::Linearize(net, t, y, yp);
+
+  // Output: an alias of the netlist (with its scale) or a probe.
+  core::Network::Probe probe{};
+  double scale = 1.0;
+  bool found = false;
+  for (size_t i = 0; i < m.net.outputs.size() && !found; ++i) {
+    if (m.net.outputs[i].name == a.output) {
+      probe = m.net.probes[i];
+      scale = m.net.outputs[i].scale;
+      found = true;
+    }
+  }
+  if (!found) {
+    try {
+      probe = net.FindProbe(a.output);
+    } catch (const core::InputError& e) {
+      throw core::InputError(std::string("--output: ") + e.what());
+    }
+  }
+  std::vector<double> c, c_dot;
+  solvers::OutputRow(net, probe, m.sys, scale, c, c_dot);
+  m.sys.C.push_back(c);
+  m.sys.C_dot.push_back(c_dot);
+  m.sys.output_names.push_back(a.output);
+  m.sys.D.assign(1, std::vector<double>(1, 0.0));
+
+  // Input: a signal, else a parameter entering affinely (B = -dF/dparameter by reloading).
+  std::vector<double> b;
+  if (solvers::SignalInputColumn(net, a.input, m.sys, b)) {
+    m.input_kind = "signal";
+  } else {
+    const size_t dot = a.input.rfind('.');
+    const int inst = dot == std::string::npos ? -1 : net.FindInstance(a.input.substr(0, dot));
+    const std::string param = dot == std::string::npos ? "" : a.input.substr(dot + 1);
+    bool is_param = false;
+    if (inst >= 0) {
+      for (const core::ParamDecl& d : net.component(inst).declaration().params) {
+        is_param |= d.name == param && d.kind == core::ParamKind::kReal;
+      }
+    }
+    if (!is_param) {
+      throw core::InputError("--input '" + a.input +
+                             "': expected a signal (a signal output such as u.y, or a connected signal input) or a "
+                             "real parameter of a component (a source's set value such as src.p)");
+    }
+    m.input_kind = "parameter";
+    std::vector<std::vector<double>> F;
+    std::vector<double> out;
+    for (double v : {1.0, 2.0, 3.0}) {
+      std::vector<netlists::Override> o = a.overrides;
+      o.push_back({a.input, std::to_string(v)});
+      netlists::LoadedNetlist other = netlists::LoadNetlistFile(a.netlist, o, DefaultRegistry());
+      if (other.network->size() != net.size()) throw core::InputError("--input " + a.input + ": changes the network's structure");
+      std::vector<double> f(net.size());
+      other.network->Residual(t, y.data(), yp.data(), f.data());
+      F.push_back(f);
+      core::Network::Probe pr = probe;
+      if (!found) pr = other.network->FindProbe(a.output);
+      out.push_back(scale * other.network->Evaluate(pr, t, y.data(), yp.data()));
+    }
+    b.assign(net.size(), 0.0);
+    double bmax = 0.0, nonlinear = 0.0;
+    for (int r = 0; r < net.size(); ++r) {
+      b[r] = -(F[1][r] - F[0][r]);
+      const double d2 = -(F[2][r] - F[1][r]);
+      bmax = std::max(bmax, std::abs(b[r]));
+      nonlinear = std::max(nonlinear, std::abs(d2 - b[r]));
+    }
+    if (bmax == 0.0) throw core::InputError("--input " + a.input + ": the parameter has no effect on the equations here");
+    if (nonlinear > 1e-6 * bmax) {
+      throw core::InputError("--input " + a.input +
+                             ": the parameter enters the equations nonlinearly; drive the component from a "
+                             "signal.Constant and name its output (e.g. u.y) instead");
+    }
+    m.sys.D[0][0] = out[1] - out[0];
+  }
+  m.sys.B.push_back(b);
+  m.sys.input_names.push_back(a.input);
+  return m;
+}
+
+void WriteTriplets(std::FILE* f, const char* name, int rows, int cols,
+                   const std::vector<std::tuple<int, int, double>>& t) {
+  std::fprintf(f, "  \"%s\": {\"rows\": %d, \"cols\": %d, \"triplets\": [", name, rows, cols);
+  for (size_t k = 0; k < t.size(); ++k) {
+    std::fprintf(f, "%s[%d, %d, %.17g]", k ? ", " : "", std::get<0>(t[k]), std::get<1>(t[k]), std::get<2>(t[k]));
+  }
+  std::fprintf(f, "]},\n");
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace
+
+int Linearize(const std::vector<std::string>& args) {
+  const LinearArguments a = ParseArguments("linearize", args);
+  const Model m = Build(a);
+  const solvers::DescriptorSystem& s = m.sys;
+  const core::Network& net = *m.net.network;
+  std::vector<solvers::Pole> poles;
+  const bool with_poles = s.n <= a.max_pole_states;
+  if (with_poles) poles = solvers::Poles(s);
+
+  std::vector<std::tuple<int, int, double>> E, A, B, C, Cd;
+  for (int j = 0; j < s.n; ++j) {
+    for (auto k = s.col_ptr[j]; k < s.col_ptr[j + 1]; ++k) {
+      const int r = static_cast<int>(s.row_index[k]);
+      if (s.E[k] != 0.0) E.emplace_back(r, j, s.E[k]);
+      if (s.A[k] != 0.0) A.emplace_back(r, j, s.A[k]);
+    }
+    if (s.B[0][j] != 0.0) B.emplace_back(j, 0, s.B[0][j]);
+    if (s.C[0][j] != 0.0) C.emplace_back(0, j, s.C[0][j]);
+    if (s.C_dot[0][j] != 0.0) Cd.emplace_back(0, j, s.C_dot[0][j]);
+  }
+  std::optional<solvers::AtomicFile> file;
+  std::FILE* f = stdout;
+  if (!a.out_file.empty()) {
+    file.emplace(a.out_file);
+    f = file->get();
+  }
+  std::fprintf(f, "{\n  \"netlist\": %s,\n  \"operating_point\": %s,\n  \"t\": %s,\n  \"n\": %d,\n",
+               JsonString(a.netlist).c_str(), JsonString(m.operating_point).c_str(), JsonNumber(s.t).c_str(), s.n);
+  std::fprintf(f, "  \"form\": \"E dx/dt = A x + B u, y = C x + C_dot dx/dt + D u; x, u, y deviations from the "
+                  "operating point; E = dF/dy', A = -dF/dy\",\n");
+  std::fprintf(f, "  \"input\": {\"name\": %s, \"kind\": \"%s\"},\n  \"output\": {\"name\": %s},\n",
+               JsonString(a.input).c_str(), m.input_kind.c_str(), JsonString(a.output).c_str());
+  std::fprintf(f, "  \"states\": [");
+  for (int j = 0; j < s.n; ++j) {
+    std::fprintf(f, "%s{\"name\": %s, \"differential\": %s, \"value\": %s}", j ? ", " : "",
+                 JsonString(net.variable_names()[j]).c_str(), net.differential()[j] != 0.0 ? "true" : "false",
+                 JsonNumber(s.y[j]).c_str());
+  }
+  std::fprintf(f, "],\n");
+  WriteTriplets(f, "E", s.n, s.n, E);
+  WriteTriplets(f, "A", s.n, s.n, A);
+  WriteTriplets(f, "B", s.n, 1, B);
+  WriteTriplets(f, "C", 1, s.n, C);
+  WriteTriplets(f, "C_dot", 1, s.n, Cd);
+  std::fprintf(f, "  \"D\": [[%s]],\n", JsonNumber(s.D[0][0]).c_str());
+  if (with_poles) {
+    std::fprintf(f, "  \"poles\": [");
+    for (size_t k = 0; k < poles.size(); ++k) {
+      std::fprintf(f, "%s\n    {\"re\": %s, \"im\": %s, \"f_n_Hz\": %s, \"zeta\": %s}", k ? "," : "",
+                   JsonNumber(poles[k].p.real()).c_str(), JsonNumber(poles[k].p.imag()).c_str(),
+                   JsonNumber(poles[k].f_n).c_str(), JsonNumber(poles[k].zeta).c_str());
+    }
+    std::fprintf(f, "\n  ]\n}\n");
+  } else {
+    std::fprintf(f, "  \"poles\": null,\n  \"poles_skipped\": \"%d states > --max-pole-states %d\"\n}\n", s.n,
+                 a.max_pole_states);
+  }
+  if (file) {
+    file->Commit();
+    std::fprintf(stderr, "%s: %d states linearised at %s, %zu finite poles; wrote %s\n", m.net.name.c_str(), s.n,
+                 m.operating_point.c_str(), poles.size(), a.out_file.c_str());
+  }
+  return 0;
+}
+
+int FrequencyResponse(const std::vector<std::string>& args) {
+  const LinearArguments a = ParseArguments("freqresp", args);
+  const Model m = Build(a);
+  const std::vector<double> f = a.f_list.empty() ? solvers::LogFrequencies(*a.f_min, *a.f_max, a.points) : a.f_list;
+  const auto G = solvers::FrequencyResponse(m.sys, f);
+  std::vector<solvers::Complex> g;
+  for (const auto& gf : G) g.push_back(gf[0][0]);
+  const std::vector<double> phase = solvers::UnwrappedPhaseDeg(g);
+  {
+    solvers::AtomicFile csv(a.out_file);
+    std::fprintf(csv.get(), "f_Hz,magnitude,magnitude_dB,phase_deg,real,imag\n");
+    for (size_t i = 0; i < f.size(); ++i) {
+      const double mag = std::abs(g[i]);
+      std::fprintf(csv.get(), "%.10g,%.12g,%.12g,%.10g,%.12g,%.12g\n", f[i], mag, 20.0 * std::log10(mag), phase[i],
+                   g[i].real(), g[i].imag());
+    }
+    csv.Commit();
+  }
+  std::fprintf(stderr, "%s: %s -> %s at %s, %d states, %zu frequencies %g..%g Hz; wrote %s\n", m.net.name.c_str(),
+               a.input.c_str(), a.output.c_str(), m.operating_point.c_str(), m.sys.n, f.size(), f.front(), f.back(),
+               a.out_file.c_str());
+  if (!a.plot.empty()) {
+    const std::string title = a.title.empty() ? a.input + " -> " + a.output : a.title;
+    std::string script;
+    script += "set terminal pngcairo size 1000,800 font 'sans,10'\n";
+    script += "set output '" + a.plot + ".tmp'\n";
+    script += "set datafile separator ','\nset grid\nset logscale x\nset key off\n";
+    script += "set multiplot layout 2,1 title '" + title + "'\n";
+    script += "set ylabel 'magnitude [dB]'\nplot '" + a.out_file + "' every ::1 using 1:3 with lines lw 1.5\n";
+    script += "set ylabel 'phase [deg]'\nset xlabel 'f [Hz]'\nplot '" + a.out_file +
+              "' every ::1 using 1:4 with lines lw 1.5\n";
+    script += "unset multiplot\n";
+    std::FILE* gp = ::popen("gnuplot 2>&1", "w");
+    if (gp == nullptr) throw core::SolverError("--plot: cannot run gnuplot");
+    std::fputs(script.c_str(), gp);
+    const int status = ::pclose(gp);
+    if (status != 0) throw std::runtime_error("--plot: gnuplot failed (is gnuplot installed?)");
+    std::filesystem::rename(a.plot + ".tmp", a.plot);
+    std::fprintf(stderr, "wrote %s\n", a.plot.c_str());
+  }
+  return 0;
 }
 
 }  // namespace hydromech::cli

@@ -1,0 +1,1 @@
+#include "components/hydraulic/flow_source.hpp"
