@@ -6,6 +6,7 @@ void RegisterAll(core::Registry& r) {
   RegisterHydraulic(r);
   RegisterMechanical(r);
   RegisterSignal(r);
+  RegisterSensor(r);
   RegisterBrake(r);
 }
 

@@ -6,6 +6,7 @@ namespace hydromech {
 void RegisterHydraulic(core::Registry& r);
 void RegisterMechanical(core::Registry& r);
 void RegisterSignal(core::Registry& r);
+void RegisterSensor(core::Registry& r);
 void RegisterBrake(core::Registry& r);
 
 /// Every component type of the library.

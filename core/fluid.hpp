@@ -8,17 +8,20 @@
 
 namespace hydromech::core {
 
+/// The liquid (air-free) bulk modulus used in dp/dt = beta/V (q - dV/dt). The three
+/// pressure-dependent models share the secant law K = K0 + m P (3.17) and differ in
+/// which modulus of it is used (fig. 3.3: K below the two tangent forms).
 enum class LiquidBulkModel {
-  kConstant,        // beta_l
-  kSecant,          // K = K0 + m P (3.17); the tangent modulus used in dp/dt is (3.23)
-  kTangent,         // beta = (K0 + m P)^2 / K0 (3.23)
-  kTangentTrueStrain  // beta = K0 (1 + (m-1) P/K0)(1 + m P/K0) (3.28)
+  kConstant,        // beta = beta_l
+  kSecant,          // beta = K = K0 + m P (3.17): the secant modulus itself, a linear approximation
+  kTangent,         // beta = (K0 + m P)^2 / K0 (3.23): tangent of (3.17), engineering strain
+  kTangentTrueStrain  // beta = K0 (1 + (m-1) P/K0)(1 + m P/K0) (3.28): tangent, true strain
 };
 
 enum class AirModel {
   kNone,        // beta_e = liquid modulus
-  kCho,         // effective modulus with entrained air (3.49)
-  kChoExp       // the variant keeping exp(-P/beta_l) (3.48)
+  kCho,         // effective modulus with entrained air (3.49, Cho et al.)
+  kChoExp       // the variant keeping the liquid's compression exp(-P/beta_l) (3.48)
 };
 
 struct Fluid {
@@ -47,6 +50,7 @@ struct Fluid {
       case LiquidBulkModel::kConstant:
         return T(beta_l);
       case LiquidBulkModel::kSecant:
+        return K0 + m * p;
       case LiquidBulkModel::kTangent: {
         const T k = K0 + m * p;
         return k * k / K0;
@@ -57,7 +61,25 @@ struct Fluid {
     return T(beta_l);
   }
 
-  /// Effective bulk modulus at gauge pressure p (3.49, Cho et al.; 3.48 with exp(-P/beta_l)).
+  /// Relative liquid volume Vl/Vl0 at gauge pressure p: exp(-p/beta_l) for a constant
+  /// modulus (3.46), 1 - p/(K0 + m p) for the secant law (3.22) that all three
+  /// pressure-dependent models derive from.
+  template <typename T>
+  T LiquidVolumeRatio(const T& p) const {
+    if (liquid == LiquidBulkModel::kConstant) return exp(-p / beta_l);
+    return 1.0 - p / (K0 + m * p);
+  }
+
+  /// Effective bulk modulus at gauge pressure p with entrained air, R = Vg0/Vl0,
+  /// ratio = (1 + P/P0)^(1/gamma) (adiabatic air 3.40-3.44, beta_g = gamma (P + P0) 3.43):
+  ///   (3.49)  beta_e = beta_l (R + ratio) / (R beta_l/(gamma (P+P0)) + ratio)
+  ///   (3.48)  the same with ratio * exp(-P/beta_l) in place of ratio (liquid volume 3.46;
+  ///           for the pressure-dependent liquid models the relative volume 3.22).
+  /// beta_l is the liquid model's modulus at p. These are the printed forms.
+  /// Substituting (3.43), (3.44), (3.46) into (3.47) literally gives one more R in the
+  /// denominator, R (1 + beta_l/beta_g); the printed forms drop that R * 1 against
+  /// R beta_l/beta_g, a relative difference below beta_g/beta_l = gamma (P+P0)/beta_l
+  /// (4e-3 at 5 MPa; tested in fluid_test.cpp). R = 0 gives beta_l; P -> inf tends to beta_l.
   /// Below -0.9 P0 the pressure is clamped for the air term so that cavitating
   /// states stay finite while the solver iterates.
   template <typename T>
@@ -65,12 +87,9 @@ struct Fluid {
     const T bl = LiquidBulkModulus(p);
     if (air == AirModel::kNone || R == 0.0) return bl;
     const T pc = p < -0.9 * P0 ? T(-0.9 * P0) : p;
-    const T ratio = pow(1.0 + pc / P0, 1.0 / gamma);
-    if (air == AirModel::kCho) {
-      return bl * (R + ratio) / (R * bl / (gamma * (pc + P0)) + ratio);
-    }
-    const T e = exp(-pc / bl);
-    return bl * (R + ratio * e) / (R * bl / (gamma * (pc + P0)) + ratio * e);
+    T ratio = pow(1.0 + pc / P0, 1.0 / gamma);
+    if (air == AirModel::kChoExp) ratio = ratio * LiquidVolumeRatio(pc);
+    return bl * (R + ratio) / (R * bl / (gamma * (pc + P0)) + ratio);
   }
 };
 

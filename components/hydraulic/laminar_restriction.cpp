@@ -13,6 +13,7 @@ double Conductance(const core::Parameters& p) {
   if (g) return p.Real("G");
   if (!p.Given("L") || !p.Given("d")) p.Fail(p.Given("L") ? "d" : "L", "a pipe needs both L and d");
   const double d = p.Real("d");
+  if (!(p.Real("L") > 0.0)) p.Fail("L", "must be positive");
   return std::numbers::pi * d * d * d * d / (128.0 * p.fluid().Mu() * p.Real("L"));
 }
 }  // namespace

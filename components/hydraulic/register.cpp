@@ -6,6 +6,7 @@
 #include "components/hydraulic/orifice.hpp"
 #include "components/hydraulic/piston.hpp"
 #include "components/hydraulic/pressure_source.hpp"
+#include "components/hydraulic/servo_valve.hpp"
 #include "components/hydraulic/tank.hpp"
 #include "components/hydraulic/volume.hpp"
 #include "components/hydraulic/accumulator.hpp"
@@ -28,6 +29,7 @@ void RegisterHydraulic(core::Registry& r) {
   r.Add<hydraulic::Volume>();
   r.Add<hydraulic::LaminarRestriction>();
   r.Add<hydraulic::Orifice>();
+  r.Add<hydraulic::ServoValve>();
   r.Add<hydraulic::Piston>();
   r.Add<hydraulic::Chamber>();
   r.Add<hydraulic::Accumulator>();

@@ -1,0 +1,14 @@
+#include "components/register.hpp"
+#include "components/sensor/force.hpp"
+#include "components/sensor/position.hpp"
+#include "components/sensor/pressure.hpp"
+
+namespace hydromech {
+
+void RegisterSensor(core::Registry& r) {
+  r.Add<sensor::Pressure>();
+  r.Add<sensor::Position>();
+  r.Add<sensor::Force>();
+}
+
+}  // namespace hydromech

@@ -1,0 +1,64 @@
+#pragma once
+#include "core/component.hpp"
+
+namespace hydromech::signal {
+
+/// PID controller in parallel form with output limits, back-calculation anti-windup
+/// and a first-order filter on the derivative:
+///   e = r - m,  D = kd/Tf (e - x_f),  Tf x_f' = e - x_f   (so D = kd s/(Tf s + 1) e)
+///   v = kp e + I + D,  y = clamp(v, y_min, y_max)
+///   I' = ki e + (y - v)/Tt                               (back-calculation, Astrom-Hagglund)
+/// Internal states: I (integral part, starts at I0) and x_f (filter state, starts at 0).
+/// With ki = 0 there is no integrator: I = I0 (a constant bias). With kd = 0 the filter
+/// is algebraic (x_f = e) and D = 0. Tt defaults to Ti = kp/ki without and sqrt(Ti Td),
+/// Td = kd/kp, with a derivative part; Tt = inf disables the anti-windup. The limits are
+/// a plain clamp (kinks, no regularisation); the tracking term keeps I bounded while the
+/// output saturates.
+class Pid final : public core::Component<Pid> {
+ public:
+  enum { kR, kM, kY };
+  enum { kI, kFilter };
+  static inline const core::Declaration kDeclaration{
+      .type = "signal.PID",
+      .doc = "PID: y = clamp(kp e + I + D, y_min, y_max), e = r - m, I' = ki e + (y - v)/Tt "
+             "(back-calculation anti-windup), D = kd s/(Tf s + 1) e.",
+      .ports = {{"r", core::Domain::kSignalIn, "reference (set point)"},
+                {"m", core::Domain::kSignalIn, "measurement"},
+                {"y", core::Domain::kSignalOut, "controller output"}},
+      .params = {{"kp", "", "proportional gain", 1.0},
+                 {"ki", "", "integral gain [1/s]", 0.0},
+                 {"kd", "", "derivative gain [s]", 0.0},
+                 {"Tf", "s", "derivative filter time constant (needed when kd != 0)", core::kRequired, 0.0,
+                  core::kInf, core::ParamKind::kReal, "", true},
+                 {"Tt", "s", "anti-windup tracking time constant (default Ti or sqrt(Ti Td))", core::kRequired, 0.0,
+                  core::kInf, core::ParamKind::kReal, "", true},
+                 {"y_min", "", "lower output limit", -core::kInf},
+                 {"y_max", "", "upper output limit", core::kInf},
+                 {"I0", "", "start value of the integral part", 0.0}},
+      .vars = {{"I", "", "integral part", 1.0}, {"x_f", "", "derivative filter state (lagged error)", 1.0}}};
+
+  explicit Pid(const core::Parameters& p);
+
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    const T e = x.in(kR) - x.in(kM);
+    const T& integral = x.var(kI);
+    const T& filter = x.var(kFilter);
+    const T d = derivative_ ? kd_ / Tf_ * (e - filter) : T(0.0);
+    const T v = kp_ * e + integral + d;
+    const T y = Clamp(v, y_min_, y_max_);
+    eq.output(kY) = x.in(kY) - y;
+    eq.internal(kI) = integrate_ ? x.var_dot(kI) - ki_ * e - (y - v) / Tt_ : integral - I0_;
+    eq.internal(kFilter) = derivative_ ? Tf_ * x.var_dot(kFilter) - (e - filter) : filter - e;
+  }
+  void Start(double* y, double* yp) const override;
+  double OutputNominal(int) const override;  // the larger finite output limit
+
+  double tracking_time() const { return Tt_; }
+
+ private:
+  double kp_, ki_, kd_, Tf_, Tt_, y_min_, y_max_, I0_;
+  bool integrate_, derivative_;
+};
+
+}  // namespace hydromech::signal

@@ -1,0 +1,13 @@
+#include "components/signal/saturation.hpp"
+
+#include "components/signal/periodic.hpp"
+
+namespace hydromech::signal {
+
+Saturation::Saturation(const core::Parameters& p) : Component(p), lower_(p.Real("lower")), upper_(p.Real("upper")) {
+  if (!(lower_ < upper_)) p.Fail("upper", "must be above lower");
+}
+
+double Saturation::OutputNominal(int) const { return LimitNominal(lower_, upper_); }
+
+}  // namespace hydromech::signal
