@@ -344,7 +344,7 @@ int FrequencyResponse(const std::vector<std::string>& args) {
   if (!a.plot.empty()) {
     const std::string title = a.title.empty() ? a.input + " -> " + a.output : a.title;
     std::string script;
-    script += "set terminal pngcairo size 1000,800 font 'sans,10'\n";
+    script += "set terminal pngcairo size 1000,800 font 'sans,10' noenhanced\n";
     script += "set output '" + a.plot + ".tmp'\n";
     script += "set datafile separator ','\nset grid\nset logscale x\nset key off\n";
     script += "set multiplot layout 2,1 title '" + title + "'\n";

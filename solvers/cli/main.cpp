@@ -33,6 +33,7 @@ constexpr const char* kUsage =
     "  hydromech components [--json | --markdown]\n"
     "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
     "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
+    "                [--frequencies F1,F2,...] [--plot bode.png] [--title T] [--at steady|T] [--set ...]\n"
     "exit codes: 0 success, 2 bad input, 3 solver failure\n";
 
 double ParseTime(const std::string& flag, const std::string& text, const char* unit) {

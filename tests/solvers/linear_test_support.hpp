@@ -15,10 +15,11 @@ struct Linearised {
   solvers::DescriptorSystem sys;
 };
 
-/// The steady state (at_time < 0) or the state at at_time, inputs: signals, outputs: probes.
-inline Linearised LinearizeNetlist(const std::string& json, const std::vector<std::string>& inputs,
-                                   const std::vector<std::string>& outputs, double at_time = -1.0) {
-  Linearised l{Load(json), {}};
+/// The steady state (at_time < 0) or the state at at_time, inputs: signals, outputs: probes
+/// or the netlist's output aliases.
+inline Linearised LinearizeLoaded(netlists::LoadedNetlist loaded, const std::vector<std::string>& inputs,
+                                  const std::vector<std::string>& outputs, double at_time = -1.0) {
+  Linearised l{std::move(loaded), {}};
   const core::Network& net = *l.net.network;
   double t = 0.0;
   std::vector<double> y, yp;
@@ -32,13 +33,33 @@ inline Linearised LinearizeNetlist(const std::string& json, const std::vector<st
   }
   for (const std::string& out : outputs) {
     std::vector<double> c, cd;
-    solvers::OutputRow(net, net.FindProbe(out), l.sys, 1.0, c, cd);
+    core::Network::Probe probe = {};
+    double scale = 1.0;
+    bool alias = false;
+    for (size_t i = 0; i < l.net.outputs.size() && !alias; ++i) {
+      if (l.net.outputs[i].name != out) continue;
+      probe = l.net.probes[i];
+      scale = l.net.outputs[i].scale;
+      alias = true;
+    }
+    solvers::OutputRow(net, alias ? probe : net.FindProbe(out), l.sys, scale, c, cd);
     l.sys.C.push_back(c);
     l.sys.C_dot.push_back(cd);
     l.sys.output_names.push_back(out);
   }
   l.sys.D.assign(outputs.size(), std::vector<double>(inputs.size(), 0.0));
   return l;
+}
+
+inline Linearised LinearizeNetlist(const std::string& json, const std::vector<std::string>& inputs,
+                                   const std::vector<std::string>& outputs, double at_time = -1.0) {
+  return LinearizeLoaded(Load(json), inputs, outputs, at_time);
+}
+
+/// A netlist file (relative paths such as "extends" resolve against its folder).
+inline Linearised LinearizeFile(const std::string& path, const std::vector<netlists::Override>& overrides,
+                                const std::vector<std::string>& inputs, const std::vector<std::string>& outputs) {
+  return LinearizeLoaded(netlists::LoadNetlistFile(path, overrides, DefaultRegistry()), inputs, outputs);
 }
 
 /// The single-input single-output response at the frequencies f.
