@@ -60,7 +60,7 @@ void Accumulator::Start(double* y, double* yp) const {
     if (thermal_) y[2] = 1.0;
     return;
   }
-  if (g_in_ == 0.0) y[kA] = p0_;  // with an inlet resistance p0 is the liquid's pressure, not the port's
+  y[kA] = p0_;  // with G_in p0 is the liquid's pressure; the port's start value is then only a guess
   if (!thermal_) {
     y[1] = VolumeAt(p0_);
     return;

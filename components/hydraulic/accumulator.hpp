@@ -77,10 +77,13 @@ class Accumulator final : public core::Component<Accumulator> {
     const T& v_l = x.var(0);
     const T phi = thermal_ ? x.var(1) : T(1.0);
     const T p_l = LiquidPressure(v_l, phi);
-    eq.through(kA) = x.var_dot(0);
     if (g_in_ > 0.0) {
-      eq.internal(0) = (x.var_dot(0) - g_in_ * (x.across(kA) - p_l)) / (g_in_ * 1e5);
+      // The neck flow is the port's flow: the node sees the conductance G_in.
+      const T q = g_in_ * (x.across(kA) - p_l);
+      eq.through(kA) = q;
+      eq.internal(0) = (x.var_dot(0) - q) / (g_in_ * 1e5);
     } else {
+      eq.through(kA) = x.var_dot(0);
       eq.internal(0) = (x.across(kA) - p_l) / 1e5;
     }
     if (thermal_) {

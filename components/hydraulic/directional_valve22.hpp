@@ -69,8 +69,9 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
     eq.through(kA) = q;
     eq.through(kB) = -q;
   }
+  // No MayDepend override: the command enters as a switch (zero derivative), but the
+  // declared pattern must keep it, or the network would think nobody reads it.
   void Start(double* y, double* yp) const override;
-  bool MayDepend(int r, int c) const override { return !(c == kCmd); }  // the command enters as a switch
 
   static constexpr double kRampBand = 0.01;
 

@@ -18,7 +18,7 @@ Pump::Pump(const core::Parameters& p)
 }
 
 void Pump::Start(double* y, double*) const {
-  if (tau_ > 0.0) y[2] = eps0_;
+  if (tau_ > 0.0) y[3] = eps0_;
 }
 
 }  // namespace hydromech::hydraulic

@@ -12,19 +12,23 @@ namespace hydromech::hydraulic {
 ///   eps_ss(dp) = 1 - X_s((dp - p_set + p_band) / p_band)   (full flow up to p_set - p_band, none at p_set;
 ///                                                            X_s the C1 smoothing 3.2a)
 ///   tau deps/dt = eps_ss(dp) - eps                          (tau = 0: eps = eps_ss, no swash-plate lag)
-///   q_out = q_max eps - G_leak dp,   G_leak = (1 - eta_v) q_max / p_set unless given
+///   q_out = q_max n eps - G_leak dp,   G_leak = (1 - eta_v) q_max / p_set unless given
+/// n is the optional signal input speed (drive speed / nominal speed, 1 when not
+/// connected): a stopping motor (an emergency stop) ramps it to 0.
 /// Ports: p delivers q_out (through(p) = -q_out), t supplies it (through(t) = q_out).
 class Pump final : public core::Component<Pump> {
  public:
-  enum { kP, kT };
+  enum { kP, kT, kSpeed };
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Pump",
       .doc = "Variable-displacement pressure-compensated pump, flow source (thesis 2.1): displacement fraction eps, "
              "tau deps/dt = eps_ss - eps with eps_ss = 1 - X_s((p_p - p_t - p_set + p_band)/p_band) (full flow "
              "below p_set - p_band, deadhead at p_set; tau = 0: algebraic), delivered flow "
-             "q = q_max eps - G_leak (p_p - p_t) (drain leakage, G_leak = (1 - eta_v) q_max/p_set by default).",
+             "q = q_max n eps - G_leak (p_p - p_t) (drain leakage, G_leak = (1 - eta_v) q_max/p_set by default; "
+             "n = the optional input speed, relative drive speed, 1 when unconnected).",
       .ports = {{"p", core::Domain::kHydraulic, "pressure port (delivers the flow)"},
-                {"t", core::Domain::kHydraulic, "suction / drain (tank)"}},
+                {"t", core::Domain::kHydraulic, "suction / drain (tank)"},
+                {"speed", core::Domain::kSignalIn, "relative drive speed n (1 = nominal)", true}},
       .params = {{"q_max", "m^3/s", "maximum geometric flow (displacement x speed)", core::kRequired, 0.0},
                  {"p_set", "Pa", "compensator setting (deadhead pressure rise)", core::kRequired, 0.0},
                  {"p_band", "Pa", "regulation band: full flow up to p_set - p_band", 5e5, 0.0},
@@ -46,7 +50,8 @@ class Pump final : public core::Component<Pump> {
     const T dp = x.across(kP) - x.across(kT);
     const T& eps = x.var(0);
     eq.internal(0) = tau_ * x.var_dot(0) - (SteadyFraction(dp) - eps);
-    const T q = q_max_ * eps - g_leak_ * dp;
+    const T n = Connected(kSpeed) ? x.in(kSpeed) : T(1.0);
+    const T q = q_max_ * n * eps - g_leak_ * dp;
     eq.through(kP) = -q;
     eq.through(kT) = q;
   }

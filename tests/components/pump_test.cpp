@@ -101,5 +101,28 @@ TEST(Pump, SwashPlateFollowsAFirstOrderLag) {
   }
 }
 
+TEST(Pump, SpeedInputScalesTheDisplacementFlow) {
+  // A stopping drive: n ramps from 1 to 0 over 0.1 s; q = q_max n eps - G p.
+  const auto net = testing::Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "n": {"type": "signal.Ramp", "params": {"offset": 1, "height": -1, "t_start": 0.1, "duration": 0.1}},
+      "pump": {"type": "hydraulic.Pump", "params": {"q_max": "40 l/min", "p_set": "150 bar"}},
+      "sys": {"type": "hydraulic.PressureSource", "params": {"p": "100 bar"}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["n.y", "pump.speed"], ["pump.p", "sys.a"], ["pump.t", "tank.a"]],
+    "simulation": {"t_end": 0.3, "rtol": 1e-9, "atol": 1e-9, "output_interval": "10 ms"},
+    "outputs": ["n.y", "sys.q"]
+  })");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  const double g = 0.02 * kQmax / kPset;
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    ASSERT_NEAR(-tr[1][i], kQmax * tr[0][i] - g * 100e5, 1e-9 * kQmax) << tr.t[i];
+  }
+  EXPECT_NEAR(tr[0][15], 0.5, 1e-12);
+  EXPECT_NEAR(-tr[1].back(), -g * 100e5, 1e-12);  // stopped: only the leakage flows back
+}
+
 }  // namespace
 }  // namespace hydromech
