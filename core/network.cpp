@@ -280,6 +280,14 @@ void Network::ProbeStructure() {
   }
   differential_.assign(n, 0.0);
   for (int j = 0; j < n; ++j) differential_[j] = has_derivative[j] ? 1.0 : 0.0;
+  struct_cols_.assign(n, {});
+  row_has_derivative_.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    struct_cols_[j].assign(pattern[j].begin(), pattern[j].end());
+    for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
+      if (nz_yp[k]) row_has_derivative_[row_index_[k]] = 1;
+    }
+  }
 
   for (int j = 0; j < num_nodes_; ++j) {
     if (pattern[j].empty()) {

@@ -71,6 +71,11 @@ class Network {
   Probe FindProbe(const std::string& name) const;
   double Evaluate(const Probe& probe, double t, const double* y, const double* yp) const;
 
+  /// Sampled structure (see ProbeStructure): rows of each column where dF/dy or
+  /// dF/dy' was nonzero, and whether a row depends on any y'.
+  const std::vector<std::vector<int>>& structural_columns() const { return struct_cols_; }
+  const std::vector<char>& row_has_derivative() const { return row_has_derivative_; }
+
   int num_instances() const { return static_cast<int>(instances_.size()); }
   const ComponentBase& component(int i) const { return *instances_[i].component; }
   double count(int i) const { return instances_[i].count; }
@@ -96,6 +101,8 @@ class Network {
   std::vector<std::string> var_names_, eq_names_, var_owners_;
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
+  std::vector<std::vector<int>> struct_cols_;
+  std::vector<char> row_has_derivative_;
   std::vector<Index> col_ptr_, row_index_;
   std::vector<std::vector<PortRef>> node_ports_;  // node -> its ports
   std::vector<std::vector<int>> port_node_;       // instance, port -> node

@@ -600,7 +600,7 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   if (root.contains("simulation")) {
     const Json& s = root["simulation"];
     if (!s.is_object()) throw InputError("simulation: expected an object");
-    CheckKeys(s, "simulation", {"t0", "t_end", "rtol", "atol", "output_interval", "init", "max_step"});
+    CheckKeys(s, "simulation", {"t0", "t_end", "rtol", "atol", "output_interval", "init", "max_step", "reduce"});
     const auto real = [&](const char* key, const char* unit, double& v) {
       if (s.contains(key)) v = RealValue(s.at(key), std::string("simulation.") + key, top, unit);
     };
@@ -610,6 +610,10 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
     real("atol", "1", out.simulation.atol);
     real("output_interval", "s", out.simulation.output_interval);
     real("max_step", "s", out.simulation.max_step);
+    if (s.contains("reduce")) {
+      if (!s["reduce"].is_boolean()) throw InputError("simulation.reduce: expected true or false, got " + Dump(s["reduce"]));
+      out.simulation.reduce = s["reduce"].get<bool>();
+    }
     if (s.contains("init")) {
       if (!s["init"].is_string() || (s["init"] != "steady" && s["init"] != "given")) {
         throw InputError("simulation.init: expected \"steady\" or \"given\", got " + Dump(s["init"]));

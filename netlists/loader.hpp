@@ -25,6 +25,7 @@ struct SimulationSettings {
   double output_interval = 1e-3;
   std::string init = "steady";  // steady | given
   double max_step = 0.0;
+  bool reduce = false;  // remove constants and dangling unknowns before integrating
 };
 
 struct OutputSpec {

@@ -6,11 +6,16 @@
 
 namespace hydromech::solvers {
 
-SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) {
+SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) { Allocate(net.size(), net.nnz()); }
+
+SundialsWorkspace::SundialsWorkspace(const core::ReducedDae& dae) : net_(dae.network()), dae_(&dae) {
+  Allocate(dae.size(), dae.nnz());
+}
+
+void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   if (SUNContext_Create(nullptr, &ctx_) != 0) throw core::SolverError("cannot create a SUNDIALS context");
-  const sunindextype n = net.size();
   template_ = N_VNew_Serial(n, ctx_);
-  matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(net.nnz(), 1), CSC_MAT, ctx_);
+  matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(nnz, 1), CSC_MAT, ctx_);
   klu_ = SUNLinSol_KLU(template_, matrix_, ctx_);
   if (template_ == nullptr || matrix_ == nullptr || klu_ == nullptr) {
     throw core::SolverError("cannot allocate the sparse matrix and KLU solver");
@@ -33,11 +38,23 @@ N_Vector SundialsWorkspace::NewVector() const {
 
 void SundialsWorkspace::FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha,
                                      double beta) const {
-  const auto& cp = net_.col_ptr();
-  const auto& ri = net_.row_index();
+  const auto& cp = dae_ ? dae_->col_ptr() : net_.col_ptr();
+  const auto& ri = dae_ ? dae_->row_index() : net_.row_index();
   std::copy(cp.begin(), cp.end(), SUNSparseMatrix_IndexPointers(J));
   std::copy(ri.begin(), ri.end(), SUNSparseMatrix_IndexValues(J));
-  net_.Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+  if (dae_) {
+    dae_->Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+  } else {
+    net_.Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+  }
+}
+
+void SundialsWorkspace::Residual(double t, const double* y, const double* yp, double* f) const {
+  if (dae_) {
+    dae_->Residual(t, y, yp, f);
+  } else {
+    net_.Residual(t, y, yp, f);
+  }
 }
 
 void CaptureSundialsError(int error_code, const char* module, const char* function, char* msg, void* user_data) {

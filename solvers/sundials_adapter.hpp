@@ -10,12 +10,15 @@
 #include <string>
 
 #include "core/network.hpp"
+#include "core/reduction.hpp"
 
 namespace hydromech::solvers {
 
 class SundialsWorkspace {
  public:
   explicit SundialsWorkspace(const core::Network& net);
+  /// For the integrator: the reduced DAE (constants and dangling unknowns removed).
+  explicit SundialsWorkspace(const core::ReducedDae& dae);
   ~SundialsWorkspace();
   SundialsWorkspace(const SundialsWorkspace&) = delete;
   SundialsWorkspace& operator=(const SundialsWorkspace&) = delete;
@@ -26,10 +29,14 @@ class SundialsWorkspace {
   SUNLinearSolver klu() const { return klu_; }
   /// Writes alpha dF/dy + beta dF/dy' into J, restoring the pattern first.
   void FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha, double beta) const;
+  void Residual(double t, const double* y, const double* yp, double* f) const;
+  int size() const { return dae_ ? dae_->size() : net_.size(); }
   const core::Network& network() const { return net_; }
 
  private:
+  void Allocate(sunindextype n, sunindextype nnz);
   const core::Network& net_;
+  const core::ReducedDae* dae_ = nullptr;
   SUNContext ctx_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver klu_ = nullptr;

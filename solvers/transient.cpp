@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 int IdaResidual(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
   const auto* ws = static_cast<const SundialsWorkspace*>(user);
-  ws->network().Residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+  ws->Residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   const double* f = N_VGetArrayPointer(r);
   for (sunindextype i = 0, n = N_VGetLength(r); i < n; ++i) {
     if (!std::isfinite(f[i])) return 1;  // recoverable: IDA retries with a smaller step
@@ -55,9 +56,10 @@ void Check(int flag, const char* what, const Ida& ida) {
   }
 }
 
-std::string DescribeFailure(const core::Network& net, const Ida& ida, const SundialsWorkspace& ws, int flag,
+std::string DescribeFailure(const core::ReducedDae& dae, const Ida& ida, const SundialsWorkspace& ws, int flag,
                             double t) {
-  const int n = net.size();
+  const core::Network& net = dae.network();
+  const int n = dae.size();
   N_Vector weights = ws.NewVector();
   N_Vector errors = ws.NewVector();
   IDAGetErrWeights(ida.get(), weights);
@@ -74,7 +76,8 @@ std::string DescribeFailure(const core::Network& net, const Ida& ida, const Sund
   if (!ida.error().empty()) msg << "\n  " << ida.error();
   msg << "\n  variables with the largest weighted local error:";
   for (int k = 0; k < std::min(n, 5); ++k) {
-    msg << "\n    " << net.variable_names()[order[k]] << " (" << net.variable_owners(order[k])
+    const int j = dae.variables()[order[k]];
+    msg << "\n    " << net.variable_names()[j] << " (" << net.variable_owners(j)
         << "): weighted error " << werr[order[k]];
   }
   return msg.str();
@@ -100,21 +103,35 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
   const auto wall_start = std::chrono::steady_clock::now();
   if (!(options.t_end > options.t0)) throw core::InputError("simulation.t_end: must be after t0");
   if (!(options.output_interval > 0.0)) throw core::InputError("simulation.output_interval: must be positive");
-  const int n = net.size();
   SolverStats stats;
+  std::vector<double> y0_full, yp0_full;
+  InitialState(net, options, y0_full, yp0_full, &stats);
+  // A network the reduction settles completely (a source, an orifice, a tank) has
+  // nothing to integrate: keep it whole so IDA has its time axis.
+  std::optional<core::ReducedDae> reduced(std::in_place, net, options.t0, y0_full, options.reduce);
+  if (reduced->size() == 0) reduced.emplace(net, options.t0, y0_full, false);
+  const core::ReducedDae& dae = *reduced;
+  const int n = dae.size();
   stats.unknowns = n;
-  stats.nonzeros = net.nnz();
-  std::vector<double> y0, yp0;
-  InitialState(net, options, y0, yp0, &stats);
+  stats.nonzeros = dae.nnz();
+  stats.eliminated = net.size() - n;
+  std::vector<double> y0(n), yp0(n);
+  dae.Reduce(y0_full.data(), y0.data());
+  dae.Reduce(yp0_full.data(), yp0.data());
+  std::vector<double> y_full(net.size()), yp_full(net.size());
+  const auto emit = [&](double t, const double* yr, const double* ypr) {
+    dae.Expand(t, yr, ypr, y_full.data(), yp_full.data());
+    output(t, y_full.data(), yp_full.data());
+  };
 
-  SundialsWorkspace ws(net);
+  SundialsWorkspace ws(dae);
   N_Vector y = ws.NewVector(), yp = ws.NewVector(), atol = ws.NewVector(), id = ws.NewVector();
   N_Vector yout = ws.NewVector(), ypout = ws.NewVector();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
   std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(yp));
   for (int j = 0; j < n; ++j) {
-    N_VGetArrayPointer(atol)[j] = options.atol * net.nominal()[j];
-    N_VGetArrayPointer(id)[j] = net.differential()[j];
+    N_VGetArrayPointer(atol)[j] = options.atol * dae.nominal()[j];
+    N_VGetArrayPointer(id)[j] = dae.differential()[j];
   }
 
   Ida ida(ws);
@@ -188,6 +205,7 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
   };
 
   double t = options.t0;
+  long tiny_steps = 0;
   std::vector<double> segment_ends;
   for (double b : breaks) {
     if (b > options.t0 + t_eps && b < options.t_end - t_eps) segment_ends.push_back(b);
@@ -197,7 +215,7 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
     consistent_ic(options.t0, segment_ends.front());
   }
   algebraic_derivatives(options.t0, segment_ends.front());
-  output(options.t0, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
+  emit(options.t0, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
   k_out = 1;
 
   for (size_t s = 0; s < segment_ends.size(); ++s) {
@@ -207,12 +225,21 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
     Check(IDASetStopTime(mem, tb), "IDASetStopTime", ida);
     while (t < tb - t_eps) {
       const int flag = IDASolve(mem, tb, &t, y, yp, IDA_ONE_STEP);
-      if (flag < 0) throw core::SolverError(DescribeFailure(net, ida, ws, flag, t));
+      if (flag < 0) throw core::SolverError(DescribeFailure(dae, ida, ws, flag, t));
+      // IDA does not fail when its step collapses to round-off without an error-test or
+      // convergence failure in one step: stop rather than spin.
+      double h_last = 0.0;
+      IDAGetLastStep(mem, &h_last);
+      tiny_steps = std::abs(h_last) < 1e-13 * std::max(1.0, std::abs(t)) ? tiny_steps + 1 : 0;
+      if (tiny_steps > 1000) {
+        throw core::SolverError(DescribeFailure(dae, ida, ws, 0, t) +
+                                "\n  the step size collapsed to " + std::to_string(h_last) + " s");
+      }
       while (k_out < n_out && out_time(k_out) <= t + t_eps) {
         const double to = std::min(out_time(k_out), t);
         Check(IDAGetDky(mem, to, 0, yout), "IDAGetDky", ida);
         Check(IDAGetDky(mem, to, 1, ypout), "IDAGetDky", ida);
-        output(to, N_VGetArrayPointer(yout), N_VGetArrayPointer(ypout));
+        emit(to, N_VGetArrayPointer(yout), N_VGetArrayPointer(ypout));
         ++k_out;
       }
       if (progress) progress(t);
@@ -226,7 +253,7 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
       ++stats.reinitialisations;
     }
   }
-  if (end_extra) output(options.t_end, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
+  if (end_extra) emit(options.t_end, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
 
   accumulate();
   stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

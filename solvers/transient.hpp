@@ -20,6 +20,10 @@ struct SimulationOptions {
   double output_interval = 1e-3;
   InitMode init = InitMode::kSteady;
   double max_step = 0.0;  // 0: no limit
+  /// Remove constants and dangling algebraic unknowns before integrating
+  /// (core/reduction.hpp). Off by default: at tight absolute tolerances IDA's step
+  /// has been seen to collapse on the reduced brake system where the full one passes.
+  bool reduce = false;
 };
 
 struct SolverStats {
@@ -33,8 +37,9 @@ struct SolverStats {
   long reinitialisations = 0;  // at breakpoints
   long steady_iterations = 0;
   double wall_seconds = 0.0;
-  int unknowns = 0;
+  int unknowns = 0;    // integrated
   long nonzeros = 0;
+  int eliminated = 0;  // unknowns settled by the reduction
 };
 
 /// Called at every output time with the interpolated y and y'.

@@ -48,6 +48,7 @@ inline solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) 
   o.output_interval = net.simulation.output_interval;
   o.init = net.simulation.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
   o.max_step = net.simulation.max_step;
+  o.reduce = net.simulation.reduce;
   return o;
 }
 

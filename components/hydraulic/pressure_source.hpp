@@ -27,6 +27,8 @@ class PressureSource final : public core::Component<PressureSource> {
     eq.through(kA) = -x.var(0);
   }
   void Start(double* y, double* yp) const override;
+  // Slots: a, p_in, q. The pressure equation reads p_a (and p_in); the port's flow is q.
+  bool MayDepend(int r, int c) const override { return r == kA ? c == 2 : c != 2; }
 
  private:
   double p_;

@@ -21,6 +21,8 @@ class Tank final : public core::Component<Tank> {
     eq.through(0) = -x.var(0);
   }
   void Start(double* y, double* yp) const override;
+  // The pressure equation reads p only; the port's flow is q only.
+  bool MayDepend(int r, int c) const override { return r == 0 ? c == 1 : c == 0; }
 
  private:
   double p_;

@@ -21,6 +21,8 @@ class Fixed final : public core::Component<Fixed> {
     eq.through(0) = -x.var(0);
   }
   void Start(double* y, double*) const override { y[0] = s0_; }
+  // The position equation reads s only; the reaction is f only.
+  bool MayDepend(int r, int c) const override { return r == 0 ? c == 1 : c == 0; }
 
  private:
   double s0_;

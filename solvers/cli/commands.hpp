@@ -16,6 +16,7 @@ struct RunArguments {
   std::string init;
   std::string stats_json;
   bool quiet = false;
+  bool reduce = false;
 };
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);

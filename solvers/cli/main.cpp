@@ -29,7 +29,7 @@ namespace {
 constexpr const char* kUsage =
     "usage:\n"
     "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--t-end T] [--rtol R]\n"
-    "                [--output a,b,...] [--init steady|given] [--stats-json FILE] [--quiet]\n"
+    "                [--output a,b,...] [--init steady|given] [--stats-json FILE] [--reduce] [--quiet]\n"
     "  hydromech components [--json | --markdown]\n"
     "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
     "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
@@ -65,6 +65,7 @@ int Run(const std::vector<std::string>& args) {
   opt.atol = net.simulation.atol;
   opt.output_interval = net.simulation.output_interval;
   opt.max_step = net.simulation.max_step;
+  opt.reduce = a.reduce || net.simulation.reduce;
   const std::string init = a.init.empty() ? net.simulation.init : a.init;
   if (init != "steady" && init != "given") throw core::InputError("--init: expected steady or given, got " + init);
   opt.init = init == "steady" ? solvers::InitMode::kSteady : solvers::InitMode::kGiven;
@@ -137,12 +138,12 @@ int Run(const std::vector<std::string>& args) {
   csv.Commit();
   if (!a.quiet) {
     std::fprintf(stderr,
-                 "%s: t = %g..%g s, %d unknowns, %ld nonzeros\n"
+                 "%s: t = %g..%g s, %d unknowns integrated (%d settled by the reduction), %ld nonzeros\n"
                  "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
                  "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
                  "breakpoint re-initialisations %ld\n"
                  "  wall time %.4f s\nwrote %s\n",
-                 net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.nonzeros, stats.steps,
+                 net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.eliminated, stats.nonzeros, stats.steps,
                  stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
                  stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.wall_seconds,
                  out_path.c_str());
@@ -200,6 +201,8 @@ RunArguments ParseRunArguments(const std::vector<std::string>& args) {
       a.init = value();
     } else if (s == "--stats-json") {
       a.stats_json = value();
+    } else if (s == "--reduce") {
+      a.reduce = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {

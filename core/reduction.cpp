@@ -1,0 +1,188 @@
+#include "core/reduction.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace hydromech::core {
+
+ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>& y_start, bool enabled)
+    : net_(net), constant_value_(net.size(), std::nan("")) {
+  const int n = net.size();
+  y_.assign(n, 0.0);
+  yp_.assign(n, 0.0);
+  f_.assign(n, 0.0);
+  values_.assign(net.nnz(), 0.0);
+  // Structure by rows, from the declared pattern (MayDepend): the sampled one could
+  // miss a dependence that a piecewise law has only in some regions.
+  std::vector<std::vector<int>> row_cols(n), col_rows(n);
+  for (int j = 0; j < n; ++j) {
+    for (Index k = net.col_ptr()[j]; k < net.col_ptr()[j + 1]; ++k) {
+      row_cols[net.row_index()[k]].push_back(j);
+      col_rows[j].push_back(static_cast<int>(net.row_index()[k]));
+    }
+  }
+  std::vector<char> var_on(n, 1), row_on(n, 1);
+  std::vector<double> y = y_start;
+  const auto row_value = [&](double t, int r) {
+    net.Residual(t, y.data(), yp_.data(), f_.data());
+    return f_[r];
+  };
+  const auto active_cols = [&](int r) {
+    std::vector<int> c;
+    for (int j : row_cols[r]) {
+      if (var_on[j]) c.push_back(j);
+    }
+    return c;
+  };
+  // Constants come only from internal equations of components without signal ports or
+  // breakpoints (tanks, fixed flanges, constant sources): inputs may vary in time in ways
+  // that samples of t cannot prove absent.
+  std::vector<char> time_free_row(n, 0);
+  for (int i = 0; i < net.num_instances(); ++i) {
+    const ComponentBase& c = net.component(i);
+    bool free = true;
+    for (int p = 0; p < c.num_ports(); ++p) free &= IsPhysical(c.declaration().ports[p].domain) || !c.Connected(p);
+    std::vector<double> bp;
+    c.Breakpoints(t0, t0, bp);  // a source with a breakpoint at its start varies in time
+    free &= bp.empty() && enabled;
+    if (!free) continue;
+    for (int k = 0; k < c.num_vars(); ++k) {
+      const int j = net.LocalVariable(i, c.num_ports() + k);
+      if (j >= 0) time_free_row[j] = 1;  // internal row index = its variable's index
+    }
+  }
+  bool changed = enabled;
+  while (changed) {
+    changed = false;
+    // Constants: one active unknown, linear, no y', no t.
+    for (int r = 0; r < n; ++r) {
+      if (!row_on[r] || net.row_has_derivative()[r] || !time_free_row[r]) continue;
+      const std::vector<int> c = active_cols(r);
+      if (c.size() != 1) continue;
+      const int j = c[0];
+      if (net.differential()[j] != 0.0) continue;
+      const double h = net.nominal()[j], y0 = y[j];
+      const double f0 = row_value(t0, r);
+      y[j] = y0 + h;
+      const double f1 = row_value(t0, r);
+      y[j] = y0 + 2.0 * h;
+      const double f2 = row_value(t0, r);
+      y[j] = y0;
+      const double slope = (f1 - f0) / h;
+      const double scale = std::abs(f0) + std::abs(f1) + std::abs(f2);
+      if (slope == 0.0 || std::abs(f2 - 2.0 * f1 + f0) > 1e-12 * scale) continue;  // not linear
+      if (std::abs(row_value(t0 + 1.2345, r) - f0) > 1e-14 * scale ||
+          std::abs(row_value(t0 + 123.45, r) - f0) > 1e-14 * scale) {
+        continue;  // depends on time
+      }
+      y[j] = y0 - f0 / slope;
+      constant_value_[j] = y[j];
+      var_on[j] = row_on[r] = 0;
+      ++num_constants_;
+      changed = true;
+    }
+    // Dangling: an algebraic unknown read by one active row only.
+    for (int j = 0; j < n; ++j) {
+      if (!var_on[j] || net.differential()[j] != 0.0) continue;
+      int only = -1, count = 0;
+      for (int r : col_rows[j]) {
+        if (row_on[r]) {
+          only = r;
+          ++count;
+        }
+      }
+      if (count != 1) continue;
+      dangling_.push_back({only, j});
+      var_on[j] = row_on[only] = 0;
+      changed = true;
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    if (var_on[j]) vars_.push_back(j);
+    if (row_on[j]) rows_.push_back(j);
+  }
+  if (std::getenv("HYDROMECH_DEBUG_REDUCTION") != nullptr) {
+    for (int j = 0; j < n; ++j) {
+      const char* what = var_on[j] ? "integrated" : !std::isnan(constant_value_[j]) ? "constant" : "dangling";
+      std::fprintf(stderr, "reduction: %-40s %s\n", net.variable_names()[j].c_str(), what);
+    }
+  }
+  // Square by construction: each step removes one unknown and one row.
+  std::vector<int> reduced_row(n, -1);
+  for (size_t k = 0; k < rows_.size(); ++k) reduced_row[rows_[k]] = static_cast<int>(k);
+  col_ptr_.assign(vars_.size() + 1, 0);
+  for (size_t c = 0; c < vars_.size(); ++c) {
+    const int j = vars_[c];
+    nominal_.push_back(net.nominal()[j]);
+    differential_.push_back(net.differential()[j]);
+    for (Index k = net.col_ptr()[j]; k < net.col_ptr()[j + 1]; ++k) {
+      const int r = reduced_row[net.row_index()[k]];
+      if (r < 0) continue;
+      row_index_.push_back(r);
+      full_position_.push_back(k);
+    }
+    col_ptr_[c + 1] = static_cast<Index>(row_index_.size());
+  }
+  for (int j = 0; j < n; ++j) y_[j] = std::isnan(constant_value_[j]) ? y_start[j] : constant_value_[j];
+  for (const Dangling& d : dangling_) {
+    const auto begin = net.row_index().begin() + net.col_ptr()[d.var];
+    const auto end = net.row_index().begin() + net.col_ptr()[d.var + 1];
+    dangling_position_.push_back(std::lower_bound(begin, end, d.row) - net.row_index().begin());
+  }
+}
+
+void ReducedDae::Reduce(const double* y_full, double* yr) const {
+  for (size_t c = 0; c < vars_.size(); ++c) yr[c] = y_full[vars_[c]];
+}
+
+void ReducedDae::Scatter(const double* yr, const double* ypr) const {
+  for (size_t c = 0; c < vars_.size(); ++c) {
+    y_[vars_[c]] = yr[c];
+    yp_[vars_[c]] = ypr[c];
+  }
+}
+
+void ReducedDae::Residual(double t, const double* yr, const double* ypr, double* fr) const {
+  Scatter(yr, ypr);
+  net_.Residual(t, y_.data(), yp_.data(), f_.data());
+  for (size_t k = 0; k < rows_.size(); ++k) fr[k] = f_[rows_[k]];
+}
+
+void ReducedDae::Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta,
+                          double* values) const {
+  Scatter(yr, ypr);
+  net_.Jacobian(t, y_.data(), yp_.data(), alpha, beta, values_.data());
+  for (size_t k = 0; k < full_position_.size(); ++k) values[k] = values_[full_position_[k]];
+}
+
+void ReducedDae::SolveDangling(double t, double* y, const double* yp) const {
+  // Each dangling unknown from its row by Newton with the exact dF_row/dy_var; the
+  // rows are linear in it for sources, reactions and signal outputs (one step). Later
+  // removals may feed earlier rows: sweep twice.
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    for (size_t d = dangling_.size(); d-- > 0;) {
+      const Dangling& dg = dangling_[d];
+      for (int iter = 0; iter < 4; ++iter) {
+        net_.Residual(t, y, yp, f_.data());
+        net_.Jacobian(t, y, yp, 1.0, 0.0, values_.data());
+        const double slope = values_[dangling_position_[d]];
+        if (slope == 0.0 || !std::isfinite(slope)) break;
+        const double step = f_[dg.row] / slope;
+        y[dg.var] -= step;
+        if (std::abs(step) <= 1e-14 * std::max(std::abs(y[dg.var]), net_.nominal()[dg.var])) break;
+      }
+    }
+  }
+}
+
+void ReducedDae::Expand(double t, const double* yr, const double* ypr, double* y, double* yp) const {
+  Scatter(yr, ypr);
+  std::copy(y_.begin(), y_.end(), y);
+  std::copy(yp_.begin(), yp_.end(), yp);
+  SolveDangling(t, y, yp);
+  for (const Dangling& d : dangling_) y_[d.var] = y[d.var];  // next start guess
+}
+
+}  // namespace hydromech::core

@@ -1,0 +1,63 @@
+#pragma once
+// The DAE the integrator sees: the network's unknowns less those a symbolic
+// pre-pass settles without integration.
+//  - constant: a row that depends linearly on one unknown only, not on y' nor t
+//    (a tank's or a fixed flange's defining equation) fixes that unknown; both go.
+//  - dangling: an algebraic unknown that only one remaining row reads (a source's
+//    delivered flow, a fixed flange's reaction, a signal nobody reads) is computed
+//    from that row when an output needs it; both go.
+// The integrator's vector shrinks (17 -> 7 unknowns for the reduced brake system)
+// while the components and the network stay as they are: residual and Jacobian are
+// evaluated on the full vectors and the remaining rows and columns gathered.
+#include <vector>
+
+#include "core/network.hpp"
+
+namespace hydromech::core {
+
+class ReducedDae {
+ public:
+  using Index = Network::Index;
+
+  /// y_start: full start values (constants are solved from it).
+  ReducedDae(const Network& net, double t0, const std::vector<double>& y_start, bool enabled = true);
+
+  int size() const { return static_cast<int>(vars_.size()); }
+  int full_size() const { return net_.size(); }
+  const Network& network() const { return net_; }
+  /// Reduced index -> full variable index.
+  const std::vector<int>& variables() const { return vars_; }
+  const std::vector<double>& nominal() const { return nominal_; }
+  const std::vector<double>& differential() const { return differential_; }
+  const std::vector<Index>& col_ptr() const { return col_ptr_; }
+  const std::vector<Index>& row_index() const { return row_index_; }
+  Index nnz() const { return static_cast<Index>(row_index_.size()); }
+  int num_constants() const { return num_constants_; }
+  int num_dangling() const { return static_cast<int>(dangling_.size()); }
+
+  void Reduce(const double* y_full, double* yr) const;
+  /// Full vectors from reduced ones: constants filled in, dangling unknowns computed.
+  void Expand(double t, const double* yr, const double* ypr, double* y, double* yp) const;
+
+  void Residual(double t, const double* yr, const double* ypr, double* fr) const;
+  void Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta, double* values) const;
+
+ private:
+  void Scatter(const double* yr, const double* ypr) const;
+  void SolveDangling(double t, double* y, const double* yp) const;
+
+  const Network& net_;
+  std::vector<int> vars_, rows_;          // reduced -> full
+  std::vector<double> constant_value_;    // full; NaN unless constant
+  struct Dangling {
+    int row, var;
+  };
+  std::vector<Dangling> dangling_;        // in removal order
+  std::vector<Index> dangling_position_;  // full CSC position of (row, var)
+  std::vector<double> nominal_, differential_;
+  std::vector<Index> col_ptr_, row_index_, full_position_;  // reduced nnz -> full nnz
+  int num_constants_ = 0;
+  mutable std::vector<double> y_, yp_, f_, values_;
+};
+
+}  // namespace hydromech::core
