@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "netlists/loader.hpp"
+#include "solvers/transient.hpp"
 
 namespace hydromech::cli {
 
@@ -20,6 +21,9 @@ struct RunArguments {
 };
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);
+
+/// The solver options a netlist's "simulation" block asks for.
+solvers::SimulationOptions SimulationOptionsOf(const netlists::SimulationSettings& s);
 
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);

@@ -113,17 +113,7 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
   return a;
 }
 
-solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) {
-  solvers::SimulationOptions o;
-  o.t0 = net.simulation.t0;
-  o.t_end = net.simulation.t_end;
-  o.rtol = net.simulation.rtol;
-  o.atol = net.simulation.atol;
-  o.output_interval = net.simulation.output_interval;
-  o.init = net.simulation.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
-  o.max_step = net.simulation.max_step;
-  return o;
-}
+solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) { return SimulationOptionsOf(net.simulation); }
 
 /// The linearised system with one input and one output, as the CLI names them.
 struct Model {

@@ -59,13 +59,10 @@ int Run(const std::vector<std::string>& args) {
   RunArguments a = ParseRunArguments(args);
   netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
   solvers::SimulationOptions opt;
-  opt.t0 = net.simulation.t0;
-  opt.t_end = a.t_end ? *a.t_end : net.simulation.t_end;
-  opt.rtol = a.rtol ? *a.rtol : net.simulation.rtol;
-  opt.atol = net.simulation.atol;
-  opt.output_interval = net.simulation.output_interval;
-  opt.max_step = net.simulation.max_step;
-  opt.reduce = a.reduce || net.simulation.reduce;
+  opt = SimulationOptionsOf(net.simulation);
+  if (a.t_end) opt.t_end = *a.t_end;
+  if (a.rtol) opt.rtol = *a.rtol;
+  opt.reduce = opt.reduce || a.reduce;
   const std::string init = a.init.empty() ? net.simulation.init : a.init;
   if (init != "steady" && init != "given") throw core::InputError("--init: expected steady or given, got " + init);
   opt.init = init == "steady" ? solvers::InitMode::kSteady : solvers::InitMode::kGiven;
@@ -178,6 +175,19 @@ int Components(const std::vector<std::string>& args) {
 }
 
 }  // namespace
+
+solvers::SimulationOptions SimulationOptionsOf(const netlists::SimulationSettings& s) {
+  solvers::SimulationOptions o;
+  o.t0 = s.t0;
+  o.t_end = s.t_end;
+  o.rtol = s.rtol;
+  o.atol = s.atol;
+  o.output_interval = s.output_interval;
+  o.init = s.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
+  o.max_step = s.max_step;
+  o.reduce = s.reduce;
+  return o;
+}
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args) {
   RunArguments a;
