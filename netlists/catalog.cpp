@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace hydromech::netlists {
@@ -27,9 +30,42 @@ std::string PortKind(const core::PortDecl& p) {
   return k;
 }
 
+
+struct Subcircuit {
+  std::string file, name, description;
+  std::vector<std::pair<std::string, std::string>> ports, parameters;
+};
+
+/// The subcircuit files of a library folder, sorted by name; unreadable files are skipped.
+std::vector<Subcircuit> Subcircuits(const std::string& dir) {
+  std::vector<Subcircuit> out;
+  if (dir.empty() || !std::filesystem::is_directory(dir)) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    const auto j = nlohmann::ordered_json::parse(text.str(), nullptr, false, true);
+    if (j.is_discarded() || !j.is_object()) continue;
+    Subcircuit sc;
+    sc.file = entry.path().filename().string();
+    sc.name = j.value("name", entry.path().stem().string());
+    sc.description = j.value("description", "");
+    if (j.contains("ports")) {
+      for (const auto& [k, v] : j["ports"].items()) sc.ports.emplace_back(k, v.is_string() ? v.get<std::string>() : "");
+    }
+    if (j.contains("parameters")) {
+      for (const auto& [k, v] : j["parameters"].items()) sc.parameters.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
+    }
+    out.push_back(std::move(sc));
+  }
+  std::sort(out.begin(), out.end(), [](const Subcircuit& a, const Subcircuit& b) { return a.name < b.name; });
+  return out;
+}
+
 }  // namespace
 
-std::string CatalogText(const core::Registry& registry) {
+std::string CatalogText(const core::Registry& registry, const std::string& library_dir) {
   std::ostringstream s;
   for (const auto& [type, entry] : registry.entries()) {
     const core::Declaration& d = *entry.declaration;
@@ -44,10 +80,17 @@ std::string CatalogText(const core::Registry& registry) {
     if (d.uses_fluid) s << "  uses the netlist's fluid (\"fluid\": name)\n";
     s << "\n";
   }
+  for (const Subcircuit& sc : Subcircuits(library_dir)) {
+    s << sc.name << "  (subcircuit, netlists/library/" << sc.file << ")\n  " << sc.description << "\n  ports:\n";
+    for (const auto& [k, v] : sc.ports) s << "    " << k << "  -> " << v << "\n";
+    s << "  parameters:\n";
+    for (const auto& [k, v] : sc.parameters) s << "    " << k << " = " << v << "\n";
+    s << "\n";
+  }
   return s.str();
 }
 
-std::string CatalogJson(const core::Registry& registry) {
+std::string CatalogJson(const core::Registry& registry, const std::string& library_dir) {
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   for (const auto& [type, entry] : registry.entries()) {
     const core::Declaration& d = *entry.declaration;
@@ -82,10 +125,18 @@ std::string CatalogJson(const core::Registry& registry) {
     }
     all.push_back(c);
   }
+  for (const Subcircuit& sc : Subcircuits(library_dir)) {
+    nlohmann::ordered_json c{{"type", sc.name}, {"subcircuit", "netlists/library/" + sc.file}, {"doc", sc.description}};
+    c["ports"] = nlohmann::ordered_json::array();
+    for (const auto& [k, v] : sc.ports) c["ports"].push_back({{"name", k}, {"inner", v}});
+    c["parameters"] = nlohmann::ordered_json::array();
+    for (const auto& [k, v] : sc.parameters) c["parameters"].push_back({{"name", k}, {"default", v}});
+    all.push_back(c);
+  }
   return all.dump(2) + "\n";
 }
 
-std::string CatalogMarkdown(const core::Registry& registry) {
+std::string CatalogMarkdown(const core::Registry& registry, const std::string& library_dir) {
   std::ostringstream s;
   s << "# Component reference\n\n"
     << "Generated from the component declarations by `hydromech components --markdown`; do not edit by hand.\n"
@@ -114,6 +165,16 @@ std::string CatalogMarkdown(const core::Registry& registry) {
       s << "\n| variable | unit | description |\n|---|---|---|\n";
       for (const core::VarDecl& v : d.vars) s << "| `" << v.name << "` | " << v.unit << " | " << v.doc << " |\n";
     }
+  }
+  const std::vector<Subcircuit> subs = Subcircuits(library_dir);
+  if (!subs.empty()) s << "\n# Subcircuits (netlists/library)\n";
+  for (const Subcircuit& sc : subs) {
+    s << "\n## " << sc.name << "\n\n" << sc.description << " File `netlists/library/" << sc.file
+      << "`; use it with `\"subcircuits\": {\"" << sc.name << "\": \"library/" << sc.file << "\"}`.\n\n";
+    s << "| port | inner port |\n|---|---|\n";
+    for (const auto& [k, v] : sc.ports) s << "| `" << k << "` | `" << v << "` |\n";
+    s << "\n| parameter | default |\n|---|---|\n";
+    for (const auto& [k, v] : sc.parameters) s << "| `" << k << "` | " << v << " |\n";
   }
   return s.str();
 }

@@ -7,8 +7,10 @@
 
 namespace hydromech::netlists {
 
-std::string CatalogText(const core::Registry& registry);
-std::string CatalogJson(const core::Registry& registry);
-std::string CatalogMarkdown(const core::Registry& registry);
+/// library_dir: a folder of subcircuit files (netlists/library) listed after the
+/// component types; empty for none.
+std::string CatalogText(const core::Registry& registry, const std::string& library_dir = "");
+std::string CatalogJson(const core::Registry& registry, const std::string& library_dir = "");
+std::string CatalogMarkdown(const core::Registry& registry, const std::string& library_dir = "");
 
 }  // namespace hydromech::netlists

@@ -161,13 +161,23 @@ int Run(const std::vector<std::string>& args) {
   return 0;
 }
 
+/// netlists/library of the source tree the binary was built in (build/bin/hydromech).
+std::string LibraryDir() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const auto dir = exe.parent_path().parent_path().parent_path() / "netlists" / "library";
+  return std::filesystem::is_directory(dir) ? dir.string() : "";
+}
+
 int Components(const std::vector<std::string>& args) {
+  const std::string lib = LibraryDir();
   if (args.empty()) {
-    std::cout << netlists::CatalogText(DefaultRegistry());
+    std::cout << netlists::CatalogText(DefaultRegistry(), lib);
   } else if (args.size() == 1 && args[0] == "--json") {
-    std::cout << netlists::CatalogJson(DefaultRegistry());
+    std::cout << netlists::CatalogJson(DefaultRegistry(), lib);
   } else if (args.size() == 1 && args[0] == "--markdown") {
-    std::cout << netlists::CatalogMarkdown(DefaultRegistry());
+    std::cout << netlists::CatalogMarkdown(DefaultRegistry(), lib);
   } else {
     throw core::InputError("components: unexpected argument " + args[0] + " (expected --json or --markdown)");
   }

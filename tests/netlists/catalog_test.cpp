@@ -18,9 +18,16 @@ TEST(Catalog, DocsComponentsMdIsGeneratedFromTheDeclarations) {
   ASSERT_TRUE(in) << "docs/components.md is missing";
   std::stringstream file;
   file << in.rdbuf();
-  EXPECT_TRUE(file.str() == netlists::CatalogMarkdown(DefaultRegistry()))
+  EXPECT_TRUE(file.str() ==
+              netlists::CatalogMarkdown(DefaultRegistry(), std::string(HYDROMECH_SOURCE_DIR) + "/netlists/library"))
       << "docs/components.md is stale: regenerate it with\n"
          "  build/bin/hydromech components --markdown > docs/components.md";
+}
+
+TEST(Catalog, ComponentsCommandListsTheCaliperSubcircuit) {
+  const auto r = testing::RunCli("components");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("brake.CaliperHalf  (subcircuit, netlists/library/caliper_half.json)"), std::string::npos);
 }
 
 TEST(Catalog, EveryTypeHasDocPortsAndUnits) {
