@@ -58,6 +58,13 @@ struct ParamDecl {
   bool optional = false;             // may stay unset without a default (Parameters::Given)
 };
 
+/// A real parameter that may stay unset (no default; Parameters::Given says whether
+/// the netlist gave it): one of alternative parameterisations, or a start value.
+inline ParamDecl OptionalReal(std::string name, std::string unit, std::string doc, double lo = -kInf,
+                              double hi = kInf) {
+  return {std::move(name), std::move(unit), std::move(doc), kRequired, lo, hi, ParamKind::kReal, "", true};
+}
+
 struct VarDecl {
   std::string name;
   std::string unit;

@@ -48,9 +48,10 @@ SpoolAreas<T> ServoSpoolAreas(const T& x, double w, double x0, double k, double 
 double ServoLeakageCoefficient(double r);
 
 namespace detail {
+// Non-negative unless said otherwise.
 inline core::ParamDecl OptionalReal(const char* name, const char* unit, const char* doc, double lo = 0.0,
                                     double hi = core::kInf) {
-  return {name, unit, doc, core::kRequired, lo, hi, core::ParamKind::kReal, "", true};
+  return core::OptionalReal(name, unit, doc, lo, hi);
 }
 }  // namespace detail
 

@@ -30,7 +30,7 @@ core::ParamDecl SmoothingParam() {
   return {"f", "1", "smoothing factor of the opening (spec 3.2a)", 0.01, 0.0, 1.0};
 }
 core::ParamDecl OptionalParam(const char* name, const char* unit, const char* doc) {
-  return {name, unit, doc, core::kRequired, -core::kInf, core::kInf, core::ParamKind::kReal, "", true};
+  return core::OptionalReal(name, unit, doc);
 }
 
 double ReadMaxArea(const core::Parameters& p, const FlowLaw& law, double dp_nom) {

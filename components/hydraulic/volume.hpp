@@ -14,8 +14,7 @@ class Volume final : public core::Component<Volume> {
       .doc = "Lumped volume: (V / beta_e(p)) dp/dt = q (3.107), beta_e of the fluid (3.49).",
       .ports = {{"a", core::Domain::kHydraulic, "connection"}},
       .params = {{"V", "m^3", "fluid volume", core::kRequired, 0.0},
-                 {"p0", "Pa", "start pressure (init given)", core::kRequired, -core::kInf, core::kInf,
-                  core::ParamKind::kReal, "", true}},
+                 core::OptionalReal("p0", "Pa", "start pressure (init given)")},
       .uses_fluid = true};
 
   explicit Volume(const core::Parameters& p);

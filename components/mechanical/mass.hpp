@@ -11,8 +11,7 @@ class Mass final : public core::Component<Mass> {
       .doc = "Sliding mass m: v = ds/dt, m dv/dt = sum of the forces acting on its flange.",
       .ports = {{"flange", core::Domain::kTranslational, "the mass's position"}},
       .params = {{"m", "kg", "mass", core::kRequired, 0.0},
-                 {"s0", "m", "start position (init given)", core::kRequired, -core::kInf, core::kInf,
-                  core::ParamKind::kReal, "", true},
+                 core::OptionalReal("s0", "m", "start position (init given)"),
                  {"v0", "m/s", "start velocity (init given)", 0.0}},
       .vars = {{"v", "m/s", "velocity", 1e-2}}};
 
