@@ -6,7 +6,7 @@
 //  - dangling: an algebraic unknown that only one remaining row reads (a source's
 //    delivered flow, a fixed flange's reaction, a signal nobody reads) is computed
 //    from that row when an output needs it; both go.
-// The integrator's vector shrinks (17 -> 7 unknowns for the reduced brake system)
+// The integrator's vector shrinks (17 -> 8 unknowns for the reduced brake system)
 // while the components and the network stay as they are: residual and Jacobian are
 // evaluated on the full vectors and the remaining rows and columns gathered.
 #include <vector>
