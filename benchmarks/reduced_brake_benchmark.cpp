@@ -35,7 +35,7 @@ const netlists::LoadedNetlist& Netlist() {
   return net;
 }
 
-Run RunNetlist(double rtol) {
+Run RunNetlist(double rtol, bool reduce = false) {
   const netlists::LoadedNetlist& net = Netlist();
   size_t ip = 0, ix = 0;
   for (size_t k = 0; k < net.outputs.size(); ++k) {
@@ -47,6 +47,7 @@ Run RunNetlist(double rtol) {
   opt.rtol = rtol;
   opt.atol = rtol;
   opt.output_interval = kOutputInterval;
+  opt.reduce = reduce;
   Run run;
   const auto sink = [&](double t, const double* y, const double* yp) {
     run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp));
@@ -87,6 +88,19 @@ void BM_Scenario1(benchmark::State& state) {
 }
 
 BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
+
+// The optional reduction (8 integrated unknowns instead of 17); at rtol = atol = 1e-8 its step
+// collapses at the lining lift-off (docs/performance.md), so only 1e-4 and 1e-6.
+void BM_Scenario1Reduced(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  Run run;
+  for (auto _ : state) run = RunNetlist(rtol, true);
+  state.counters["steps"] = static_cast<double>(run.steps);
+  state.counters["jacobians"] = static_cast<double>(run.jacobians);
+  state.counters["err_p_bar"] = MaxError(run.p, Tight().p) * 1e-5;
+  state.counters["err_x_um"] = MaxError(run.x, Tight().x) * 1e6;
+}
+BENCHMARK(BM_Scenario1Reduced)->Name("netlist_reduced")->DenseRange(4, 6, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Scenario1, false)->Name("reference")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
 /// Keeps each run's time and counters to print the work-precision table at the end.
@@ -103,8 +117,10 @@ class TableReporter : public benchmark::ConsoleReporter {
     std::printf("\nwork-precision, scenario 1 (t = 0..%g s):\n", reference::kScenario1End);
     std::printf("%-6s | %12s %9s %6s %10s %9s | %12s %9s %6s %10s %9s | %6s\n", "rtol", "netlist ms", "steps", "jac",
                 "err p bar", "err x um", "reference ms", "steps", "jac", "err p bar", "err x um", "ratio");
+    for (const char* kind : {"netlist", "netlist_reduced"}) {
+    std::printf("%s:\n", kind);
     for (int e = 4; e <= 8; e += 2) {
-      const auto n = rows_.find("netlist/" + std::to_string(e));
+      const auto n = rows_.find(std::string(kind) + "/" + std::to_string(e));
       const auto r = rows_.find("reference/" + std::to_string(e));
       if (n == rows_.end() || r == rows_.end()) continue;
       const auto c = [](const auto& row, const char* k) { return static_cast<double>(row.second.counters.at(k)); };
@@ -112,6 +128,7 @@ class TableReporter : public benchmark::ConsoleReporter {
                   n->second.time, c(*n, "steps"), c(*n, "jacobians"), c(*n, "err_p_bar"), c(*n, "err_x_um"),
                   r->second.time, c(*r, "steps"), c(*r, "jacobians"), c(*r, "err_p_bar"), c(*r, "err_x_um"),
                   n->second.time / r->second.time);
+    }
     }
   }
 
