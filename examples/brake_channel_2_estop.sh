@@ -15,7 +15,7 @@ name=${NAME:-brake_channel_2_estop}
 title=${TITLE:-"Brake channel, emergency stop with prime application"}
 csv=$out/$name.csv
 t0=5
-$hm run examples/brake_channel_estop.json -o "$csv" --quiet "$@"
+$hm run "${NETLIST:-examples/brake_channel_estop.json}" -o "$csv" --quiet "$@"
 final=$(scripts/csv_metrics.sh at "$csv" F_clamp 10.9)
 p_final=$(scripts/csv_metrics.sh at "$csv" p_brake 10.9)
 t_touch=$(scripts/csv_metrics.sh when "$csv" F_clamp above 1 "$t0")

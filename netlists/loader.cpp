@@ -421,6 +421,7 @@ Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
   }
   Json merged = base;
   merged.erase("extends");
+  merged.erase("disconnect");
   for (const char* key : {"name", "description", "notes", "outputs"}) {
     if (root.contains(key)) merged[key] = root[key];
   }
@@ -431,6 +432,28 @@ Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
   }
   Json& conns = merged["connections"];
   if (!conns.is_array()) conns = Json::array();
+  // "disconnect": ports taken out of the base's nodes, so that an element can be
+  // inserted between them (a pipe between the valve block and the stand).
+  if (root.contains("disconnect")) {
+    if (!root["disconnect"].is_array()) throw InputError("disconnect: expected a list of \"instance.port\"");
+    for (const Json& port : root["disconnect"]) {
+      bool found = false;
+      Json kept = Json::array();
+      for (const Json& c : conns) {
+        Json node = Json::array();
+        for (const Json& q : c) {
+          if (q == port) {
+            found = true;
+          } else {
+            node.push_back(q);
+          }
+        }
+        if (node.size() > 1) kept.push_back(node);
+      }
+      if (!found) throw InputError("disconnect: " + Dump(port) + " is not connected in the base netlist");
+      conns = kept;
+    }
+  }
   if (root.contains("components")) {
     if (!root["components"].is_object()) throw InputError("components: expected an object");
     for (const auto& [name, comp] : root["components"].items()) {
@@ -508,8 +531,8 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
                               const core::Registry& registry, const std::string& base_dir) {
   Json root = ParseJson(text, source);
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
-  CheckKeys(root, "", {"name", "description", "version", "extends", "parameters", "fluids", "subcircuits",
-                       "components", "connections", "simulation", "outputs", "notes"});
+  CheckKeys(root, "", {"name", "description", "version", "extends", "disconnect", "parameters", "fluids",
+                       "subcircuits", "components", "connections", "simulation", "outputs", "notes"});
   root = ResolveExtends(std::move(root), base_dir, 0);
   ApplyOverrides(root, overrides);
 

@@ -99,5 +99,20 @@ TEST(BrakeChannel, EmergencyStopAppliesFastAndHoldsTheReliefPressure) {
   EXPECT_LT(std::abs(without.At("q_10", t0 + 0.02)), 1e-7);
 }
 
+// The same stop with 40 m of 16 mm pipe (LumpedLine, 20 segments) between the valve
+// block and the stand: the pipe's resistance and inertia delay the application, the end
+// state is the same.
+TEST(BrakeChannel, FortyMetresOfPipeDelayTheApplication) {
+  const ChannelRun direct = Simulate("examples/brake_channel_estop.json");
+  const ChannelRun piped = Simulate("examples/brake_channel_estop_pipe.json");
+  const double t0 = 5.0;
+  const double touch_direct = direct.When("F_clamp", 1.0, t0) - t0;
+  const double touch_piped = piped.When("F_clamp", 1.0, t0) - t0;
+  EXPECT_GT(touch_piped, 2.0 * touch_direct);
+  EXPECT_LT(touch_piped, 0.5);
+  EXPECT_NEAR(piped.At("F_clamp", 10.9), direct.At("F_clamp", 10.9), 0.05 * direct.At("F_clamp", 10.9));
+  EXPECT_NEAR(piped.At("x_piston", t0 - 0.01), -2e-3, 1e-5);  // released before the stop
+}
+
 }  // namespace
 }  // namespace hydromech

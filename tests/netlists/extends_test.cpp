@@ -61,3 +61,28 @@ TEST(Extends, DeletingAnUnknownComponentIsAnError) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// "disconnect" takes a port out of the base's node, so an element can go in between.
+TEST(Extends, DisconnectInsertsAnElementBetweenTwoPorts) {
+  testing::TempDir dir;
+  dir.Write("base.json", kBase);
+  const std::string derived = dir.Write("insert.json", R"({
+    "extends": "base.json",
+    "disconnect": ["vol.a"],
+    "components": {"r2": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}}},
+    "connections": [["r.b", "r2.a"], ["r2.b", "vol.a"]],
+    "outputs": ["vol.a.p", "r2.a.p"]})");
+  const auto net = netlists::LoadNetlistFile(derived, {}, DefaultRegistry());
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  // Two equal restrictions in series: at t = 0 the middle node is at P/2.
+  EXPECT_NEAR(tr[1][0], 5e5, 1.0);
+  EXPECT_NEAR(tr[0][0], 0.0, 1e-6);
+  const std::string bad = dir.Write("bad.json", R"({"extends": "base.json", "disconnect": ["vol.b"]})");
+  EXPECT_THROW(netlists::LoadNetlistFile(bad, {}, DefaultRegistry()), core::InputError);
+}
+
+}  // namespace
+}  // namespace hydromech
