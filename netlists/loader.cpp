@@ -179,7 +179,6 @@ struct Builder {
   std::vector<core::InstanceSpec> instances;
   std::map<std::string, int> instance_index;         // flattened name -> index
   std::map<std::string, std::string> exposed;        // "cal.p" -> "cal.piston.a"
-  std::vector<std::pair<std::string, std::string>> links;  // exposed port <-> inner port (merged nodes)
   std::vector<std::pair<std::vector<std::string>, std::string>> connections;  // flattened port names, path
 
   const core::Fluid& FluidFor(const Json& comp, const std::string& path, const std::string& inherited) {
@@ -548,7 +547,7 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
     }
   }
 
-  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}, {}};
+  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}};
   if (root.contains("fluids")) {
     if (!root["fluids"].is_object()) throw InputError("fluids: expected an object {name: {rho, nu, ...}}");
     for (const auto& [name, f] : root["fluids"].items()) b.fluids[name] = ParseFluid(name, f, "fluids." + name, top);
@@ -574,7 +573,6 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
 
   // Nodes: union of the connections, with the exposed ports of subcircuits merged into their inner port.
   std::vector<core::ConnectionSpec> conns;
-  std::map<std::pair<int, int>, std::string> seen;
   for (const auto& [ports, path] : b.connections) {
     core::ConnectionSpec spec;
     spec.path = path;
@@ -601,7 +599,6 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
         const auto& raw = b.connections[&spec - conns.data()].first[k];
         if (b.ResolveExposed(raw) != raw) through_exposed = true;
       }
-      for (const core::PortRef& r : merged[*target].ports) (void)r;
     }
     if (target && through_exposed) {
       for (const core::PortRef& r : spec.ports) {
