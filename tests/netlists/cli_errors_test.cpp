@@ -146,16 +146,23 @@ TEST(Cli, ComponentsListsTheCoreTypes) {
 namespace hydromech {
 namespace {
 
-// More accuracy than double precision can give: IDA fails; the message names
-// the time and the variables with their components, exit code 3, no CSV.
-TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
-  testing::TempDir dir;
-  dir.Write("t.json", R"({
+/// 10 bar source -> laminar restriction -> 1 L volume, starting empty; `tail` adds the
+/// simulation block and anything else.
+std::string ChargeThroughRestriction(const std::string& tail) {
+  return std::string(R"({
     "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
                    "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
                    "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
     "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
-    "simulation": {"t_end": 1, "output_interval": 0.1, "init": "given", "rtol": 1e-18, "atol": 1e-18}})");
+    )") + tail + "}";
+}
+
+// More accuracy than double precision can give: IDA fails; the message names
+// the time and the variables with their components, exit code 3, no CSV.
+TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
+  testing::TempDir dir;
+  dir.Write("t.json", ChargeThroughRestriction(R"("simulation": {"t_end": 1, "output_interval": 0.1, "init": "given", "rtol": 1e-18,
+                                              "atol": 1e-18})"));
   const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("solver failure: IDA failed at t = "), std::string::npos) << r.out;
@@ -166,13 +173,8 @@ TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
 
 TEST(Cli, OutputSelectionAndInitOverride) {
   testing::TempDir dir;
-  dir.Write("t.json", R"({
-    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
-                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
-                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
-    "connections": [["src.a", "r.a"], ["r.b", "vol.a"]],
-    "simulation": {"t_end": 0.1, "output_interval": 0.05, "init": "given"},
-    "outputs": [{"name": "p", "var": "vol.a.p"}]})");
+  dir.Write("t.json", ChargeThroughRestriction(R"("simulation": {"t_end": 0.1, "output_interval": 0.05, "init": "given"},
+                                              "outputs": [{"name": "p", "var": "vol.a.p"}])"));
   auto r = testing::RunCli("run t.json -o a.csv --output r.a.q,p --t-end 0.2 --quiet", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::string header;
