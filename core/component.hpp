@@ -72,6 +72,16 @@ struct VarDecl {
   double nominal = 1.0;  // magnitude: absolute tolerance = atol * nominal
 };
 
+/// A discrete mode of a component (docs/events.md): the branch of its residual that
+/// is held through an integration step (contact open/closed, stick/slip, at a limit).
+/// Each mode has one guard, a zero-crossing function that stays positive while the
+/// held mode is valid; the solver stops where it falls through zero and asks the
+/// component for the new mode (ComponentBase::OnEvent).
+struct ModeDecl {
+  std::string name;
+  std::string doc;
+};
+
 struct Declaration {
   std::string type;  // "hydraulic.Volume"
   std::string doc;   // equations, with thesis equation numbers
@@ -79,6 +89,16 @@ struct Declaration {
   std::vector<ParamDecl> params;
   std::vector<VarDecl> vars;  // internal unknowns, each with one internal equation
   bool uses_fluid = false;
+  std::vector<ModeDecl> modes = {};
+};
+
+/// The discrete part of an evaluation, owned by the caller (the transient solver):
+/// whether t sits on a breakpoint approached from the left, and the modes of all
+/// instances held through the current step. Empty modes: free, every switch follows
+/// the sign of its guard (steady state, linear analysis, outputs).
+struct Discrete {
+  bool left_limit = false;
+  std::vector<double> modes;
 };
 
 /// A table parameter: rows of numbers ([[t, v], ...]).
@@ -123,8 +143,9 @@ class Parameters {
 template <typename T>
 class Locals {
  public:
-  Locals(const T* y, const T* yp, int num_ports, double t, bool left_limit)
-      : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit) {}
+  Locals(const T* y, const T* yp, int num_ports, double t, bool left_limit, const double* modes = nullptr,
+         double* guards = nullptr)
+      : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit), modes_(modes), guards_(guards) {}
   const T& across(int port) const { return y_[port]; }
   const T& across_dot(int port) const { return yp_[port]; }
   const T& in(int port) const { return y_[port]; }  // signal value of a signal port
@@ -137,13 +158,52 @@ class Locals {
   /// t is before tb, or at tb approached from the left.
   bool Before(double tb) const { return t_ < tb || (t_ == tb && left_limit_); }
 
+  /// Two-valued mode k (declared in Declaration::modes): on while g > 0. Held through a
+  /// step, so the residual stays on one smooth branch; the solver stops where g crosses
+  /// zero (+-hysteresis: on -> off at g = -h, off -> on at g = +h) and flips it. Free
+  /// (no held modes): the sign of g decides.
+  bool Switch(int k, const T& g, double hysteresis = 0.0) const {
+    return Switch(k, Value(g) > 0.0, g + hysteresis, hysteresis - g);
+  }
+  /// Two-valued mode k with its own exit conditions: held on while stay_on > 0, held off
+  /// while stay_off > 0 (a contact that closes where the gap closes and opens where its
+  /// force would pull). Free: `free_on` decides.
+  bool Switch(int k, bool free_on, const T& stay_on, const T& stay_off) const {
+    if (modes_ == nullptr) {
+      if (guards_ != nullptr) guards_[k] = free_on ? 1.0 : -1.0;  // for the default InitialModes
+      return free_on;
+    }
+    const bool on = modes_[k] != 0.0;
+    Guard(k, on ? stay_on : stay_off);
+    return on;
+  }
+  /// Mode k as held by the solver, or `free_value` (chosen from the state) when free.
+  double Mode(int k, double free_value) const { return modes_ != nullptr ? modes_[k] : free_value; }
+  bool modes_held() const { return modes_ != nullptr; }
+  /// The guard of mode k: positive while the held mode is valid (components with
+  /// custom modes; Switch records its own).
+  void Guard(int k, const T& g) const {
+    if (guards_ != nullptr) guards_[k] = Value(g);
+  }
+
  private:
   const T* y_;
   const T* yp_;
   int num_ports_;
   double t_;
   bool left_limit_;
+  const double* modes_;
+  double* guards_;
 };
+
+/// u limited to [lo, hi] with the limits as events: modes `upper` and `lower` (indices
+/// of the caller's declaration) held through a step; an infinite limit has no event.
+template <typename T>
+T Limit(const Locals<T>& x, const T& u, double lo, double hi, int upper, int lower) {
+  if (std::isfinite(hi) && x.Switch(upper, u - hi)) return T(hi);
+  if (std::isfinite(lo) && x.Switch(lower, lo - u)) return T(lo);
+  return u;
+}
 
 /// Where a residual writes: one slot per port (the through variable into the
 /// component for a physical port, the output equation for a signal output,
@@ -190,12 +250,32 @@ class ComponentBase {
   bool Connected(int port) const { return connected_[port]; }
   void SetConnected(int port, bool c) { connected_[port] = c; }
 
-  /// F for the locals y, yp (double).
-  virtual void EvalResidual(double t, bool left, const double* y, const double* yp, double* f) const = 0;
+  int num_modes() const { return static_cast<int>(decl_->modes.size()); }
+
+  /// F for the locals y, yp (double). `modes`: this instance's held modes (nullptr:
+  /// free); `guards`: where the guards are recorded (nullptr: not needed).
+  virtual void EvalResidual(double t, bool left, const double* modes, const double* y, const double* yp,
+                            double* f, double* guards = nullptr) const = 0;
   /// F and the directional derivatives alpha dF/dy_j + beta dF/dy'_j for the
   /// local columns j = col0 .. col0+kDualWidth-1. `work` holds 2 num_locals jets.
-  virtual void EvalJets(double t, bool left, const double* y, const double* yp, double alpha, double beta,
-                        int col0, Jet* work, Jet* f) const = 0;
+  virtual void EvalJets(double t, bool left, const double* modes, const double* y, const double* yp, double alpha,
+                        double beta, int col0, Jet* work, Jet* f) const = 0;
+
+  /// Modes consistent with a state (at the start, after a re-initialisation).
+  /// `free_guards`: the guards of a free evaluation. Default: each Switch on where
+  /// its guard is positive.
+  virtual void InitialModes(const Locals<double>& x, const double* free_guards, double* modes) const {
+    (void)x;
+    for (int k = 0; k < num_modes(); ++k) modes[k] = free_guards[k] > 0.0 ? 1.0 : 0.0;
+  }
+  /// At an event: crossed[k] is true where the guard of mode k fell through zero (the
+  /// held mode is no longer valid). Sets the new modes; default: a Switch flips.
+  virtual void OnEvent(const Locals<double>& x, const bool* crossed, double* modes) const {
+    (void)x;
+    for (int k = 0; k < num_modes(); ++k) {
+      if (crossed[k]) modes[k] = modes[k] != 0.0 ? 0.0 : 1.0;
+    }
+  }
 
   /// Start values for the locals (NaN = no opinion); y' start values likewise.
   virtual void Start(double* y, double* yp) const {
@@ -253,16 +333,17 @@ class Component : public ComponentBase {
  public:
   explicit Component(const Parameters& params) : ComponentBase(Derived::kDeclaration, params) {}
 
-  void EvalResidual(double t, bool left, const double* y, const double* yp, double* f) const final {
+  void EvalResidual(double t, bool left, const double* modes, const double* y, const double* yp, double* f,
+                    double* guards = nullptr) const final {
     const int n = num_locals();
     for (int i = 0; i < n; ++i) f[i] = 0.0;
-    Locals<double> x(y, yp, num_ports(), t, left);
+    Locals<double> x(y, yp, num_ports(), t, left, modes, guards);
     Equations<double> eq(f, num_ports());
     static_cast<const Derived*>(this)->Residual(x, eq);
   }
 
-  void EvalJets(double t, bool left, const double* y, const double* yp, double alpha, double beta, int col0,
-                Jet* work, Jet* f) const final {
+  void EvalJets(double t, bool left, const double* modes, const double* y, const double* yp, double alpha,
+                double beta, int col0, Jet* work, Jet* f) const final {
     const int n = num_locals();
     Jet* jy = work;
     Jet* jyp = work + n;
@@ -276,7 +357,7 @@ class Component : public ComponentBase {
         jyp[i].d[k] = beta;
       }
     }
-    Locals<Jet> x(jy, jyp, num_ports(), t, left);
+    Locals<Jet> x(jy, jyp, num_ports(), t, left, modes);
     Equations<Jet> eq(f, num_ports());
     static_cast<const Derived*>(this)->Residual(x, eq);
   }

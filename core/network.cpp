@@ -23,6 +23,11 @@ std::string PortName(const ComponentBase& c, int port) {
 
 Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections)
     : instances_(std::move(instances)) {
+  for (int i = 0; i < num_instances(); ++i) {
+    mode_offset_.push_back(num_modes_);
+    for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
+    num_modes_ += instances_[i].component->num_modes();
+  }
   BuildNodes(connections);
   BuildPattern();
   ProbeStructure();
@@ -202,13 +207,14 @@ void Network::Gather(int i, const double* y, const double* yp) const {
   }
 }
 
-void Network::Residual(double t, const double* y, const double* yp, double* f) const {
+void Network::Residual(double t, const double* y, const double* yp, double* f, const Discrete* d) const {
   const int n = size();
+  const bool left = d != nullptr && d->left_limit;
   for (int r = 0; r < n; ++r) f[r] = 0.0;
   for (int i = 0; i < num_instances(); ++i) {
     const LocalMap& m = maps_[i];
     Gather(i, y, yp);
-    instances_[i].component->EvalResidual(t, left_limit_, ly_.data(), lyp_.data(), lf_.data());
+    instances_[i].component->EvalResidual(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), lf_.data());
     const int nl = static_cast<int>(m.var.size());
     for (int r = 0; r < nl; ++r) {
       if (m.row[r] >= 0) f[m.row[r]] += m.weight[r] * lf_[r];
@@ -216,8 +222,9 @@ void Network::Residual(double t, const double* y, const double* yp, double* f) c
   }
 }
 
-void Network::Jacobian(double t, const double* y, const double* yp, double alpha, double beta,
-                       double* values) const {
+void Network::Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values,
+                       const Discrete* d) const {
+  const bool left = d != nullptr && d->left_limit;
   std::fill(values, values + nnz(), 0.0);
   for (int i = 0; i < num_instances(); ++i) {
     const LocalMap& m = maps_[i];
@@ -225,7 +232,7 @@ void Network::Jacobian(double t, const double* y, const double* yp, double alpha
     const int nl = c.num_locals();
     Gather(i, y, yp);
     for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
-      c.EvalJets(t, left_limit_, ly_.data(), lyp_.data(), alpha, beta, col0, jwork_.data(), jf_.data());
+      c.EvalJets(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), alpha, beta, col0, jwork_.data(), jf_.data());
       const int ncols = std::min(kDualWidth, nl - col0);
       for (int r = 0; r < nl; ++r) {
         if (m.row[r] < 0) continue;
@@ -443,7 +450,7 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
     Gather(i, y.data(), yp.data());
     for (int pass = 0; pass < 2; ++pass) {
       for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
-        c.EvalJets(0.0, false, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
+        c.EvalJets(0.0, false, nullptr, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
                    jwork_.data(), jf_.data());
         for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
           for (int r = 0; r < nl; ++r) {
@@ -592,17 +599,68 @@ Network::Probe Network::FindProbe(const std::string& name_in) const {
                    rest + "' (it has:" + known + ")");
 }
 
-double Network::Evaluate(const Probe& probe, double t, const double* y, const double* yp) const {
+double Network::Evaluate(const Probe& probe, double t, const double* y, const double* yp, const Discrete* d) const {
   switch (probe.kind) {
     case Probe::kVariable: return y[probe.index];
     case Probe::kDerivative: return yp[probe.index];
     case Probe::kThrough: {
       Gather(probe.index, y, yp);
-      instances_[probe.index].component->EvalResidual(t, left_limit_, ly_.data(), lyp_.data(), lf_.data());
+      instances_[probe.index].component->EvalResidual(t, d != nullptr && d->left_limit, ModesOf(probe.index, d),
+                                                      ly_.data(), lyp_.data(), lf_.data());
       return instances_[probe.index].count * lf_[probe.port];
     }
   }
   return 0.0;
+}
+
+std::string Network::mode_name(int k) const {
+  const ComponentBase& c = *instances_[mode_owner_[k]].component;
+  return c.name() + "." + c.declaration().modes[k - mode_offset_[mode_owner_[k]]].name;
+}
+
+std::vector<double> Network::InitialModes(double t, const double* y, const double* yp, bool left_limit) const {
+  std::vector<double> modes(num_modes_, 0.0);
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    if (c.num_modes() == 0) continue;
+    Gather(i, y, yp);
+    lg_.assign(c.num_modes(), 0.0);
+    c.EvalResidual(t, left_limit, nullptr, ly_.data(), lyp_.data(), lf_.data(), lg_.data());
+    const Locals<double> x(ly_.data(), lyp_.data(), c.num_ports(), t, left_limit);
+    c.InitialModes(x, lg_.data(), modes.data() + mode_offset_[i]);
+  }
+  return modes;
+}
+
+void Network::Guards(double t, const double* y, const double* yp, const Discrete& d, double* g) const {
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    if (c.num_modes() == 0) continue;
+    Gather(i, y, yp);
+    double* gi = g + mode_offset_[i];
+    for (int k = 0; k < c.num_modes(); ++k) gi[k] = 1.0;  // a mode whose guard the residual skipped stays valid
+    c.EvalResidual(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(), gi);
+  }
+}
+
+std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp, const bool* crossed,
+                                     Discrete& d) const {
+  std::vector<int> changed;
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    const int off = mode_offset_[i];
+    bool any = false;
+    for (int k = 0; k < c.num_modes(); ++k) any |= crossed[off + k];
+    if (!any) continue;
+    Gather(i, y, yp);
+    const Locals<double> x(ly_.data(), lyp_.data(), c.num_ports(), t, d.left_limit, d.modes.data() + off);
+    std::vector<double> before(d.modes.begin() + off, d.modes.begin() + off + c.num_modes());
+    c.OnEvent(x, crossed + off, d.modes.data() + off);
+    for (int k = 0; k < c.num_modes(); ++k) {
+      if (d.modes[off + k] != before[k]) changed.push_back(off + k);
+    }
+  }
+  return changed;
 }
 
 }  // namespace hydromech::core

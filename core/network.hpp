@@ -47,9 +47,24 @@ class Network {
   /// 1 where y' appears in some equation (differential), 0 for algebraic.
   const std::vector<double>& differential() const { return differential_; }
 
-  void Residual(double t, const double* y, const double* yp, double* f) const;
+  /// F(t, y, y'); `d`: the held modes and the left limit (nullptr: free modes, t not a left limit).
+  void Residual(double t, const double* y, const double* yp, double* f, const Discrete* d = nullptr) const;
   /// values[k] = alpha dF/dy + beta dF/dy' at the pattern's k-th entry.
-  void Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values) const;
+  void Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values,
+                const Discrete* d = nullptr) const;
+
+  // Events (docs/events.md). Modes of all instances in one vector, instance by instance.
+  int num_modes() const { return num_modes_; }
+  /// "lining.contact" for the global mode k.
+  std::string mode_name(int k) const;
+  /// Component instance of the global mode k.
+  int mode_instance(int k) const { return mode_owner_[k]; }
+  /// Modes consistent with the state (components' InitialModes on a free evaluation).
+  std::vector<double> InitialModes(double t, const double* y, const double* yp, bool left_limit = false) const;
+  /// The guards of the held modes d.modes: g[k] > 0 while mode k is valid.
+  void Guards(double t, const double* y, const double* yp, const Discrete& d, double* g) const;
+  /// New modes where crossed[k] (a guard fell through zero); returns the global modes that changed.
+  std::vector<int> ApplyEvent(double t, const double* y, const double* yp, const bool* crossed, Discrete& d) const;
   const std::vector<Index>& col_ptr() const { return col_ptr_; }
   const std::vector<Index>& row_index() const { return row_index_; }
   Index nnz() const { return static_cast<Index>(row_index_.size()); }
@@ -58,8 +73,6 @@ class Network {
   void Start(double* y, double* yp) const;
   /// Sorted, unique input discontinuities in [t0, t1].
   std::vector<double> Breakpoints(double t0, double t1) const;
-  /// At t equal to a breakpoint, inputs take their left limit while this is set.
-  void SetLeftLimit(bool left) const { left_limit_ = left; }
 
   struct Probe {
     enum Kind { kVariable, kDerivative, kThrough } kind;
@@ -69,7 +82,8 @@ class Network {
   /// "inst.port", "inst.port.p" (across), "inst.port.q" (through x count),
   /// "inst.var", "der(inst.var)". Throws InputError naming the unknown part.
   Probe FindProbe(const std::string& name) const;
-  double Evaluate(const Probe& probe, double t, const double* y, const double* yp) const;
+  double Evaluate(const Probe& probe, double t, const double* y, const double* yp,
+                  const Discrete* d = nullptr) const;
 
   /// Sampled structure (see ProbeStructure): rows of each column where dF/dy or
   /// dF/dy' was nonzero, and whether a row depends on any y'.
@@ -91,6 +105,9 @@ class Network {
     std::vector<Index> pos;      // row-major local (r, c) -> CSC value index (-1: none)
   };
   void Gather(int i, const double* y, const double* yp) const;
+  const double* ModesOf(int i, const Discrete* d) const {
+    return d != nullptr && !d->modes.empty() ? d->modes.data() + mode_offset_[i] : nullptr;
+  }
   void BuildNodes(const std::vector<ConnectionSpec>& connections);
   void BuildPattern();
   void ProbeStructure();
@@ -111,7 +128,10 @@ class Network {
   // Scratch for the hot path, sized once.
   mutable std::vector<double> ly_, lyp_, lf_;
   mutable std::vector<Jet> jwork_, jf_;
-  mutable bool left_limit_ = false;
+  mutable std::vector<double> lg_;       // guards of one instance
+  std::vector<int> mode_offset_;         // instance -> its first global mode
+  std::vector<int> mode_owner_;          // global mode -> instance
+  int num_modes_ = 0;
 };
 
 }  // namespace hydromech::core

@@ -53,6 +53,14 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
       if (j >= 0) time_free_row[j] = 1;  // internal row index = its variable's index
     }
   }
+  // Unknowns a guard reads stay integrated: the root function sees only those.
+  std::vector<char> guard_read(n, 0);
+  for (int i = 0; i < net.num_instances(); ++i) {
+    if (net.component(i).num_modes() == 0) continue;
+    for (int k = 0; k < net.component(i).num_locals(); ++k) {
+      if (const int j = net.LocalVariable(i, k); j >= 0) guard_read[j] = 1;
+    }
+  }
   bool changed = enabled;
   while (changed) {
     changed = false;
@@ -85,7 +93,7 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
     }
     // Dangling: an algebraic unknown read by one active row only.
     for (int j = 0; j < n; ++j) {
-      if (!var_on[j] || net.differential()[j] != 0.0) continue;
+      if (!var_on[j] || net.differential()[j] != 0.0 || guard_read[j]) continue;
       int only = -1, count = 0;
       for (int r : col_rows[j]) {
         if (row_on[r]) {
@@ -144,20 +152,25 @@ void ReducedDae::Scatter(const double* yr, const double* ypr) const {
   }
 }
 
-void ReducedDae::Residual(double t, const double* yr, const double* ypr, double* fr) const {
+void ReducedDae::Residual(double t, const double* yr, const double* ypr, double* fr, const Discrete* d) const {
   Scatter(yr, ypr);
-  net_.Residual(t, y_.data(), yp_.data(), f_.data());
+  net_.Residual(t, y_.data(), yp_.data(), f_.data(), d);
   for (size_t k = 0; k < rows_.size(); ++k) fr[k] = f_[rows_[k]];
 }
 
-void ReducedDae::Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta,
-                          double* values) const {
+void ReducedDae::Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta, double* values,
+                          const Discrete* d) const {
   Scatter(yr, ypr);
-  net_.Jacobian(t, y_.data(), yp_.data(), alpha, beta, values_.data());
+  net_.Jacobian(t, y_.data(), yp_.data(), alpha, beta, values_.data(), d);
   for (size_t k = 0; k < full_position_.size(); ++k) values[k] = values_[full_position_[k]];
 }
 
-void ReducedDae::SolveDangling(double t, double* y, const double* yp) const {
+void ReducedDae::Guards(double t, const double* yr, const double* ypr, const Discrete& d, double* g) const {
+  Scatter(yr, ypr);
+  net_.Guards(t, y_.data(), yp_.data(), d, g);
+}
+
+void ReducedDae::SolveDangling(double t, double* y, const double* yp, const Discrete* disc) const {
   // Each dangling unknown from its row by Newton with the exact dF_row/dy_var; the
   // rows are linear in it for sources, reactions and signal outputs (one step). Later
   // removals may feed earlier rows: sweep twice.
@@ -165,8 +178,8 @@ void ReducedDae::SolveDangling(double t, double* y, const double* yp) const {
     for (size_t d = dangling_.size(); d-- > 0;) {
       const Dangling& dg = dangling_[d];
       for (int iter = 0; iter < 4; ++iter) {
-        net_.Residual(t, y, yp, f_.data());
-        net_.Jacobian(t, y, yp, 1.0, 0.0, values_.data());
+        net_.Residual(t, y, yp, f_.data(), disc);
+        net_.Jacobian(t, y, yp, 1.0, 0.0, values_.data(), disc);
         const double slope = values_[dangling_position_[d]];
         if (slope == 0.0 || !std::isfinite(slope)) break;
         const double step = f_[dg.row] / slope;
@@ -177,11 +190,12 @@ void ReducedDae::SolveDangling(double t, double* y, const double* yp) const {
   }
 }
 
-void ReducedDae::Expand(double t, const double* yr, const double* ypr, double* y, double* yp) const {
+void ReducedDae::Expand(double t, const double* yr, const double* ypr, double* y, double* yp,
+                        const Discrete* d) const {
   Scatter(yr, ypr);
   std::copy(y_.begin(), y_.end(), y);
   std::copy(yp_.begin(), yp_.end(), yp);
-  SolveDangling(t, y, yp);
+  SolveDangling(t, y, yp, d);
   for (const Dangling& d : dangling_) y_[d.var] = y[d.var];  // next start guess
 }
 

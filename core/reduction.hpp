@@ -37,14 +37,18 @@ class ReducedDae {
 
   void Reduce(const double* y_full, double* yr) const;
   /// Full vectors from reduced ones: constants filled in, dangling unknowns computed.
-  void Expand(double t, const double* yr, const double* ypr, double* y, double* yp) const;
+  void Expand(double t, const double* yr, const double* ypr, double* y, double* yp,
+              const Discrete* d = nullptr) const;
 
-  void Residual(double t, const double* yr, const double* ypr, double* fr) const;
-  void Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta, double* values) const;
+  void Residual(double t, const double* yr, const double* ypr, double* fr, const Discrete* d = nullptr) const;
+  void Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta, double* values,
+                const Discrete* d = nullptr) const;
+  /// The network's guards (Network::Guards) at a reduced state.
+  void Guards(double t, const double* yr, const double* ypr, const Discrete& d, double* g) const;
 
  private:
   void Scatter(const double* yr, const double* ypr) const;
-  void SolveDangling(double t, double* y, const double* yp) const;
+  void SolveDangling(double t, double* y, const double* yp, const Discrete* d) const;
 
   const Network& net_;
   std::vector<int> vars_, rows_;          // reduced -> full

@@ -109,7 +109,7 @@ void OperatingPoint(const core::Network& net, const SimulationOptions& options, 
   o.t_end = at_time;
   o.output_interval = at_time - options.t0;
   bool got = false;
-  Simulate(net, o, [&](double tt, const double* yy, const double* yyp) {
+  Simulate(net, o, [&](double tt, const double* yy, const double* yyp, const core::Discrete&) {
     if (std::abs(tt - at_time) <= 1e-12 * std::max(1.0, std::abs(at_time))) {
       y.assign(yy, yy + net.size());
       yp.assign(yyp, yyp + net.size());
@@ -172,7 +172,7 @@ void OutputRow(const core::Network& net, const core::Network::Probe& probe, cons
   const double w = scale * net.count(i);
   for (int pass = 0; pass < 2; ++pass) {
     for (int col0 = 0; col0 < nl; col0 += core::kDualWidth) {
-      comp.EvalJets(sys.t, false, ly.data(), lyp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
+      comp.EvalJets(sys.t, false, nullptr, ly.data(), lyp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
                     work.data(), f.data());
       for (int k = col0; k < std::min(nl, col0 + core::kDualWidth); ++k) {
         const int j = net.LocalVariable(i, k);

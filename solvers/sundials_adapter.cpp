@@ -43,17 +43,27 @@ void SundialsWorkspace::FillJacobian(SUNMatrix J, double t, const double* y, con
   std::copy(cp.begin(), cp.end(), SUNSparseMatrix_IndexPointers(J));
   std::copy(ri.begin(), ri.end(), SUNSparseMatrix_IndexValues(J));
   if (dae_) {
-    dae_->Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+    dae_->Jacobian(Time(t), y, yp, alpha, beta, SUNSparseMatrix_Data(J), discrete_);
   } else {
-    net_.Jacobian(t, y, yp, alpha, beta, SUNSparseMatrix_Data(J));
+    net_.Jacobian(Time(t), y, yp, alpha, beta, SUNSparseMatrix_Data(J), discrete_);
   }
 }
 
 void SundialsWorkspace::Residual(double t, const double* y, const double* yp, double* f) const {
   if (dae_) {
-    dae_->Residual(t, y, yp, f);
+    dae_->Residual(Time(t), y, yp, f, discrete_);
   } else {
-    net_.Residual(t, y, yp, f);
+    net_.Residual(Time(t), y, yp, f, discrete_);
+  }
+}
+
+void SundialsWorkspace::Guards(double t, const double* y, const double* yp, double* g) const {
+  static const core::Discrete kFree;
+  const core::Discrete& d = discrete_ != nullptr ? *discrete_ : kFree;
+  if (dae_) {
+    dae_->Guards(Time(t), y, yp, d, g);
+  } else {
+    net_.Guards(Time(t), y, yp, d, g);
   }
 }
 

@@ -7,6 +7,8 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/network.hpp"
@@ -30,6 +32,14 @@ class SundialsWorkspace {
   /// Writes alpha dF/dy + beta dF/dy' into J, restoring the pattern first.
   void FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha, double beta) const;
   void Residual(double t, const double* y, const double* yp, double* f) const;
+  /// Guards of the held modes (root function of IDA).
+  void Guards(double t, const double* y, const double* yp, double* g) const;
+  /// The discrete state (held modes, left limit) residuals, Jacobians and guards are
+  /// evaluated with; owned by the caller (the transient solver), nullptr: free.
+  void SetDiscrete(const core::Discrete* d) { discrete_ = d; }
+  /// Evaluate every function at this time whatever t the integrator asks for (the
+  /// inputs frozen: pseudo-transient continuation of the steady state). NaN: off.
+  void SetFrozenTime(double t) { frozen_t_ = t; }
   int size() const { return dae_ ? dae_->size() : net_.size(); }
   const core::Network& network() const { return net_; }
 
@@ -37,6 +47,9 @@ class SundialsWorkspace {
   void Allocate(sunindextype n, sunindextype nnz);
   const core::Network& net_;
   const core::ReducedDae* dae_ = nullptr;
+  const core::Discrete* discrete_ = nullptr;
+  double frozen_t_ = std::numeric_limits<double>::quiet_NaN();
+  double Time(double t) const { return std::isnan(frozen_t_) ? t : frozen_t_; }
   SUNContext ctx_ = nullptr;
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver klu_ = nullptr;

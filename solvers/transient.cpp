@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -34,6 +36,11 @@ int IdaJacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatri
   return 0;
 }
 
+int IdaGuards(double t, N_Vector y, N_Vector yp, double* g, void* user) {
+  static_cast<const SundialsWorkspace*>(user)->Guards(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
+  return 0;
+}
+
 class Ida {
  public:
   explicit Ida(const SundialsWorkspace& ws) : mem_(IDACreate(ws.context())) {
@@ -41,8 +48,11 @@ class Ida {
     IDASetErrHandlerFn(mem_, CaptureSundialsError, &error_);
   }
   ~Ida() { IDAFree(&mem_); }
+  Ida(const Ida&) = delete;
+  Ida& operator=(const Ida&) = delete;
   void* get() const { return mem_; }
   const std::string& error() const { return error_; }
+  void ClearError() { error_.clear(); }
 
  private:
   void* mem_;
@@ -56,31 +66,457 @@ void Check(int flag, const char* what, const Ida& ida) {
   }
 }
 
-std::string DescribeFailure(const core::ReducedDae& dae, const Ida& ida, const SundialsWorkspace& ws, int flag,
-                            double t) {
-  const core::Network& net = dae.network();
-  const int n = dae.size();
-  N_Vector weights = ws.NewVector();
-  N_Vector errors = ws.NewVector();
-  IDAGetErrWeights(ida.get(), weights);
-  IDAGetEstLocalErrors(ida.get(), errors);
-  double tcur = t;
-  IDAGetCurrentTime(ida.get(), &tcur);
-  std::vector<double> werr(n);
-  for (int j = 0; j < n; ++j) werr[j] = std::abs(N_VGetArrayPointer(weights)[j] * N_VGetArrayPointer(errors)[j]);
-  std::vector<int> order(n);
+// IDAGetReturnFlagName returns a string the caller must free.
+std::string FlagName(int flag) {
+  char* name = IDAGetReturnFlagName(flag);
+  std::string s = name != nullptr ? name : "?";
+  free(name);
+  return s;
+}
+
+struct EventRecord {
+  double t;
+  int mode;
+  double from, to;
+};
+
+// Limits of the event machinery (docs/events.md).
+constexpr int kMaxSettleRounds = 12;       // mode flips at one instant before "no consistent mode"
+constexpr int kZenoEvents = 200;           // events within one burst window: chattering
+constexpr double kZenoWindow = 1e-7;       // burst window as a fraction of the simulated span,
+constexpr double kZenoSpan = 10.0;         // at most of 10 s
+constexpr int kHistory = 8;                // events and steps kept for failure messages
+
+// One transient run: IDA with the exact Jacobian, stops at breakpoints and events,
+// re-initialises there, output by interpolation. The discrete state (held modes,
+// left limit) is owned here and handed to the workspace by pointer.
+class TransientRun {
+ public:
+  TransientRun(const core::Network& net, const SimulationOptions& o, const OutputFn& output,
+               const ProgressFn& progress)
+      : net_(net), o_(o), output_(output), progress_(progress) {}
+
+  SolverStats Run();
+  /// Pseudo-transient continuation: inputs frozen at t0, no breakpoints, start values
+  /// as given; Run stops once the state rests (every |y'_j| t / nominal_j < tol).
+  void FreezeInputs() { pseudo_ = true; }
+  bool rested() const { return rested_; }
+  /// The full state at the end of Run.
+  const std::vector<double>& final_state() const { return y_full_; }
+
+ private:
+  void Setup();
+  void ConfigureIda();
+  void Integrate(double tb);
+  bool TakeStep(double tb);
+  void EmitUpTo(double t);
+  void Restart(double t, double t_next);
+  void ConsistentIC(double t, double t_next);
+  void AlgebraicDerivatives(double t, double t_next);
+  void Settle(double t, double t_next, std::vector<char> crossed);
+  void Snapshot();
+  std::vector<char> InvalidModes(double t);
+  void RecordEvents(double t, const std::vector<int>& changed, const std::vector<double>& before);
+  void Recover(double tb, const std::string& why);
+  void Accumulate();
+  const double* Full(double t, const double* yr, const double* ypr);
+  std::string Describe(const std::string& headline) const;
+
+  const core::Network& net_;
+  const SimulationOptions& o_;
+  const OutputFn& output_;
+  const ProgressFn& progress_;
+  SolverStats stats_;
+  core::Discrete discrete_;
+  std::optional<core::ReducedDae> dae_;
+  std::optional<SundialsWorkspace> ws_;
+  std::optional<Ida> ida_;
+  int n_ = 0;
+  N_Vector y_ = nullptr, yp_ = nullptr, yout_ = nullptr, ypout_ = nullptr, y2_ = nullptr, yp2_ = nullptr;
+  N_Vector id_ = nullptr;
+  std::vector<double> y_full_, yp_full_, g_, g2_, y_last_, yp_last_;
+  std::unique_ptr<bool[]> crossed_;  // per mode, for ApplyEvent
+  double t_ = 0.0, t_last_ = 0.0, t_eps_ = 0.0;
+  long k_out_ = 0, n_out_ = 0;
+  long tiny_steps_ = 0;
+  double recovered_at_ = -1.0;  // time of the last recovery (one per point)
+  double burst_start_ = -1.0;
+  int burst_events_ = 0;
+  std::deque<EventRecord> events_;
+  std::deque<std::pair<double, double>> steps_;  // (t, h) of the last steps
+  bool pseudo_ = false, rested_ = false;
+  bool AtRest() const;
+};
+
+double OutputTime(const SimulationOptions& o, long k) { return std::min(o.t0 + k * o.output_interval, o.t_end); }
+
+const double* TransientRun::Full(double t, const double* yr, const double* ypr) {
+  dae_->Expand(t, yr, ypr, y_full_.data(), yp_full_.data(), &discrete_);
+  return y_full_.data();
+}
+
+void TransientRun::Setup() {
+  std::vector<double> y0_full, yp0_full;
+  InitialState(net_, o_, y0_full, yp0_full, &stats_);
+  if (pseudo_) std::fill(yp0_full.begin(), yp0_full.end(), 0.0);
+  // A network the reduction settles completely (a source, an orifice, a tank) has
+  // nothing to integrate: keep it whole so IDA has its time axis.
+  dae_.emplace(net_, o_.t0, y0_full, o_.reduce);
+  if (dae_->size() == 0) dae_.emplace(net_, o_.t0, y0_full, false);
+  n_ = dae_->size();
+  stats_.unknowns = n_;
+  stats_.nonzeros = dae_->nnz();
+  stats_.eliminated = net_.size() - n_;
+  y_full_.assign(net_.size(), 0.0);
+  yp_full_.assign(net_.size(), 0.0);
+  g_.assign(net_.num_modes(), 0.0);
+  g2_.assign(net_.num_modes(), 0.0);
+  crossed_.reset(new bool[std::max(1, net_.num_modes())]);
+  discrete_.modes = net_.InitialModes(o_.t0, y0_full.data(), yp0_full.data());
+  ws_.emplace(*dae_);
+  ws_->SetDiscrete(&discrete_);
+  if (pseudo_) ws_->SetFrozenTime(o_.t0);
+  y_ = ws_->NewVector(), yp_ = ws_->NewVector(), yout_ = ws_->NewVector(), ypout_ = ws_->NewVector();
+  y2_ = ws_->NewVector(), yp2_ = ws_->NewVector(), id_ = ws_->NewVector();
+  dae_->Reduce(y0_full.data(), N_VGetArrayPointer(y_));
+  dae_->Reduce(yp0_full.data(), N_VGetArrayPointer(yp_));
+  y_last_.assign(n_, 0.0);
+  yp_last_.assign(n_, 0.0);
+  ida_.emplace(*ws_);
+  ConfigureIda();
+}
+
+void TransientRun::ConfigureIda() {
+  void* mem = ida_->get();
+  const Ida& ida = *ida_;
+  N_Vector atol = ws_->NewVector();
+  for (int j = 0; j < n_; ++j) {
+    N_VGetArrayPointer(atol)[j] = o_.atol * dae_->nominal()[j];
+    N_VGetArrayPointer(id_)[j] = dae_->differential()[j];
+  }
+  Check(IDAInit(mem, IdaResidual, o_.t0, y_, yp_), "IDAInit", ida);
+  Check(IDASetUserData(mem, &*ws_), "IDASetUserData", ida);
+  Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);
+  Check(IDASetLinearSolver(mem, ws_->klu(), ws_->matrix()), "IDASetLinearSolver", ida);
+  Check(IDASetJacFn(mem, IdaJacobian), "IDASetJacFn", ida);
+  Check(IDASetId(mem, id_), "IDASetId", ida);
+  Check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps", ida);
+  if (o_.max_step > 0.0) Check(IDASetMaxStep(mem, o_.max_step), "IDASetMaxStep", ida);
+  // Consistent initial conditions after a jump (breakpoint, event, start from start values):
+  // more Newton iterations and Jacobians than IDA's defaults (10, 4).
+  Check(IDASetMaxNumItersIC(mem, 30), "IDASetMaxNumItersIC", ida);
+  Check(IDASetMaxNumJacsIC(mem, 12), "IDASetMaxNumJacsIC", ida);
+  Check(IDASetMaxNumStepsIC(mem, 10), "IDASetMaxNumStepsIC", ida);
+  if (net_.num_modes() > 0) {
+    Check(IDARootInit(mem, net_.num_modes(), IdaGuards), "IDARootInit", ida);
+    std::vector<int> falling(net_.num_modes(), -1);  // a mode ends where its guard falls through zero
+    Check(IDASetRootDirection(mem, falling.data()), "IDASetRootDirection", ida);
+    Check(IDASetNoInactiveRootWarn(mem), "IDASetNoInactiveRootWarn", ida);
+  }
+}
+
+void TransientRun::ConsistentIC(double t, double t_next) {
+  // Algebraic variables and y' after a jump of the inputs or modes, differential states kept.
+  const double h = std::max(1e-9, std::min(1e-3 * (t_next - t), 1e-2 * o_.output_interval));
+  Check(IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h), "IDACalcIC", *ida_);
+  Check(IDAGetConsistentIC(ida_->get(), y_, yp_), "IDAGetConsistentIC", *ida_);
+}
+
+// IDACalcIC leaves y' of the algebraic variables as it was; IDA's first step
+// predicts with it, and a wrong one (an input ramping from t) fails the error
+// test. It is the difference quotient of a second consistent solve a moment later.
+void TransientRun::AlgebraicDerivatives(double t, double t_next) {
+  const double delta = std::min(1e-7 * (t_next - t), 1e-6 * o_.output_interval);
+  const double* d = N_VGetArrayPointer(id_);
+  double* a = N_VGetArrayPointer(y_);
+  double* ap = N_VGetArrayPointer(yp_);
+  double* b = N_VGetArrayPointer(y2_);
+  bool any = false;
+  for (int j = 0; j < n_; ++j) {
+    b[j] = d[j] != 0.0 ? a[j] + delta * ap[j] : a[j];
+    any |= d[j] == 0.0;
+  }
+  if (!any) return;
+  void* mem = ida_->get();
+  N_VScale(1.0, yp_, yp2_);
+  Check(IDAReInit(mem, t + delta, y2_, yp2_), "IDAReInit", *ida_);
+  Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + 2.0 * delta), "IDACalcIC", *ida_);
+  Check(IDAGetConsistentIC(mem, y2_, nullptr), "IDAGetConsistentIC", *ida_);
+  for (int j = 0; j < n_; ++j) {
+    if (d[j] == 0.0) ap[j] = (b[j] - a[j]) / delta;
+  }
+  Check(IDAReInit(mem, t, y_, yp_), "IDAReInit", *ida_);
+}
+
+void TransientRun::Restart(double t, double t_next) {
+  Accumulate();  // IDAReInit resets IDA's counters: add them up per segment
+  Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+  ConsistentIC(t, t_next);
+  AlgebraicDerivatives(t, t_next);
+  Check(IDASetStopTime(ida_->get(), t_next), "IDASetStopTime", *ida_);
+  ++stats_.reinitialisations;
+}
+
+// Modes whose guard is not positive and not rising at (t, y, y'): no longer valid.
+// A guard at zero that rises (just flipped, or starting on the switching surface)
+// is valid: IDA finds its next fall.
+std::vector<char> TransientRun::InvalidModes(double t) {
+  const int m = net_.num_modes();
+  std::vector<char> invalid(m, 0);
+  if (m == 0) return invalid;
+  const double* y = N_VGetArrayPointer(y_);
+  const double* yp = N_VGetArrayPointer(yp_);
+  dae_->Guards(t, y, yp, discrete_, g_.data());
+  const double delta = 1e-7 * std::max(1e-3, o_.t_end - o_.t0);
+  double* b = N_VGetArrayPointer(y2_);
+  for (int j = 0; j < n_; ++j) b[j] = y[j] + delta * yp[j];
+  dae_->Guards(t + delta, b, yp, discrete_, g2_.data());
+  for (int k = 0; k < m; ++k) {
+    const double rate = (g2_[k] - g_[k]) / delta;
+    const bool about_to_rise = rate > 0.0 && -g_[k] < 1e-2 * delta * rate;  // back above zero within 1e-9 span
+    invalid[k] = (g_[k] < 0.0 && !about_to_rise) || (g_[k] == 0.0 && rate < 0.0);
+  }
+  return invalid;
+}
+
+void TransientRun::RecordEvents(double t, const std::vector<int>& changed, const std::vector<double>& before) {
+  for (int k : changed) {
+    events_.push_back({t, k, before[k], discrete_.modes[k]});
+    if (events_.size() > kHistory) events_.pop_front();
+    ++stats_.events;
+  }
+  if (burst_start_ < 0.0 || t - burst_start_ > kZenoWindow * std::min(o_.t_end - o_.t0, kZenoSpan)) {
+    burst_start_ = t;
+    burst_events_ = 0;
+  }
+  burst_events_ += static_cast<int>(changed.size());
+  if (burst_events_ > kZenoEvents) {
+    throw core::SolverError(Describe("chattering: " + std::to_string(burst_events_) + " mode changes within " +
+                                     std::to_string(t - burst_start_) + " s"));
+  }
+}
+
+// Flips the crossed modes and re-initialises until every held mode is valid.
+void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
+  for (int round = 0; round < kMaxSettleRounds; ++round) {
+    if (std::none_of(crossed.begin(), crossed.end(), [](char c) { return c != 0; })) return;
+    const double* y = Full(t, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
+    const std::vector<double> before = discrete_.modes;
+    for (size_t k = 0; k < crossed.size(); ++k) crossed_[k] = crossed[k] != 0;
+    const std::vector<int> changed = net_.ApplyEvent(t, y, yp_full_.data(), crossed_.get(), discrete_);
+    if (changed.empty()) return;  // the components keep their modes (e.g. a slip that goes on)
+    RecordEvents(t, changed, before);
+    Restart(t, t_next);
+    crossed = InvalidModes(t);
+  }
+  throw core::SolverError(Describe("no consistent mode: the modes kept flipping at t = " + std::to_string(t) + " s"));
+}
+
+void TransientRun::EmitUpTo(double t) {
+  while (!pseudo_ && k_out_ < n_out_ && OutputTime(o_, k_out_) <= t + t_eps_) {
+    const double to = std::min(OutputTime(o_, k_out_), t);
+    Check(IDAGetDky(ida_->get(), to, 0, yout_), "IDAGetDky", *ida_);
+    Check(IDAGetDky(ida_->get(), to, 1, ypout_), "IDAGetDky", *ida_);
+    const double* y = Full(to, N_VGetArrayPointer(yout_), N_VGetArrayPointer(ypout_));
+    output_(to, y, yp_full_.data(), discrete_);
+    ++k_out_;
+  }
+}
+
+// Once per point: back to the last accepted step, modes from its state, fresh
+// consistent initial conditions.
+void TransientRun::Recover(double tb, const std::string& why) {
+  if (recovered_at_ == t_last_) throw core::SolverError(Describe(why + "; retried once from t = " +
+                                                                  std::to_string(t_last_) + " s"));
+  recovered_at_ = t_last_;
+  ++stats_.recoveries;
+  std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_));
+  std::copy(yp_last_.begin(), yp_last_.end(), N_VGetArrayPointer(yp_));
+  t_ = t_last_;
+  const double* y = Full(t_, y_last_.data(), yp_last_.data());
+  const std::vector<double> before = discrete_.modes;
+  discrete_.modes = net_.InitialModes(t_, y, yp_full_.data(), discrete_.left_limit);
+  std::vector<int> changed;
+  for (size_t k = 0; k < before.size(); ++k) {
+    if (before[k] != discrete_.modes[k]) changed.push_back(static_cast<int>(k));
+  }
+  if (!changed.empty()) RecordEvents(t_, changed, before);
+  ida_->ClearError();
+  tiny_steps_ = 0;
+  Restart(t_, tb);
+  Settle(t_, tb, InvalidModes(t_));
+}
+
+void TransientRun::Snapshot() {
+  std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y_last_.begin());
+  std::copy(N_VGetArrayPointer(yp_), N_VGetArrayPointer(yp_) + n_, yp_last_.begin());
+  t_last_ = t_;
+}
+
+// One IDA step towards tb; false when the segment is done.
+bool TransientRun::TakeStep(double tb) {
+  void* mem = ida_->get();
+  const int flag = IDASolve(mem, tb, &t_, y_, yp_, IDA_ONE_STEP);
+  if (flag < 0) {
+    Recover(tb, "IDA failed (" + FlagName(flag) + ")" + (ida_->error().empty() ? "" : ": " + ida_->error()));
+    return t_ < tb - t_eps_;
+  }
+  double h_last = 0.0;
+  IDAGetLastStep(mem, &h_last);
+  steps_.emplace_back(t_, h_last);
+  if (steps_.size() > kHistory) steps_.pop_front();
+  // IDA does not fail when its step collapses to round-off without an error-test or
+  // convergence failure in one step: stop rather than spin.
+  tiny_steps_ = std::abs(h_last) < 1e-13 * std::max(1.0, std::abs(t_)) ? tiny_steps_ + 1 : 0;
+  if (tiny_steps_ > 1000) {
+    Recover(tb, "the step size collapsed to " + std::to_string(h_last) + " s");
+    return t_ < tb - t_eps_;
+  }
+  EmitUpTo(t_);
+  if (progress_) progress_(t_);
+  if (flag == IDA_ROOT_RETURN) {
+    std::vector<int> roots(net_.num_modes(), 0);
+    IDAGetRootInfo(mem, roots.data());
+    std::vector<char> crossed(roots.size());
+    for (size_t k = 0; k < roots.size(); ++k) crossed[k] = roots[k] != 0;
+    Settle(t_, tb, crossed);
+  }
+  Snapshot();
+  if (pseudo_ && AtRest()) {
+    rested_ = true;
+    return false;
+  }
+  return t_ < tb - t_eps_;
+}
+
+bool TransientRun::AtRest() const {
+  const double elapsed = t_ - o_.t0;
+  if (elapsed <= 0.0) return false;
+  const double* yp = N_VGetArrayPointer(yp_);
+  const double* differential = N_VGetArrayPointer(id_);
+  for (int j = 0; j < n_; ++j) {
+    if (differential[j] != 0.0 && std::abs(yp[j]) * elapsed > 1e-9 * dae_->nominal()[j]) return false;
+  }
+  return true;
+}
+
+void TransientRun::Integrate(double tb) {
+  Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
+  while (TakeStep(tb)) {
+  }
+}
+
+void TransientRun::Accumulate() {
+  void* mem = ida_->get();
+  long v = 0;
+  IDAGetNumSteps(mem, &v);
+  stats_.steps += v;
+  IDAGetNumResEvals(mem, &v);
+  stats_.residual_evals += v;
+  IDAGetNumJacEvals(mem, &v);
+  stats_.jacobian_evals += v;
+  IDAGetNumLinSolvSetups(mem, &v);
+  stats_.factorizations += v;
+  IDAGetNumNonlinSolvIters(mem, &v);
+  stats_.nonlinear_iterations += v;
+  IDAGetNumErrTestFails(mem, &v);
+  stats_.error_test_failures += v;
+  IDAGetNumNonlinSolvConvFails(mem, &v);
+  stats_.convergence_failures += v;
+}
+
+std::string TransientRun::Describe(const std::string& headline) const {
+  std::ostringstream msg;
+  msg << "IDA stopped at t = " << t_ << " s: " << headline;
+  if (!ida_->error().empty()) msg << "\n  " << ida_->error();
+  N_Vector weights = ws_->NewVector(), errors = ws_->NewVector();
+  std::vector<double> werr(n_, 0.0);
+  if (IDAGetErrWeights(ida_->get(), weights) == IDA_SUCCESS &&
+      IDAGetEstLocalErrors(ida_->get(), errors) == IDA_SUCCESS) {
+    for (int j = 0; j < n_; ++j) werr[j] = std::abs(N_VGetArrayPointer(weights)[j] * N_VGetArrayPointer(errors)[j]);
+  }
+  std::vector<int> order(n_);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return werr[a] > werr[b]; });
-  std::ostringstream msg;
-  msg << "IDA failed at t = " << tcur << " s: " << IDAGetReturnFlagName(flag);
-  if (!ida.error().empty()) msg << "\n  " << ida.error();
   msg << "\n  variables with the largest weighted local error:";
-  for (int k = 0; k < std::min(n, 5); ++k) {
-    const int j = dae.variables()[order[k]];
-    msg << "\n    " << net.variable_names()[j] << " (" << net.variable_owners(j)
-        << "): weighted error " << werr[order[k]];
+  for (int k = 0; k < std::min(n_, 5); ++k) {
+    const int j = dae_->variables()[order[k]];
+    msg << "\n    " << net_.variable_names()[j] << " (" << net_.variable_owners(j) << "): weighted error "
+        << werr[order[k]];
+  }
+  msg << "\n  last steps (t, h):";
+  for (const auto& [t, h] : steps_) msg << " (" << t << ", " << h << ")";
+  msg << "\n  modes:";
+  for (int k = 0; k < net_.num_modes(); ++k) msg << " " << net_.mode_name(k) << "=" << discrete_.modes[k];
+  msg << "\n  last events:";
+  for (const EventRecord& e : events_) {
+    msg << "\n    t = " << e.t << " s: " << net_.mode_name(e.mode) << " " << e.from << " -> " << e.to;
   }
   return msg.str();
+}
+
+SolverStats TransientRun::Run() {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Setup();
+  const std::vector<double> breaks = pseudo_ ? std::vector<double>{} : net_.Breakpoints(o_.t0, o_.t_end);
+  t_eps_ = 1e-12 * std::max(1.0, std::abs(o_.t_end));
+  n_out_ = static_cast<long>(std::floor((o_.t_end - o_.t0) / o_.output_interval + 1e-9)) + 1;
+  const bool end_extra = OutputTime(o_, n_out_ - 1) < o_.t_end - t_eps_;  // t_end not on the grid
+  std::vector<double> ends;
+  for (double b : breaks) {
+    if (b > o_.t0 + t_eps_ && b < o_.t_end - t_eps_) ends.push_back(b);
+  }
+  ends.push_back(o_.t_end);
+  t_ = t_last_ = o_.t0;
+  if (o_.init == InitMode::kGiven || (!breaks.empty() && std::abs(breaks.front() - o_.t0) <= t_eps_)) {
+    ConsistentIC(o_.t0, ends.front());
+  }
+  AlgebraicDerivatives(o_.t0, ends.front());
+  Check(IDASetStopTime(ida_->get(), ends.front()), "IDASetStopTime", *ida_);
+  Settle(o_.t0, ends.front(), InvalidModes(o_.t0));
+  Snapshot();
+  output_(o_.t0, Full(o_.t0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), yp_full_.data(), discrete_);
+  k_out_ = 1;
+  for (size_t s = 0; s < ends.size(); ++s) {
+    const bool is_break = s + 1 < ends.size();
+    const double t_next = is_break ? ends[s + 1] : ends[s];
+    discrete_.left_limit = is_break;
+    Integrate(ends[s]);
+    if (!is_break || rested_) break;
+    discrete_.left_limit = false;
+    Restart(ends[s], t_next);
+    Settle(ends[s], t_next, InvalidModes(ends[s]));
+    Snapshot();
+  }
+  if (end_extra && !rested_) {
+    output_(o_.t_end, Full(o_.t_end, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), yp_full_.data(), discrete_);
+  }
+  Accumulate();
+  stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return stats_;
+}
+
+// The network let go from its start values with the inputs frozen at t0 until it
+// rests (pseudo-transient continuation along the physical dynamics, events included).
+bool PseudoTransient(const core::Network& net, const SimulationOptions& options, std::vector<double>& y) {
+  SimulationOptions o = options;
+  o.init = InitMode::kGiven;
+  o.reduce = false;
+  o.rtol = std::max(options.rtol, 1e-6);
+  o.t_end = options.t0 + 1e6;
+  o.output_interval = 1e-3;  // the scale of the first steps; no output is written
+  o.max_step = 0.0;
+  const OutputFn none = [](double, const double*, const double*, const core::Discrete&) {};
+  TransientRun run(net, o, none, nullptr);
+  run.FreezeInputs();
+  try {
+    run.Run();
+  } catch (const core::SolverError&) {
+    return false;
+  }
+  if (!run.rested()) return false;
+  y = run.final_state();
+  return true;
 }
 
 }  // namespace
@@ -91,173 +527,34 @@ void InitialState(const core::Network& net, const SimulationOptions& options, st
   y.assign(n, 0.0);
   yp.assign(n, 0.0);
   net.Start(y.data(), yp.data());
-  if (options.init == InitMode::kSteady) {
-    std::fill(yp.begin(), yp.end(), 0.0);
+  if (options.init != InitMode::kSteady) return;
+  std::fill(yp.begin(), yp.end(), 0.0);
+  const std::vector<double> start = y;
+  try {
     const SteadyStateStats s = SolveSteadyState(net, options.t0, y);
     if (stats) stats->steady_iterations = s.iterations;
+    return;
+  } catch (const core::SolverError& newton) {
+    // Newton from the start values failed: let the network settle by itself, then polish.
+    y = start;
+    if (!PseudoTransient(net, options, y)) throw;
+    try {
+      const SteadyStateStats s = SolveSteadyState(net, options.t0, y);
+      if (stats) stats->steady_iterations = s.iterations;
+    } catch (const core::SolverError& polish) {
+      throw core::SolverError(std::string(newton.what()) +
+                              "\n  the pseudo-transient continuation came to rest, but Newton did not converge "
+                              "from there either: " + polish.what());
+    }
   }
 }
 
 SolverStats Simulate(const core::Network& net, const SimulationOptions& options, const OutputFn& output,
                      const ProgressFn& progress) {
-  const auto wall_start = std::chrono::steady_clock::now();
   if (!(options.t_end > options.t0)) throw core::InputError("simulation.t_end: must be after t0");
   if (!(options.output_interval > 0.0)) throw core::InputError("simulation.output_interval: must be positive");
-  SolverStats stats;
-  std::vector<double> y0_full, yp0_full;
-  InitialState(net, options, y0_full, yp0_full, &stats);
-  // A network the reduction settles completely (a source, an orifice, a tank) has
-  // nothing to integrate: keep it whole so IDA has its time axis.
-  std::optional<core::ReducedDae> reduced(std::in_place, net, options.t0, y0_full, options.reduce);
-  if (reduced->size() == 0) reduced.emplace(net, options.t0, y0_full, false);
-  const core::ReducedDae& dae = *reduced;
-  const int n = dae.size();
-  stats.unknowns = n;
-  stats.nonzeros = dae.nnz();
-  stats.eliminated = net.size() - n;
-  std::vector<double> y0(n), yp0(n);
-  dae.Reduce(y0_full.data(), y0.data());
-  dae.Reduce(yp0_full.data(), yp0.data());
-  std::vector<double> y_full(net.size()), yp_full(net.size());
-  const auto emit = [&](double t, const double* yr, const double* ypr) {
-    dae.Expand(t, yr, ypr, y_full.data(), yp_full.data());
-    output(t, y_full.data(), yp_full.data());
-  };
-
-  SundialsWorkspace ws(dae);
-  N_Vector y = ws.NewVector(), yp = ws.NewVector(), atol = ws.NewVector(), id = ws.NewVector();
-  N_Vector yout = ws.NewVector(), ypout = ws.NewVector();
-  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y));
-  std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(yp));
-  for (int j = 0; j < n; ++j) {
-    N_VGetArrayPointer(atol)[j] = options.atol * dae.nominal()[j];
-    N_VGetArrayPointer(id)[j] = dae.differential()[j];
-  }
-
-  Ida ida(ws);
-  void* mem = ida.get();
-  Check(IDAInit(mem, IdaResidual, options.t0, y, yp), "IDAInit", ida);
-  Check(IDASetUserData(mem, const_cast<SundialsWorkspace*>(&ws)), "IDASetUserData", ida);
-  Check(IDASVtolerances(mem, options.rtol, atol), "IDASVtolerances", ida);
-  Check(IDASetLinearSolver(mem, ws.klu(), ws.matrix()), "IDASetLinearSolver", ida);
-  Check(IDASetJacFn(mem, IdaJacobian), "IDASetJacFn", ida);
-  Check(IDASetId(mem, id), "IDASetId", ida);
-  Check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps", ida);
-  if (options.max_step > 0.0) Check(IDASetMaxStep(mem, options.max_step), "IDASetMaxStep", ida);
-
-  const std::vector<double> breaks = net.Breakpoints(options.t0, options.t_end);
-  const double dt_out = options.output_interval;
-  const double t_eps = 1e-12 * std::max(1.0, std::abs(options.t_end));
-  long k_out = 0;
-  const auto out_time = [&](long k) { return std::min(options.t0 + k * dt_out, options.t_end); };
-  const long n_out = static_cast<long>(std::floor((options.t_end - options.t0) / dt_out + 1e-9)) + 1;
-  const bool end_extra = out_time(n_out - 1) < options.t_end - t_eps;  // t_end not on the grid
-
-  const auto consistent_ic = [&](double t, double t_next) {
-    // Algebraic variables and y' after a jump of the inputs, differential states kept.
-    const double h = std::max(1e-9, std::min(1e-3 * (t_next - t), 1e-2 * dt_out));
-    Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + h), "IDACalcIC", ida);
-    Check(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC", ida);
-  };
-  // IDACalcIC leaves y' of the algebraic variables as it was; IDA's first step
-  // predicts with it, and a wrong one (an input ramping from t) fails the error
-  // test. It is the difference quotient of a second consistent solve a moment later.
-  N_Vector y2 = ws.NewVector(), yp2 = ws.NewVector();
-  const auto algebraic_derivatives = [&](double t, double t_next) {
-    const double delta = std::min(1e-7 * (t_next - t), 1e-6 * dt_out);
-    const double* d = N_VGetArrayPointer(id);
-    double* a = N_VGetArrayPointer(y);
-    double* ap = N_VGetArrayPointer(yp);
-    double* b = N_VGetArrayPointer(y2);
-    bool any = false;
-    for (int j = 0; j < n; ++j) {
-      b[j] = d[j] != 0.0 ? a[j] + delta * ap[j] : a[j];
-      any |= d[j] == 0.0;
-    }
-    if (!any) return;
-    N_VScale(1.0, yp, yp2);
-    Check(IDAReInit(mem, t + delta, y2, yp2), "IDAReInit", ida);
-    Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + 2.0 * delta), "IDACalcIC", ida);
-    Check(IDAGetConsistentIC(mem, y2, nullptr), "IDAGetConsistentIC", ida);
-    for (int j = 0; j < n; ++j) {
-      if (d[j] == 0.0) ap[j] = (b[j] - a[j]) / delta;
-    }
-    Check(IDAReInit(mem, t, y, yp), "IDAReInit", ida);
-  };
-
-  // IDAReInit resets IDA's counters: add them up per segment.
-  const auto accumulate = [&] {
-    long v = 0;
-    IDAGetNumSteps(mem, &v);
-    stats.steps += v;
-    IDAGetNumResEvals(mem, &v);
-    stats.residual_evals += v;
-    IDAGetNumJacEvals(mem, &v);
-    stats.jacobian_evals += v;
-    IDAGetNumLinSolvSetups(mem, &v);
-    stats.factorizations += v;
-    IDAGetNumNonlinSolvIters(mem, &v);
-    stats.nonlinear_iterations += v;
-    IDAGetNumErrTestFails(mem, &v);
-    stats.error_test_failures += v;
-    IDAGetNumNonlinSolvConvFails(mem, &v);
-    stats.convergence_failures += v;
-  };
-
-  double t = options.t0;
-  long tiny_steps = 0;
-  std::vector<double> segment_ends;
-  for (double b : breaks) {
-    if (b > options.t0 + t_eps && b < options.t_end - t_eps) segment_ends.push_back(b);
-  }
-  segment_ends.push_back(options.t_end);
-  if (options.init == InitMode::kGiven || (!breaks.empty() && std::abs(breaks.front() - options.t0) <= t_eps)) {
-    consistent_ic(options.t0, segment_ends.front());
-  }
-  algebraic_derivatives(options.t0, segment_ends.front());
-  emit(options.t0, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
-  k_out = 1;
-
-  for (size_t s = 0; s < segment_ends.size(); ++s) {
-    const double tb = segment_ends[s];
-    const bool is_break = s + 1 < segment_ends.size();
-    net.SetLeftLimit(is_break);
-    Check(IDASetStopTime(mem, tb), "IDASetStopTime", ida);
-    while (t < tb - t_eps) {
-      const int flag = IDASolve(mem, tb, &t, y, yp, IDA_ONE_STEP);
-      if (flag < 0) throw core::SolverError(DescribeFailure(dae, ida, ws, flag, t));
-      // IDA does not fail when its step collapses to round-off without an error-test or
-      // convergence failure in one step: stop rather than spin.
-      double h_last = 0.0;
-      IDAGetLastStep(mem, &h_last);
-      tiny_steps = std::abs(h_last) < 1e-13 * std::max(1.0, std::abs(t)) ? tiny_steps + 1 : 0;
-      if (tiny_steps > 1000) {
-        throw core::SolverError(DescribeFailure(dae, ida, ws, 0, t) +
-                                "\n  the step size collapsed to " + std::to_string(h_last) + " s");
-      }
-      while (k_out < n_out && out_time(k_out) <= t + t_eps) {
-        const double to = std::min(out_time(k_out), t);
-        Check(IDAGetDky(mem, to, 0, yout), "IDAGetDky", ida);
-        Check(IDAGetDky(mem, to, 1, ypout), "IDAGetDky", ida);
-        emit(to, N_VGetArrayPointer(yout), N_VGetArrayPointer(ypout));
-        ++k_out;
-      }
-      if (progress) progress(t);
-    }
-    if (is_break) {
-      net.SetLeftLimit(false);
-      accumulate();
-      Check(IDAReInit(mem, tb, y, yp), "IDAReInit", ida);
-      consistent_ic(tb, segment_ends[s + 1]);
-      algebraic_derivatives(tb, segment_ends[s + 1]);
-      ++stats.reinitialisations;
-    }
-  }
-  if (end_extra) emit(options.t_end, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
-
-  accumulate();
-  stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return stats;
+  TransientRun run(net, options, output, progress);
+  return run.Run();
 }
 
 }  // namespace hydromech::solvers

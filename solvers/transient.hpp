@@ -34,7 +34,9 @@ struct SolverStats {
   long nonlinear_iterations = 0;
   long error_test_failures = 0;
   long convergence_failures = 0;
-  long reinitialisations = 0;  // at breakpoints
+  long reinitialisations = 0;  // at breakpoints and events
+  long events = 0;             // mode changes (docs/events.md)
+  long recoveries = 0;         // restarts from the last accepted step after a failure
   long steady_iterations = 0;
   double wall_seconds = 0.0;
   int unknowns = 0;    // integrated
@@ -42,8 +44,9 @@ struct SolverStats {
   int eliminated = 0;  // unknowns settled by the reduction
 };
 
-/// Called at every output time with the interpolated y and y'.
-using OutputFn = std::function<void(double t, const double* y, const double* yp)>;
+/// Called at every output time with the interpolated y and y' and the held modes (for
+/// Network::Evaluate of through variables).
+using OutputFn = std::function<void(double t, const double* y, const double* yp, const core::Discrete& d)>;
 using ProgressFn = std::function<void(double t)>;
 
 /// Throws SolverError (time, variables with the largest weighted error, their
