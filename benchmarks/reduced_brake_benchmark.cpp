@@ -49,9 +49,9 @@ Run RunNetlist(double rtol, bool reduce = false) {
   opt.output_interval = kOutputInterval;
   opt.reduce = reduce;
   Run run;
-  const auto sink = [&](double t, const double* y, const double* yp) {
-    run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp));
-    run.x.push_back(net.outputs[ix].scale * net.network->Evaluate(net.probes[ix], t, y, yp));
+  const auto sink = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
+    run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp, &d));
+    run.x.push_back(net.outputs[ix].scale * net.network->Evaluate(net.probes[ix], t, y, yp, &d));
   };
   const solvers::SolverStats s = solvers::Simulate(*net.network, opt, sink);
   run.steps = s.steps;

@@ -30,9 +30,9 @@ inline Trajectory Simulate(const netlists::LoadedNetlist& net, solvers::Simulati
                            solvers::SolverStats* stats = nullptr) {
   Trajectory tr;
   tr.columns.resize(net.probes.size());
-  const auto sink = [&](double t, const double* y, const double* yp) {
+  const auto sink = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
     tr.t.push_back(t);
-    for (size_t k = 0; k < net.probes.size(); ++k) tr.columns[k].push_back(net.outputs[k].scale * net.network->Evaluate(net.probes[k], t, y, yp));
+    for (size_t k = 0; k < net.probes.size(); ++k) tr.columns[k].push_back(net.outputs[k].scale * net.network->Evaluate(net.probes[k], t, y, yp, &d));
   };
   solvers::SolverStats s = solvers::Simulate(*net.network, opt, sink);
   if (stats) *stats = s;

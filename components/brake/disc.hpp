@@ -1,4 +1,5 @@
 #pragma once
+#include "components/mechanical/stick_slip.hpp"
 #include "core/component.hpp"
 
 namespace hydromech::brake {
@@ -7,26 +8,40 @@ namespace hydromech::brake {
 /// on each of the two disc surfaces, signal input, e.g. a BrakeLining's output F) gives
 ///   FB = 2 mu FC                (2.3)
 ///   TB = FB (DB - wl)/2         (2.4)
-/// acting against the rotation of the flange (the drum or pulley):
-///   torque on the flange = -TB tanh(w / w_eps),  w = dphi/dt  (through = TB tanh(w/w_eps)).
-/// The tanh regularises the sign of the friction torque (a damper of rate TB/w_eps for
-/// |w| << w_eps, so a held drum creeps instead of sticking). FC < 0 counts as 0.
+/// acting against the rotation w = dphi/dt of the flange (the drum or pulley); through =
+/// the friction torque, with the sign of w like a damper. FC < 0 counts as 0.
+///  model "stick-slip" (default, events; components/mechanical/stick_slip.hpp):
+///    slip:  through = TB sign(w)                           until w falls to zero
+///    stick: through = k_stick (phi - phi_stuck) + d_stick w  until |through| reaches
+///           (mu_s/mu) TB, the static capacity: a held drum does not creep (thesis 1.2.3,
+///           the holding requirement); beyond the capacity it slips with TB.
+///    Steady state and linearisation use the tanh law.
+///  model "tanh": through = TB tanh(w / w_eps), a damper TB/w_eps for |w| << w_eps (creeps).
 /// "count": N on the instance gives N identical calipers.
 class Disc final : public core::Component<Disc> {
  public:
   enum { kFlange, kFC };
+  enum { kState, kAnchor };
   static inline const core::Declaration kDeclaration{
       .type = "brake.Disc",
-      .doc = "Disc brake torque of one caliper: FB = 2 mu FC (2.3), TB = FB (DB - wl)/2 (2.4) against the rotation: "
-             "torque on the flange -TB tanh(w/w_eps), w = dphi/dt (through = TB tanh(w/w_eps)). FC is the clamping "
-             "force of one caliper half (signal input, e.g. mechanical.BrakeLining F; negative values count as 0). "
-             "count N: N calipers.",
+      .doc = "Disc brake torque of one caliper: FB = 2 mu FC (2.3), TB = FB (DB - wl)/2 (2.4) against the rotation "
+             "w = dphi/dt (through = friction torque, sign of w). \"stick-slip\" (default, events): slip TB sign(w) "
+             "until w = 0; stick k_stick (phi - phi_stuck) + d_stick w until it reaches the static capacity "
+             "(mu_s/mu) TB (no creep). \"tanh\": TB tanh(w/w_eps). FC: clamping force of one caliper half "
+             "(signal input, e.g. mechanical.BrakeLining F; negative values count as 0). count N: N calipers.",
       .ports = {{"flange", core::Domain::kRotational, "drum or pulley carrying the disc"},
                 {"FC", core::Domain::kSignalIn, "clamping force of a caliper half [N]"}},
-      .params = {{"mu", "1", "lining-disc friction coefficient", core::kRequired, 0.0},
+      .params = {{"mu", "1", "lining-disc (kinetic) friction coefficient", core::kRequired, 0.0},
+                 core::OptionalReal("mu_s", "1", "static friction coefficient, >= mu (default mu)", 0.0),
                  {"DB", "m", "brake disc diameter", core::kRequired, 0.0},
                  {"wl", "m", "lining width (table 4.3)", 0.300, 0.0},
-                 {"w_eps", "rad/s", "regularisation speed of the friction sign", 1e-3, 0.0}}};
+                 {"w_eps", "rad/s", "regularisation speed of the tanh law", 1e-3, 0.0},
+                 {"k_stick", "N m/rad", "torsional stiffness of the stuck contact", 1e9, 0.0},
+                 {"d_stick", "N m s/rad", "torsional damping of the stuck contact", 1e6, 0.0},
+                 {"model", "", "stick-slip or tanh", core::kRequired, -core::kInf, core::kInf, core::ParamKind::kText,
+                  "stick-slip"}},
+      .modes = {{"state", "0 stuck, +1 / -1 slipping with w > 0 / w < 0"},
+                {"anchor", "angle phi where the disc stuck [rad]"}}};
 
   explicit Disc(const core::Parameters& p);
 
@@ -36,11 +51,18 @@ class Disc final : public core::Component<Disc> {
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T torque = lever_ * Max(x.in(kFC), T(0.0));
-    eq.through(kFlange) = torque * tanh(x.across_dot(kFlange) / w_eps_);
+    const T w = x.across_dot(kFlange);
+    const T tanh_law = torque * tanh(w / w_eps_);
+    eq.through(kFlange) =
+        stick_slip_ ? law_.Force(x, x.across(kFlange), w, torque, static_ratio_ * torque, tanh_law) : tanh_law;
   }
+  void InitialModes(const core::Locals<double>& x, const double*, double* modes) const override;
+  void OnEvent(const core::Locals<double>& x, const bool* crossed, double* modes) const override;
 
  private:
-  double lever_, w_eps_;
+  double lever_, w_eps_, static_ratio_;
+  bool stick_slip_;
+  mechanical::StickSlip law_;
 };
 
 }  // namespace hydromech::brake

@@ -10,9 +10,13 @@ namespace hydromech::mechanical {
 /// them apart (through(a) = F, through(b) = -F). In tension the gap opens: F = 0.
 /// tau is on the same fractional strain scale as eps (erratum 5). The signal output F
 /// is the lining force, i.e. the clamping force F_C of a caliper half.
+/// Event: mode `contact` while eps > 0; inside a step the compressed branch is held (and
+/// continued smoothly a little beyond eps = 0) so the kink of sigma at eps = 0 (slope 0
+/// -> E0) falls on an event, not inside a step.
 class BrakeLining final : public core::Component<BrakeLining> {
  public:
   enum { kA, kB, kF };
+  enum { kContact };
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.BrakeLining",
       .doc = "Brake lining (3.142): F = wl hl sigma(eps), sigma = 0 for eps <= 0 (the gap opens, no tension), else "
@@ -33,7 +37,8 @@ class BrakeLining final : public core::Component<BrakeLining> {
                  {"eps_pre", "1", "strain at zero flange displacement (default 0)", core::kRequired, -core::kInf,
                   core::kInf, core::ParamKind::kReal, "", true},
                  {"F_pre", "N", "force at zero flange displacement (instead of eps_pre)", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true}}};
+                  core::kInf, core::ParamKind::kReal, "", true}},
+      .modes = {{"contact", "1 while the lining is compressed (eps > 0)"}}};
 
   explicit BrakeLining(const core::Parameters& p);
 
@@ -41,6 +46,11 @@ class BrakeLining final : public core::Component<BrakeLining> {
   template <typename T>
   T Stress(const T& eps) const {
     if (eps <= 0.0) return T(0.0);
+    return CompressedStress(eps);
+  }
+  /// The compressed branch of 3.142, continued to eps <= 0.
+  template <typename T>
+  T CompressedStress(const T& eps) const {
     return E0_ * eps + (Emax_ - E0_) * (eps - tau_ * (1.0 - exp(-eps / tau_)));
   }
   /// Force at flange compression c = s_a - s_b.
@@ -54,7 +64,8 @@ class BrakeLining final : public core::Component<BrakeLining> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T f = Force(x.across(kA) - x.across(kB));
+    const T eps = eps_pre_ + (x.across(kA) - x.across(kB)) / tl_;
+    const T f = x.Switch(kContact, eps) ? area_ * CompressedStress(eps) : T(0.0);
     eq.through(kA) = f;
     eq.through(kB) = -f;
     eq.output(kF) = x.in(kF) - f;

@@ -23,6 +23,9 @@ namespace hydromech::mechanical {
 ///    state determined at rest (phi = 0 at a steady start) and fades it over s_eps/lambda.
 ///  - "tanh": F/(1 - wR tanh(v/v_eps)), no state, but the band needs |v| >> v_eps and
 ///    small v_eps makes the model stiff.
+/// Event: mode `loaded` while S > 0 (the kink F = 0 at the unloaded stack). The |v| of
+/// the hysteresis state stays inside the steps: a switch there fires at every sign
+/// change of a quasi-static v's round-off (65 000 events on the static characteristic).
 class DiscSpringStack final : public core::Component<DiscSpringStack> {
  public:
   static inline const core::Declaration kDeclaration{
@@ -54,7 +57,8 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
                  {"v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)", 1e-4, 0.0},
                  {"friction_model", "", "hysteresis (rate-independent state) or tanh", core::kRequired, -core::kInf,
                   core::kInf, core::ParamKind::kText, "hysteresis"},
-                 {"s_eps", "m", "travel over which the hysteresis direction state settles", 1e-5, 0.0}}};
+                 {"s_eps", "m", "travel over which the hysteresis direction state settles", 1e-5, 0.0}},
+      .modes = {{"loaded", "1 while the stack is compressed (S > 0)"}}};
 
   explicit DiscSpringStack(const core::Parameters& p);
 
@@ -82,7 +86,8 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    T f = StackForce(s_pre_ + x.across(0) - x.across(1));
+    const T S = s_pre_ + x.across(0) - x.across(1);
+    T f = x.Switch(0, S) ? DiscForce(S / static_cast<double>(nd_)) : T(0.0);
     const T v = x.across_dot(0) - x.across_dot(1);
     if (hysteresis_) {
       const T& phi = x.var(0);

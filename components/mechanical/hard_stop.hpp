@@ -9,6 +9,8 @@ namespace hydromech::mechanical {
 ///   Fn = max(0, K delta + d ddelta/dt) for delta > 0, else 0
 /// so the damping acts only in contact and never pulls. With side = -1, s_stop = -L,
 /// d = 0 this is the caliper's rear stop max(0, -K (x + L)) (3.144).
+/// Event: mode `contact` closes where delta rises through 0 and opens where the contact
+/// force K delta + d ddelta/dt falls through 0; each branch is smooth inside a step.
 class HardStop final : public core::Component<HardStop> {
  public:
   static inline const core::Declaration kDeclaration{
@@ -21,16 +23,17 @@ class HardStop final : public core::Component<HardStop> {
       .params = {{"K", "N/m", "contact stiffness", core::kRequired, 0.0},
                  {"s_stop", "m", "position of the stop", 0.0},
                  {"side", "1", "-1: blocks motion towards -s (stop below), +1: towards +s", -1.0, -1.0, 1.0},
-                 {"d", "N s/m", "contact damping", 0.0, 0.0}}};
+                 {"d", "N s/m", "contact damping", 0.0, 0.0}},
+      .modes = {{"contact", "1 while the flange presses on the stop"}}};
 
   explicit HardStop(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T delta = side_ * (x.across(0) - s_stop_);
-    T fn(0.0);
-    if (delta > 0.0) fn = Max(K_ * delta + d_ * side_ * x.across_dot(0), T(0.0));
-    eq.through(0) = side_ * fn;
+    const T fn = K_ * delta + d_ * side_ * x.across_dot(0);
+    const bool contact = x.Switch(0, delta > 0.0 && fn > 0.0, fn, Max(-delta, -fn));
+    eq.through(0) = contact ? side_ * fn : T(0.0);
   }
 
  private:

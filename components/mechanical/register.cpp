@@ -9,6 +9,7 @@
 #include "components/mechanical/inertia.hpp"
 #include "components/mechanical/mass.hpp"
 #include "components/mechanical/spring.hpp"
+#include "components/mechanical/torque_source.hpp"
 #include "components/register.hpp"
 
 namespace hydromech {
@@ -19,6 +20,7 @@ void RegisterMechanical(core::Registry& r) {
   r.Add<mechanical::Spring>();
   r.Add<mechanical::Damper>();
   r.Add<mechanical::ForceSource>();
+  r.Add<mechanical::TorqueSource>();
   r.Add<mechanical::DiscSpringStack>();
   r.Add<mechanical::BrakeLining>();
   r.Add<mechanical::HardStop>();

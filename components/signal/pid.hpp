@@ -12,8 +12,8 @@ namespace hydromech::signal {
 /// With ki = 0 there is no integrator: I = I0 (a constant bias). With kd = 0 the filter
 /// is algebraic (x_f = e) and D = 0. Tt defaults to Ti = kp/ki without and sqrt(Ti Td),
 /// Td = kd/kp, with a derivative part; Tt = inf disables the anti-windup. The limits are
-/// a plain clamp (kinks, no regularisation); the tracking term keeps I bounded while the
-/// output saturates.
+/// a clamp whose branches are events (modes `upper`, `lower`: each step stays on one
+/// branch); the tracking term keeps I bounded while the output saturates.
 class Pid final : public core::Component<Pid> {
  public:
   enum { kR, kM, kY };
@@ -35,7 +35,8 @@ class Pid final : public core::Component<Pid> {
                  {"y_min", "", "lower output limit", -core::kInf},
                  {"y_max", "", "upper output limit", core::kInf},
                  {"I0", "", "start value of the integral part", 0.0}},
-      .vars = {{"I", "", "integral part", 1.0}, {"x_f", "", "derivative filter state (lagged error)", 1.0}}};
+      .vars = {{"I", "", "integral part", 1.0}, {"x_f", "", "derivative filter state (lagged error)", 1.0}},
+      .modes = {{"upper", "1 while the output is held at y_max"}, {"lower", "1 while the output is held at y_min"}}};
 
   explicit Pid(const core::Parameters& p);
 
@@ -46,7 +47,7 @@ class Pid final : public core::Component<Pid> {
     const T& filter = x.var(kFilter);
     const T d = derivative_ ? kd_ / Tf_ * (e - filter) : T(0.0);
     const T v = kp_ * e + integral + d;
-    const T y = Clamp(v, y_min_, y_max_);
+    const T y = core::Limit(x, v, y_min_, y_max_, 0, 1);
     eq.output(kY) = x.in(kY) - y;
     eq.internal(kI) = integrate_ ? x.var_dot(kI) - ki_ * e - (y - v) / Tt_ : integral - I0_;
     eq.internal(kFilter) = derivative_ ? Tf_ * x.var_dot(kFilter) - (e - filter) : filter - e;

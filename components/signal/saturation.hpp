@@ -3,8 +3,8 @@
 
 namespace hydromech::signal {
 
-/// Saturation y = min(max(u, lower), upper). Continuous with a kink at each limit; not
-/// regularised (an algebraic output: the Jacobian entry switches between 1 and 0).
+/// Saturation y = min(max(u, lower), upper). Events: modes `upper` (u >= upper) and
+/// `lower` (u <= lower), so each step stays on one branch (y = u or y = the limit).
 class Saturation final : public core::Component<Saturation> {
  public:
   enum { kU, kY };
@@ -12,13 +12,15 @@ class Saturation final : public core::Component<Saturation> {
       .type = "signal.Saturation",
       .doc = "Saturation: y = u limited to [lower, upper] (either may be infinite).",
       .ports = {{"u", core::Domain::kSignalIn, "input"}, {"y", core::Domain::kSignalOut, "output"}},
-      .params = {{"lower", "", "lower limit", -core::kInf}, {"upper", "", "upper limit", core::kInf}}};
+      .params = {{"lower", "", "lower limit", -core::kInf}, {"upper", "", "upper limit", core::kInf}},
+      .modes = {{"upper", "1 while the output is held at the upper limit"},
+                {"lower", "1 while the output is held at the lower limit"}}};
 
   explicit Saturation(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.output(kY) = x.in(kY) - Clamp(x.in(kU), lower_, upper_);
+    eq.output(kY) = x.in(kY) - core::Limit(x, x.in(kU), lower_, upper_, 0, 1);
   }
   double OutputNominal(int) const override;  // the larger finite limit
 

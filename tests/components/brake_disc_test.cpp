@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "component_eval.hpp"
 #include "test_support.hpp"
@@ -46,6 +47,61 @@ TEST(BrakeDisc, Equation24DeceleratesAnInertia) {
     EXPECT_NEAR(tr[0][i], 10.0 - 4.0 * TB / 1e5 * tr.t[i], 1e-6) << "t = " << tr.t[i];
     EXPECT_NEAR(tr[1][i], 4.0 * TB, 1e-6 * TB) << "t = " << tr.t[i];
   }
+}
+
+// The holding requirement (thesis 1.2.3): a brake at standstill holds a load torque
+// below its static capacity without creep; above it, the drum slips with the kinetic
+// friction torque. One caliper pair: TB = 2 mu FC (DB - wl)/2 (2.3, 2.4) = 81.6 kN m.
+struct Holding {
+  double angle_30 = 0.0, angle_60 = 0.0, w_60 = 0.0, torque_60 = 0.0;
+};
+Holding HoldLoad(double load_torque, const std::string& extra = "") {
+  const auto net = testing::Load(R"({
+    "components": {
+      "fc": {"type": "signal.Constant", "params": {"k": 75600}},
+      "disc": {"type": "brake.Disc", "params": {"mu": 0.4, "DB": "3 m", "wl": "300 mm")" + extra + R"(}},
+      "drum": {"type": "mechanical.Inertia", "params": {"J": 2e4}},
+      "load": {"type": "mechanical.TorqueSource", "params": {"tau": )" + std::to_string(load_torque) + R"(}}
+    },
+    "connections": [["fc.y", "disc.FC"], ["disc.flange", "drum.flange", "load.flange"]],
+    "simulation": {"t_end": 60, "rtol": 1e-6, "atol": 1e-8, "output_interval": 0.5, "init": "given"},
+    "outputs": ["drum.flange.phi", "drum.w", "disc.flange.tau"]
+  })");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  Holding h;
+  h.angle_30 = tr[0][60];  // t = 30 s
+  h.angle_60 = tr[0].back();
+  h.w_60 = tr[1].back();
+  h.torque_60 = tr[2].back();
+  return h;
+}
+
+TEST(BrakeDisc, StickSlipHoldsALoadBelowTheStaticCapacityWithoutDrift) {
+  const double TB = 2.0 * 0.4 * 75600 * (3.0 - 0.3) / 2.0;
+  // Half the capacity (the stuck contact's first overshoot stays below it): stuck from the
+  // start, the elastic deflection 0.5 TB / k_stick and no drift over 60 s.
+  const Holding h = HoldLoad(0.5 * TB);
+  EXPECT_NEAR(h.angle_60, 0.5 * TB / 1e9, 1e-6 * 0.5 * TB / 1e9);
+  EXPECT_NEAR(h.angle_60, h.angle_30, 1e-12);
+  EXPECT_NEAR(h.w_60, 0.0, 1e-12);
+  EXPECT_NEAR(h.torque_60, 0.5 * TB, 1e-6 * TB);  // the friction torque balances the load
+}
+
+TEST(BrakeDisc, StickSlipSlipsWithTheKineticTorqueAboveTheStaticCapacity) {
+  const double TB = 2.0 * 0.4 * 75600 * (3.0 - 0.3) / 2.0, J = 2e4;
+  // mu_s = 0.45: capacity 1.125 TB; a load of 1.2 TB breaks away, then accelerates with
+  // (1.2 TB - TB)/J against the kinetic torque TB.
+  const Holding h = HoldLoad(-1.2 * TB, R"(, "mu_s": 0.45)");
+  EXPECT_NEAR(h.torque_60, -TB, 1e-9 * TB);
+  EXPECT_NEAR(h.w_60, -0.2 * TB / J * 60.0, 1e-3 * 0.2 * TB / J * 60.0);
+}
+
+TEST(BrakeDisc, TanhModelCreepsUnderALoadItCannotTrulyHold) {
+  const double TB = 2.0 * 0.4 * 75600 * (3.0 - 0.3) / 2.0;
+  const Holding h = HoldLoad(0.9 * TB, R"(, "model": "tanh")");
+  // The regularised law only holds by slipping: w = w_eps atanh(0.9) = 1.47e-3 rad/s.
+  EXPECT_NEAR(h.w_60, 1e-3 * std::atanh(0.9), 1e-2 * 1e-3 * std::atanh(0.9));
+  EXPECT_GT(h.angle_60 - h.angle_30, 0.04);  // 30 s at 1.47e-3 rad/s
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ inline std::vector<double> Residual(const core::ComponentBase& c, std::vector<do
   y.resize(c.num_locals(), 0.0);
   yp.resize(c.num_locals(), 0.0);
   std::vector<double> f(c.num_locals(), 0.0);
-  c.EvalResidual(t, false, y.data(), yp.data(), f.data());
+  c.EvalResidual(t, false, nullptr, y.data(), yp.data(), f.data());
   return f;
 }
 

@@ -56,6 +56,7 @@ const std::map<std::string, std::vector<ComponentSample>>& ComponentSamples() {
       {"mechanical.Spring", {{{{{"c", 5e6}, {"s_rel0", 1e-3}}, {}, {}}}}},
       {"mechanical.Damper", {{{{{"d", 1e3}}, {}, {}}}}},
       {"mechanical.ForceSource", {{{{{"F", 100.0}}, {}, {}}}}},
+      {"mechanical.TorqueSource", {{{{{"tau", 100.0}}, {}, {}}}}},
       {"mechanical.DiscSpringStack",
        {{{{{"Do", 0.125}, {"Di", 0.064}, {"h0", 2.6e-3}, {"t", 8e-3}, {"Nd", 9.0}, {"F_pre", 75.6e3}}, {}, {}}},
         {{{{"Do", 0.125}, {"Di", 0.064}, {"h0", 2.6e-3}, {"t", 8e-3}, {"Nd", 9.0}, {"s_pre", 1e-3}, {"wR", 0.04},

@@ -185,7 +185,7 @@ TEST(FluidNetlist, ModelsReachTheComponents) {
   for (double p : {0.0, 2e5, 3e6}) {
     const double y[1] = {p}, yp[1] = {1e5};
     double f[1];
-    vol.EvalResidual(0.0, false, y, yp, f);
+    vol.EvalResidual(0.0, false, nullptr, y, yp, f);
     const double want = 1e-3 / expected.EffectiveBulkModulus(p) * 1e5;
     EXPECT_NEAR(f[0], want, 1e-12 * want) << "p = " << p;
   }

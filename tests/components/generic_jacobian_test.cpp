@@ -58,16 +58,16 @@ TEST_P(JacobianTest, MatchesCentralDifferencesAndDeclaredPattern) {
       for (int pass = 0; pass < 2; ++pass) {
         std::vector<double>& x = pass == 0 ? y : yp;
         for (int col = 0; col < n; ++col) {
-          c->EvalJets(t, false, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0,
+          c->EvalJets(t, false, nullptr, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0,
                       col - col % core::kDualWidth, work.data(), jf.data());
           const double h = 1e-6 * std::max(std::abs(x[col]), Nominal(*c, col));
           const double x0 = x[col];
           x[col] = x0 + h;
-          c->EvalResidual(t, false, y.data(), yp.data(), fp.data());
+          c->EvalResidual(t, false, nullptr, y.data(), yp.data(), fp.data());
           x[col] = x0 - h;
-          c->EvalResidual(t, false, y.data(), yp.data(), fm.data());
+          c->EvalResidual(t, false, nullptr, y.data(), yp.data(), fm.data());
           x[col] = x0;
-          c->EvalResidual(t, false, y.data(), yp.data(), f.data());
+          c->EvalResidual(t, false, nullptr, y.data(), yp.data(), f.data());
           for (int r = 0; r < n; ++r) {
             EXPECT_DOUBLE_EQ(jf[r].v, f[r]) << "jet value differs from the double residual, row " << r;
             const double ad = jf[r].d[col % core::kDualWidth];

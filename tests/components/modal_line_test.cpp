@@ -210,7 +210,7 @@ TEST(ModalLine, SteadyStartStateSection174) {
         const int n = c->num_locals();
         std::vector<double> y(n, std::nan("")), yp(n, std::nan("")), f(n);
         c->Start(y.data(), yp.data());
-        c->EvalResidual(0.0, false, y.data(), yp.data(), f.data());
+        c->EvalResidual(0.0, false, nullptr, y.data(), yp.data(), f.data());
         SCOPED_TRACE(std::string(type) + " " + form + " " + friction);
         const double R = friction == "lossless" ? 0.0 : TestLine().R;
         EXPECT_NEAR(y[0], 80e5, 1e-6);

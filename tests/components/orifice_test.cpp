@@ -150,7 +150,7 @@ TEST(LaminarRestriction, HagenPoiseuille22) {
   EXPECT_NEAR(r.conductance(), kPi * 1e-8 / (128.0 * kMu * 2.0), 1e-20);
   const double y[2] = {5e5, 1e5}, yp[2] = {0.0, 0.0};
   double f[2];
-  r.EvalResidual(0.0, false, y, yp, f);
+  r.EvalResidual(0.0, false, nullptr, y, yp, f);
   EXPECT_NEAR(f[0], 4e5 * kPi * 1e-8 / (128.0 * kMu * 2.0), 1e-18);
   EXPECT_EQ(f[1], -f[0]);
 }

@@ -129,7 +129,7 @@ TEST(Pid, ParametersAndDefaults) {
   const signal::Pid p = make({{"kp", 2.0}, {"I0", 0.5}});
   const double y[5] = {3.0, 1.0, 5.0, 0.7, 1.5}, yp[5] = {};  // r, m, y, I, x_f
   double f[5];
-  p.EvalResidual(0.0, false, y, yp, f);
+  p.EvalResidual(0.0, false, nullptr, y, yp, f);
   EXPECT_DOUBLE_EQ(f[2], 5.0 - (2.0 * 2.0 + 0.7));  // output: y - (kp e + I)
   EXPECT_DOUBLE_EQ(f[3], 0.7 - 0.5);                // I = I0
   EXPECT_DOUBLE_EQ(f[4], 1.5 - 2.0);                // no derivative part: x_f = e

@@ -194,7 +194,7 @@ TEST(ServoValve, PortFlows3114) {
   for (double xs : {-0.05, -0.003, 0.0, 0.01, 0.2}) {
     const double y[8] = {145e5, 1e5, 60e5, 20e5, 0.0, xs, xs, 0.0}, yp[8] = {};
     double f[8];
-    v.EvalResidual(0.0, false, y, yp, f);
+    v.EvalResidual(0.0, false, nullptr, y, yp, f);
     const auto a = hydraulic::ServoSpoolAreas(xs, v.w(), v.x0(), v.k());
     const auto q = [&](double dp, double area) { return hydraulic::OrificeFlow(dp, area, kRho, kMu, 0.63, 0.1); };
     const double q_sa = q(145e5 - 60e5, a.sa), q_at = q(60e5 - 1e5, a.at);

@@ -165,7 +165,7 @@ TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
                                               "atol": 1e-18})"));
   const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.out;
-  EXPECT_NE(r.out.find("solver failure: IDA failed at t = "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("solver failure: IDA stopped at t = "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("src.q (component src)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(node r.b, vol.a)"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));

@@ -1,0 +1,1 @@
+#include "components/mechanical/torque_source.hpp"
