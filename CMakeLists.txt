@@ -69,6 +69,12 @@ if(SUNDIALS_GENERIC)
   target_link_libraries(hydromech_reference PUBLIC ${SUNDIALS_GENERIC})
 endif()
 
+# Seeded random variations of the netlists (issue 9, item 6): build/bin/stress_random and
+# the robustness test of solver_tests.
+add_library(hydromech_stress STATIC benchmarks/stress/variations.cpp)
+target_include_directories(hydromech_stress PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(hydromech_stress PUBLIC hydromech_solvers hydromech_netlists hydromech_components)
+
 if(HYDROMECH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

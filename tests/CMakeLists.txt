@@ -20,6 +20,7 @@ hydromech_test(core_tests ${CORE_TESTS})
 hydromech_test(component_tests ${COMPONENT_TESTS})
 hydromech_test(netlist_tests ${NETLIST_TESTS})
 hydromech_test(solver_tests ${SOLVER_TESTS})
+target_link_libraries(solver_tests PRIVATE hydromech_stress)
 
 file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})

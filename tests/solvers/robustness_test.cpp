@@ -1,0 +1,43 @@
+// Robustness suite (issue 9, item 6): a fixed seeded subset of the random variations of
+// build/bin/stress_random (benchmarks/stress/variations.cpp), 30 per scenario, each
+// scenario its own test so that ctest runs them in parallel. Every failure is reported
+// with its seed and the `hydromech run ...` command reproducing it from the source root;
+// the same runs: build/bin/stress_random --scenario NAME --runs 30 --seed 1.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+
+#include "benchmarks/stress/variations.hpp"
+
+namespace hydromech::stress {
+namespace {
+
+constexpr int kRuns = 30;
+constexpr std::uint64_t kFirstSeed = 1;
+// Per run; the slowest run that passed in 100 of each scenario took 12 s (stress_random's
+// default limit is 60 s): a run chattering without end fails after 30 s, not 60 s.
+constexpr double kWallLimitSeconds = 30.0;
+
+void ExpectNoFailures(const std::string& scenario) {
+  const RunOptions options{HYDROMECH_SOURCE_DIR, kWallLimitSeconds};
+  const std::string why = Unavailable(scenario, options.source_dir);
+  if (!why.empty()) GTEST_SKIP() << scenario << ": " << why;
+  int failures = 0;
+  for (int k = 0; k < kRuns; ++k) {
+    const Variation v = DrawVariation(scenario, kFirstSeed + k);
+    const RunResult r = RunVariation(v, options);
+    if (r.ok) continue;
+    ++failures;
+    ADD_FAILURE() << scenario << " seed " << v.seed << " (" << ExitKindName(r.kind)
+                  << "): " << r.message.substr(0, r.message.find('\n')) << "\n    " << r.command;
+  }
+  EXPECT_EQ(failures, 0) << failures << " of " << kRuns << " variations of " << scenario << " failed";
+}
+
+TEST(Robustness, ReducedBrakeSystemRandomVariations) { ExpectNoFailures("reduced"); }
+TEST(Robustness, BrakeChannelEmergencyStopRandomVariations) { ExpectNoFailures("estop"); }
+TEST(Robustness, FullCaliperRandomVariations) { ExpectNoFailures("full_caliper"); }
+
+}  // namespace
+}  // namespace hydromech::stress
