@@ -3,7 +3,7 @@
 #   scripts/plot_csv.sh IN.csv OUT.png "title" [--x COLUMN] [--scale COLUMN=FACTOR]... [--ylabel TEXT]
 #                       [--logx] [--multi] COLUMN...
 # COLUMNs are header names; --scale multiplies one (e.g. p_brake=1e-5 for bar);
-# --multi draws each column in its own panel, stacked.
+# --multi draws each column in its own panel, stacked; COLUMN+COLUMN shares a panel.
 set -euo pipefail
 in=$1 out=$2 title=$3
 shift 3
@@ -52,13 +52,17 @@ height=$((multi == 1 ? 260 * n + 80 : 600))
   fi
   echo "set xlabel '$xlabel'"
   plots=()
-  for c in "${cols[@]}"; do
-    ci=$(index_of "$c")
-    f=${scale[$c]:-1}
-    label=$c
-    [ "$f" != 1 ] && label="$c x $f"
-    p="'$in' every ::1 using (\$$xi*$xf):(\$$ci*$f) with lines lw 1.5 title '$label'"
-    if [ $multi = 1 ]; then echo "plot $p"; else plots+=("$p"); fi
+  for group in "${cols[@]}"; do
+    panel=()
+    IFS=+ read -ra members <<<"$group"
+    for c in "${members[@]}"; do
+      ci=$(index_of "$c")
+      f=${scale[$c]:-1}
+      label=$c
+      [ "$f" != 1 ] && label="$c x $f"
+      panel+=("'$in' every ::1 using (\$$xi*$xf):(\$$ci*$f) with lines lw 1.5 title '$label'")
+    done
+    if [ $multi = 1 ]; then (IFS=,; echo "plot ${panel[*]}"); else plots+=("${panel[@]}"); fi
   done
   if [ $multi = 1 ]; then
     echo "unset multiplot"
