@@ -42,3 +42,31 @@ TEST(Reduction, ReducedBrakeSystemSameTrajectoryWithFewerUnknowns) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// Before events, IDA's step collapsed at the lining's lift-off (t = 3.03 s) at
+// rtol = atol = 5e-9, and with the reduction at atol 1e-8 (docs/performance.md):
+// both now pass the lift-off and agree.
+TEST(Reduction, TightTolerancesPassTheLiningLiftOff) {
+  auto net = netlists::LoadNetlistFile(std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json", {},
+                                       DefaultRegistry());
+  solvers::SimulationOptions opt = testing::OptionsOf(net);
+  opt.t_end = 3.3;
+  opt.output_interval = 0.1;
+  opt.rtol = opt.atol = 5e-9;
+  solvers::SolverStats tight_stats, reduced_stats;
+  const auto tight = testing::Simulate(net, opt, &tight_stats);
+  opt.rtol = opt.atol = 1e-8;
+  opt.reduce = true;
+  const auto reduced = testing::Simulate(net, opt, &reduced_stats);
+  EXPECT_GE(tight_stats.events, 1);  // the lift-off is an event
+  ASSERT_EQ(tight.t.size(), reduced.t.size());
+  EXPECT_NEAR(tight[1].back(), reduced[1].back(), 20.0);  // p_brake [Pa]: 0.0002 bar of 107 bar
+  EXPECT_NEAR(tight[2].back(), reduced[2].back(), 1e-8);  // x_piston [m]
+  EXPECT_LT(tight[2].back(), -1e-5);                       // the shoe has left the disc
+}
+
+}  // namespace
+}  // namespace hydromech
