@@ -95,7 +95,8 @@ struct Declaration {
 /// The discrete part of an evaluation, owned by the caller (the transient solver):
 /// whether t sits on a breakpoint approached from the left, and the modes of all
 /// instances held through the current step. Empty modes: free, every switch follows
-/// the sign of its guard (steady state, linear analysis, outputs).
+/// the sign of its guard (steady state, linear analysis, outputs). A NaN mode is free
+/// likewise: the solver released it after chattering (a sliding regime).
 struct Discrete {
   bool left_limit = false;
   std::vector<double> modes;
@@ -173,13 +174,16 @@ class Locals {
       if (guards_ != nullptr) guards_[k] = free_on ? 1.0 : -1.0;  // for the default InitialModes
       return free_on;
     }
+    if (std::isnan(modes_[k])) return free_on;  // released by the solver (sliding): no guard
     const bool on = modes_[k] != 0.0;
     Guard(k, on ? stay_on : stay_off);
     return on;
   }
   /// Mode k as held by the solver, or `free_value` (chosen from the state) when free.
-  double Mode(int k, double free_value) const { return modes_ != nullptr ? modes_[k] : free_value; }
-  bool modes_held() const { return modes_ != nullptr; }
+  double Mode(int k, double free_value) const { return mode_free(k) ? free_value : modes_[k]; }
+  /// Mode k is not held: no held modes at all, or released by the solver after chattering
+  /// (NaN; docs/events.md). The component then uses its free (state-decided or regularised) law.
+  bool mode_free(int k) const { return modes_ == nullptr || std::isnan(modes_[k]); }
   /// The guard of mode k: positive while the held mode is valid (components with
   /// custom modes; Switch records its own).
   void Guard(int k, const T& g) const {

@@ -464,6 +464,9 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
     }
   }
   std::string errors;
+  // Per node: the across variable imposed by a component driven by a signal (a source
+  // that varies in time): with the node structurally index 2, its derivative must follow.
+  std::vector<char> driven(num_nodes_, 0);
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     for (int p = 0; p < c.num_ports(); ++p) {
@@ -493,6 +496,11 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
           }
         }
         t.across_imposed |= reads_across && through_from_internal;
+        if (reads_across && through_from_internal) {
+          for (int q = 0; q < np; ++q) {
+            driven[node] |= o.declaration().ports[q].domain == Domain::kSignalIn && o.Connected(q);
+          }
+        }
       }
       t.conductance = std::abs(g);
       std::string error, warning;
@@ -501,7 +509,35 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
       if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
     }
   }
+  for (int node = 0; node < num_nodes_ && errors.empty(); ++node) {
+    if (suspect[node] && driven[node]) errors = IndexTwoAdvice(suspect, driven);
+  }
   if (!errors.empty()) throw InputError(errors);
+}
+
+// A structurally index-2 network that no component explained: name its nodes and the fix.
+std::string Network::IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const {
+  std::ostringstream msg;
+  msg << "the network is a DAE of index 2 or higher, which IDA cannot integrate (it needs index 1):";
+  int listed = 0;
+  for (int node = 0; node < num_nodes_ && listed < 5; ++node) {
+    const PortRef& first = node_ports_[node][0];
+    const Domain d = instances_[first.instance].component->declaration().ports[first.port].domain;
+    if (!suspect[node] || !driven[node] || !IsPhysical(d)) continue;
+    ++listed;
+    msg << "\n  node " << var_names_[node] << " (" << var_owners_[node] << ")";
+    if (d == Domain::kHydraulic) {
+      msg << ": a pressure source driven by a signal imposes p on a capacitance (a volume, chamber or "
+             "accumulator), whose flow V/beta dp/dt then follows the source's derivative. Put a restriction "
+             "(hydraulic.Orifice or hydraulic.LaminarRestriction: the pipe) between source and capacitance, or "
+             "drive it by a flow source";
+    } else {
+      msg << ": a position or angle source driven by a signal moves an inertia or damper, whose velocity then "
+             "follows the source's derivative. Put a compliance (mechanical.Spring with a Damper) between them, "
+             "or drive it by a force or torque";
+    }
+  }
+  return msg.str();
 }
 
 void Network::Start(double* y, double* yp) const {
@@ -657,7 +693,9 @@ std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp
     std::vector<double> before(d.modes.begin() + off, d.modes.begin() + off + c.num_modes());
     c.OnEvent(x, crossed + off, d.modes.data() + off);
     for (int k = 0; k < c.num_modes(); ++k) {
-      if (d.modes[off + k] != before[k]) changed.push_back(off + k);
+      if (d.modes[off + k] != before[k] && !(std::isnan(before[k]) && std::isnan(d.modes[off + k]))) {
+        changed.push_back(off + k);
+      }
     }
   }
   return changed;

@@ -112,6 +112,7 @@ class Network {
   void BuildPattern();
   void ProbeStructure();
   void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
+  std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;

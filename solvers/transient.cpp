@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <deque>
 #include <memory>
@@ -86,6 +87,9 @@ constexpr int kZenoEvents = 200;           // events within one burst window: ch
 constexpr double kZenoWindow = 1e-7;       // burst window as a fraction of the simulated span,
 constexpr double kZenoSpan = 10.0;         // at most of 10 s
 constexpr int kHistory = 8;                // events and steps kept for failure messages
+constexpr double kReleaseDwell = 1e-3;     // a chattering component's modes are free for this
+                                           // fraction of the span (at most of 10 s), then held again
+constexpr int kMaxReleases = 200;          // releases per run before chattering is an error
 
 // One transient run: IDA with the exact Jacobian, stops at breakpoints and events,
 // re-initialises there, output by interpolation. The discrete state (held modes,
@@ -117,6 +121,8 @@ class TransientRun {
   void Snapshot();
   std::vector<char> InvalidModes(double t);
   void RecordEvents(double t, const std::vector<int>& changed, const std::vector<double>& before);
+  void Release(double t);
+  void Rehold(double tb);
   void Recover(double tb, const std::string& why);
   void Accumulate();
   const double* Full(double t, const double* yr, const double* ypr);
@@ -142,6 +148,10 @@ class TransientRun {
   double recovered_at_ = -1.0;  // time of the last recovery (one per point)
   double burst_start_ = -1.0;
   int burst_events_ = 0;
+  std::vector<int> burst_by_instance_;  // mode changes per instance in the current burst
+  std::vector<double> released_until_;  // per instance; +inf: held
+  double next_rehold_ = std::numeric_limits<double>::infinity();
+  int releases_ = 0;
   std::deque<EventRecord> events_;
   std::deque<std::pair<double, double>> steps_;  // (t, h) of the last steps
   bool pseudo_ = false, rested_ = false;
@@ -172,6 +182,8 @@ void TransientRun::Setup() {
   g_.assign(net_.num_modes(), 0.0);
   g2_.assign(net_.num_modes(), 0.0);
   crossed_.reset(new bool[std::max(1, net_.num_modes())]);
+  burst_by_instance_.assign(net_.num_instances(), 0);
+  released_until_.assign(net_.num_instances(), std::numeric_limits<double>::infinity());
   discrete_.modes = net_.InitialModes(o_.t0, y0_full.data(), yp0_full.data());
   ws_.emplace(*dae_);
   ws_->SetDiscrete(&discrete_);
@@ -288,12 +300,48 @@ void TransientRun::RecordEvents(double t, const std::vector<int>& changed, const
   if (burst_start_ < 0.0 || t - burst_start_ > kZenoWindow * std::min(o_.t_end - o_.t0, kZenoSpan)) {
     burst_start_ = t;
     burst_events_ = 0;
+    std::fill(burst_by_instance_.begin(), burst_by_instance_.end(), 0);
   }
   burst_events_ += static_cast<int>(changed.size());
-  if (burst_events_ > kZenoEvents) {
+  for (int k : changed) ++burst_by_instance_[net_.mode_instance(k)];
+  if (burst_events_ > kZenoEvents) Release(t);
+}
+
+// Chattering (a sliding regime: friction creeping at its capacity, a contact bouncing
+// without end): the components that changed modes in the burst run on their free law
+// for a dwell, then are held again (Rehold).
+void TransientRun::Release(double t) {
+  if (++releases_ > kMaxReleases) {
     throw core::SolverError(Describe("chattering: " + std::to_string(burst_events_) + " mode changes within " +
-                                     std::to_string(t - burst_start_) + " s"));
+                                     std::to_string(t - burst_start_) + " s, " + std::to_string(kMaxReleases) +
+                                     " times"));
   }
+  const double until = t + kReleaseDwell * std::min(o_.t_end - o_.t0, kZenoSpan);
+  for (int k = 0; k < net_.num_modes(); ++k) {
+    const int i = net_.mode_instance(k);
+    if (10 * burst_by_instance_[i] < burst_events_) continue;  // a bystander
+    discrete_.modes[k] = std::numeric_limits<double>::quiet_NaN();
+    released_until_[i] = until;
+  }
+  next_rehold_ = std::min(next_rehold_, until);
+  ++stats_.releases;
+  burst_start_ = -1.0;
+}
+
+void TransientRun::Rehold(double tb) {
+  if (t_ < next_rehold_) return;
+  const double* y = Full(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
+  const std::vector<double> fresh = net_.InitialModes(t_, y, yp_full_.data(), discrete_.left_limit);
+  for (int k = 0; k < net_.num_modes(); ++k) {
+    if (t_ >= released_until_[net_.mode_instance(k)]) discrete_.modes[k] = fresh[k];
+  }
+  next_rehold_ = std::numeric_limits<double>::infinity();
+  for (double& u : released_until_) {
+    if (t_ >= u) u = std::numeric_limits<double>::infinity();
+    next_rehold_ = std::min(next_rehold_, u);
+  }
+  Restart(t_, tb);
+  Settle(t_, tb, InvalidModes(t_));
 }
 
 // Flips the crossed modes and re-initialises until every held mode is valid.
@@ -381,6 +429,7 @@ bool TransientRun::TakeStep(double tb) {
     for (size_t k = 0; k < roots.size(); ++k) crossed[k] = roots[k] != 0;
     Settle(t_, tb, crossed);
   }
+  Rehold(tb);
   Snapshot();
   if (pseudo_ && AtRest()) {
     rested_ = true;

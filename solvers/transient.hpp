@@ -37,6 +37,7 @@ struct SolverStats {
   long reinitialisations = 0;  // at breakpoints and events
   long events = 0;             // mode changes (docs/events.md)
   long recoveries = 0;         // restarts from the last accepted step after a failure
+  long releases = 0;           // chattering components run on their free law for a dwell
   long steady_iterations = 0;
   double wall_seconds = 0.0;
   int unknowns = 0;    // integrated

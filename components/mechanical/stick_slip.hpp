@@ -23,7 +23,7 @@ struct StickSlip {
 
   template <typename T>
   T Force(const core::Locals<T>& x, const T& r, const T& v, const T& Fk, const T& Fs, const T& free_force) const {
-    if (!x.modes_held()) return free_force;  // steady state, linearisation: the regularised law
+    if (x.mode_free(state)) return free_force;  // steady state, linearisation, sliding: the regularised law
     const double s = x.Mode(state, 0.0);
     if (s != 0.0) {
       x.Guard(state, s * v);

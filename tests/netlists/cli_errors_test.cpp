@@ -190,3 +190,35 @@ TEST(Cli, OutputSelectionAndInitOverride) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// A pressure source driven by a signal directly on a volume is index 2 (V/beta dp/dt must
+// follow the source's derivative): rejected at load time with the fix, not "IDACalcIC failed".
+TEST(CliErrors, SignalDrivenPressureSourceOnAVolumeIsIndexTwoWithTheFix) {
+  testing::TempDir dir;
+  dir.Write("t.json", R"({
+    "components": {"src": {"type": "hydraulic.PressureSource"},
+                   "sig": {"type": "signal.Sine", "params": {"amplitude": "5 bar", "offset": "10 bar", "frequency": "1 Hz"}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}},
+    "connections": [["src.a", "vol.a"], ["sig.y", "src.p_in"]],
+    "simulation": {"t_end": 1, "init": "given"}})");
+  const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("index 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("node src.a.p (node src.a, vol.a)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Put a restriction"), std::string::npos) << r.out;
+  // The same with a restriction in between runs.
+  dir.Write("ok.json", R"({
+    "components": {"src": {"type": "hydraulic.PressureSource"},
+                   "sig": {"type": "signal.Sine", "params": {"amplitude": "5 bar", "offset": "10 bar", "frequency": "1 Hz"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-9}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}},
+    "connections": [["src.a", "r.a"], ["r.b", "vol.a"], ["sig.y", "src.p_in"]],
+    "simulation": {"t_end": 1, "init": "given"}})");
+  EXPECT_EQ(testing::RunCli("run ok.json -o out.csv", dir.path()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace hydromech
