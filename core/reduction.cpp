@@ -53,11 +53,14 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
       if (j >= 0) time_free_row[j] = 1;  // internal row index = its variable's index
     }
   }
-  // Unknowns a guard reads stay integrated: the root function sees only those.
+  // Unknowns a guard may read stay integrated: the root function sees only those. A
+  // component's own signal outputs are not among them (their equation is its own).
   std::vector<char> guard_read(n, 0);
   for (int i = 0; i < net.num_instances(); ++i) {
-    if (net.component(i).num_modes() == 0) continue;
-    for (int k = 0; k < net.component(i).num_locals(); ++k) {
+    const ComponentBase& c = net.component(i);
+    if (c.num_modes() == 0) continue;
+    for (int k = 0; k < c.num_locals(); ++k) {
+      if (k < c.num_ports() && c.declaration().ports[k].domain == Domain::kSignalOut) continue;
       if (const int j = net.LocalVariable(i, k); j >= 0) guard_read[j] = 1;
     }
   }

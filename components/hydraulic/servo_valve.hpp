@@ -32,6 +32,13 @@ T ServoSupplyArea(const T& x, double w, double x0, double k, double eps) {
   return x >= 0.0 ? right() : left();
 }
 
+/// One branch of ServoSupplyArea: the x >= 0 law (right) or the x < 0 law, each
+/// continued smoothly across x = 0 (the event branch held through a step).
+template <typename T>
+T ServoSupplyAreaBranch(const T& x, double w, double x0, double k, bool right) {
+  return right ? T(w * (x0 + x)) : T(w * x0 * x0 / (x0 - k * x));
+}
+
 template <typename T>
 struct SpoolAreas {
   T sa;  // P -> A, equal to B -> T
@@ -77,7 +84,11 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 ///   x0 directly, or from the null leakage QS0 at supply-return pressure dp_QS0 (4.8):
 ///     x0 = QS0 / (sqrt(2) Cd sqrt(2/rho) w sqrt(dp_QS0)), (3.127) at x = 0.
 ///   k directly, or PA_x0 = (PA(x0) - PR)/(PS - PR) with blocked ports (4.11, > 0.8 by 4.12).
-/// The kink of the areas at x = 0 is smoothed over |x| < x_smooth (ServoSupplyArea).
+/// The kink of the areas at x = 0 (slope w k -> w) is blended over |x| < x_smooth = 1e-4
+/// (ServoSupplyArea) by default; x_smooth = 0 makes it an event instead (mode `open_A`,
+/// x > 0, holds one branch of each area through a step). The blend stays the default: the
+/// blocked-port steady states of the fig. 3.22-3.24 sweeps at nearly turbulent delta do
+/// not converge with the exact kink (tests/components/servo_valve_test.cpp).
 /// Those closed forms (3.125-3.127) are the turbulent limit; with the laminar part of
 /// (3.99) the simulated blocked-port pressures and leakage differ slightly (e.g. PA(x0)/PS
 /// = 0.8178 instead of 0.82 for table 4.6): see tests/components/servo_valve_test.cpp.
@@ -112,10 +123,11 @@ class ServoValve final : public core::Component<ServoValve> {
                  {"w0", "rad/s", "spool natural frequency", core::kRequired, 0.0},
                  {"zeta", "1", "spool damping ratio", core::kRequired, 0.0},
                  {"u0", "1", "input offset (mechanical + electrical)", 0.0},
-                 {"x_smooth", "1", "half width of the C1 blend of the area branches at x = 0 (0: piecewise)", 1e-4,
-                  0.0}},
+                 {"x_smooth", "1", "half width of a C1 blend of the area branches at x = 0 (0: exact, an event)",
+                  1e-4, 0.0}},
       .vars = {{"x_spool", "1", "spool position", 0.1}, {"v_spool", "1/s", "spool velocity", 10.0}},
-      .uses_fluid = true};
+      .uses_fluid = true,
+      .modes = {{"open_A", "1 while x > 0 (P -> A, B -> T on the x >= 0 branch of 3.119)"}}};
 
   explicit ServoValve(const core::Parameters& p);
 
@@ -123,7 +135,13 @@ class ServoValve final : public core::Component<ServoValve> {
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T& xs = x.var(kSpool);
     const T& vs = x.var(kSpoolVelocity);
-    const SpoolAreas<T> a = ServoSpoolAreas(xs, w_, x0_, k_, x_smooth_);
+    SpoolAreas<T> a;
+    if (x_smooth_ > 0.0) {
+      a = ServoSpoolAreas(xs, w_, x0_, k_, x_smooth_);
+    } else {
+      const bool open_a = x.Switch(0, xs);
+      a = {ServoSupplyAreaBranch(xs, w_, x0_, k_, open_a), ServoSupplyAreaBranch(T(-xs), w_, x0_, k_, !open_a)};
+    }
     const T q_sa = Flow(x.across(kP) - x.across(kA), a.sa);
     const T q_at = Flow(x.across(kA) - x.across(kT), a.at);
     const T q_pb = Flow(x.across(kP) - x.across(kB), a.at);
