@@ -229,8 +229,16 @@ void TransientRun::ConfigureIda() {
 
 void TransientRun::ConsistentIC(double t, double t_next) {
   // Algebraic variables and y' after a jump of the inputs or modes, differential states kept.
-  const double h = std::max(1e-9, std::min(1e-3 * (t_next - t), 1e-2 * o_.output_interval));
-  Check(IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h), "IDACalcIC", *ida_);
+  // IDACalcIC's Newton is damped by the step to tout1: a stiff jump (an event on a 10 GN/m
+  // stop) may need a shorter one.
+  double h = std::max(1e-9, std::min(1e-3 * (t_next - t), 1e-2 * o_.output_interval));
+  int flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
+  for (int retry = 0; flag == IDA_CONV_FAIL && retry < 3; ++retry) {
+    h *= 1e-2;
+    Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+    flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
+  }
+  if (flag < 0) throw core::SolverError(Describe("consistent initial conditions failed (" + FlagName(flag) + ")"));
   Check(IDAGetConsistentIC(ida_->get(), y_, yp_), "IDAGetConsistentIC", *ida_);
 }
 
@@ -378,21 +386,21 @@ void TransientRun::Recover(double tb, const std::string& why) {
                                                                   std::to_string(t_last_) + " s"));
   recovered_at_ = t_last_;
   ++stats_.recoveries;
+  // The last accepted state is consistent with its modes: IDA starts afresh from it
+  // (order 1, a new first step); modes it no longer satisfies are settled.
   std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_));
   std::copy(yp_last_.begin(), yp_last_.end(), N_VGetArrayPointer(yp_));
   t_ = t_last_;
-  const double* y = Full(t_, y_last_.data(), yp_last_.data());
-  const std::vector<double> before = discrete_.modes;
-  discrete_.modes = net_.InitialModes(t_, y, yp_full_.data(), discrete_.left_limit);
-  std::vector<int> changed;
-  for (size_t k = 0; k < before.size(); ++k) {
-    if (before[k] != discrete_.modes[k]) changed.push_back(static_cast<int>(k));
-  }
-  if (!changed.empty()) RecordEvents(t_, changed, before);
   ida_->ClearError();
   tiny_steps_ = 0;
-  Restart(t_, tb);
-  Settle(t_, tb, InvalidModes(t_));
+  try {
+    Accumulate();
+    Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
+    Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
+    Settle(t_, tb, InvalidModes(t_));
+  } catch (const core::SolverError& e) {
+    throw core::SolverError(std::string(e.what()) + "\n  while recovering from: " + why);
+  }
 }
 
 void TransientRun::Snapshot() {
