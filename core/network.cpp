@@ -701,4 +701,15 @@ std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp
   return changed;
 }
 
+std::vector<std::string> Network::StartValueParameters(int row) const {
+  std::vector<std::string> out;
+  if (row < 0 || row >= num_nodes_) return out;
+  for (const PortRef& ref : node_ports_[row]) {
+    for (const ParamDecl& p : instances_[ref.instance].component->declaration().params) {
+      if (p.name == "p0" || p.name == "s0" || p.name == "phi0") out.push_back(instances_[ref.instance].path + ".params." + p.name);
+    }
+  }
+  return out;
+}
+
 }  // namespace hydromech::core

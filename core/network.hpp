@@ -91,6 +91,9 @@ class Network {
   const std::vector<char>& row_has_derivative() const { return row_has_derivative_; }
 
   int num_instances() const { return static_cast<int>(instances_.size()); }
+  /// For the equation of a node: the start-value parameters (p0, s0, phi0) of the
+  /// components on it, as "components.V0.params.p0" (advice when a steady state fails).
+  std::vector<std::string> StartValueParameters(int row) const;
   const ComponentBase& component(int i) const { return *instances_[i].component; }
   double count(int i) const { return instances_[i].count; }
   int FindInstance(const std::string& name) const;  // -1 if none

@@ -98,10 +98,15 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
     msg << "steady-state initialisation at t = " << t << " s failed (" << KINGetReturnFlagName(flag) << ")";
     if (!sundials_error.empty()) msg << ": " << sundials_error;
     msg << "\n  largest scaled residuals:";
+    std::string advice;
     for (int k = 0; k < std::min(n, 5); ++k) {
       msg << "\n    " << net.equation_names()[order[k]] << " = " << f[order[k]];
+      for (const std::string& p : net.StartValueParameters(order[k])) {
+        if (advice.find(p) == std::string::npos) advice += (advice.empty() ? "" : ", ") + p;
+      }
     }
-    msg << "\n  try \"init\": \"given\" with start values, or check that a steady state exists for the inputs at t0";
+    if (!advice.empty()) msg << "\n  give a start guess near the operating point: " << advice;
+    msg << "\n  or try \"init\": \"given\" with start values, or check that a steady state exists for the inputs at t0";
     throw core::SolverError(msg.str());
   }
   return stats;

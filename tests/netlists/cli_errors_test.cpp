@@ -222,3 +222,28 @@ TEST(CliErrors, SignalDrivenPressureSourceOnAVolumeIsIndexTwoWithTheFix) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// No steady state exists (a flow source filling closed volumes): Newton and the
+// pseudo-transient continuation both fail; the message names the nodes and the
+// start-value parameters a user would give.
+TEST(CliErrors, FailedSteadyStateNamesNodesAndStartValueParameters) {
+  testing::TempDir dir;
+  dir.Write("t.json", R"({
+    "components": {"src": {"type": "hydraulic.FlowSource", "params": {"q": "1 l/min"}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}},
+                   "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-12}},
+                   "v2": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}},
+    "connections": [["src.a", "vol.a", "r.a"], ["r.b", "v2.a"]],
+    "simulation": {"t_end": 1, "init": "steady"}})");
+  const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("steady-state initialisation at t = 0 s failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sum of q at node (src.a, vol.a, r.a)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("components.vol.params.p0"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace hydromech
