@@ -704,9 +704,12 @@ std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp
 std::vector<std::string> Network::StartValueParameters(int row) const {
   std::vector<std::string> out;
   if (row < 0 || row >= num_nodes_) return out;
+  const PortRef& first = node_ports_[row][0];
+  const std::string unit = AcrossUnit(instances_[first.instance].component->declaration().ports[first.port].domain);
   for (const PortRef& ref : node_ports_[row]) {
     for (const ParamDecl& p : instances_[ref.instance].component->declaration().params) {
-      if (p.name == "p0" || p.name == "s0" || p.name == "phi0") out.push_back(instances_[ref.instance].path + ".params." + p.name);
+      const bool start = p.name == "p0" || p.name == "s0" || p.name == "phi0";
+      if (start && p.unit == unit) out.push_back(instances_[ref.instance].path + ".params." + p.name);
     }
   }
   return out;

@@ -18,11 +18,12 @@ struct SteadyData {
   const SundialsWorkspace* ws;
   double t;
   std::vector<double> zeros;
+  const core::Discrete* modes;
 };
 
 int KinResidual(N_Vector u, N_Vector f, void* user) {
   auto* d = static_cast<SteadyData*>(user);
-  d->ws->network().Residual(d->t, N_VGetArrayPointer(u), d->zeros.data(), N_VGetArrayPointer(f));
+  d->ws->network().Residual(d->t, N_VGetArrayPointer(u), d->zeros.data(), N_VGetArrayPointer(f), d->modes);
   for (sunindextype i = 0, n = N_VGetLength(f); i < n; ++i) {
     if (!std::isfinite(N_VGetArrayPointer(f)[i])) return 1;  // recoverable: line search backs off
   }
@@ -53,10 +54,12 @@ std::vector<double> RowScales(const core::Network& net, double t, const std::vec
 
 }  // namespace
 
-SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y) {
+SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y,
+                                  const core::Discrete* modes) {
   const int n = net.size();
   SundialsWorkspace ws(net);
-  SteadyData data{&ws, t, std::vector<double>(n, 0.0)};
+  ws.SetDiscrete(modes);
+  SteadyData data{&ws, t, std::vector<double>(n, 0.0), modes};
   N_Vector u = ws.NewVector();
   N_Vector uscale = ws.NewVector();
   N_Vector fscale = ws.NewVector();
@@ -77,6 +80,9 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   KINSetScaledStepTol(kin, 1e-13);
   KINSetNumMaxIters(kin, 500);
   KINSetMaxSetupCalls(kin, 1);  // exact Newton: refactor every iteration
+  // The default cap on a Newton step (1000 times the scaled start vector) stalls a start
+  // from mostly zero values (KIN_MXNEWT_5X_EXCEEDED): the line search guards instead.
+  KINSetMaxNewtonStep(kin, 1e12);
   const int flag = KINSol(kin, u, KIN_LINESEARCH, uscale, fscale);
   SteadyStateStats stats;
   long v = 0;
@@ -89,7 +95,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   KINFree(&kin);
   if (flag < 0) {
     std::vector<double> f(n);
-    net.Residual(t, y.data(), data.zeros.data(), f.data());
+    net.Residual(t, y.data(), data.zeros.data(), f.data(), modes);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(),

@@ -14,7 +14,9 @@ struct SteadyStateStats {
 };
 
 /// Solves in place from the start guess y. Throws SolverError naming the
-/// equations with the largest scaled residual when Newton fails.
-SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y);
+/// equations with the largest scaled residual when Newton fails. `modes`: the
+/// branches to hold (nullptr: free, every switch follows its guard's sign).
+SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y,
+                                  const core::Discrete* modes = nullptr);
 
 }  // namespace hydromech::solvers

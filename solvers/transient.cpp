@@ -90,6 +90,8 @@ constexpr int kHistory = 8;                // events and steps kept for failure 
 constexpr double kReleaseDwell = 1e-3;     // a chattering component's modes are free for this
                                            // fraction of the span (at most of 10 s), then held again
 constexpr int kMaxReleases = 200;          // releases per run before chattering is an error
+constexpr long kPseudoMaxSteps = 20000;    // pseudo-transient steady state: an oscillating
+                                           // (unstable) operating point never rests
 
 // One transient run: IDA with the exact Jacobian, stops at breakpoints and events,
 // re-initialises there, output by interpolation. The discrete state (held modes,
@@ -155,6 +157,7 @@ class TransientRun {
   std::deque<EventRecord> events_;
   std::deque<std::pair<double, double>> steps_;  // (t, h) of the last steps
   bool pseudo_ = false, rested_ = false;
+  long pseudo_steps_ = 0;
   bool AtRest() const;
 };
 
@@ -439,6 +442,9 @@ bool TransientRun::TakeStep(double tb) {
   }
   Rehold(tb);
   Snapshot();
+  if (pseudo_ && ++pseudo_steps_ > kPseudoMaxSteps) {
+    throw core::SolverError(Describe("no rest within " + std::to_string(kPseudoMaxSteps) + " steps"));
+  }
   if (pseudo_ && AtRest()) {
     rested_ = true;
     return false;
@@ -553,6 +559,32 @@ SolverStats TransientRun::Run() {
   return stats_;
 }
 
+// Newton on the branches the start values select, flipping the modes its solution
+// leaves, until every held mode holds there (an active-set iteration: no kink inside a
+// Newton solve, which is what makes a saturated PI loop or a valve at its limit fail).
+bool ActiveSetSteadyState(const core::Network& net, double t0, std::vector<double>& y) {
+  const int m = net.num_modes();
+  if (m == 0) return false;  // nothing the free Newton did not already try
+  const std::vector<double> yp(net.size(), 0.0);
+  core::Discrete d;
+  d.modes = net.InitialModes(t0, y.data(), yp.data());
+  std::vector<double> g(m);
+  std::unique_ptr<bool[]> crossed(new bool[m]);
+  for (int round = 0; round < kMaxSettleRounds; ++round) {
+    try {
+      SolveSteadyState(net, t0, y, &d);
+    } catch (const core::SolverError&) {
+      return false;
+    }
+    net.Guards(t0, y.data(), yp.data(), d, g.data());
+    bool any = false;
+    for (int k = 0; k < m; ++k) any |= (crossed[k] = g[k] < 0.0);
+    if (!any) return true;
+    if (net.ApplyEvent(t0, y.data(), yp.data(), crossed.get(), d).empty()) return false;
+  }
+  return false;
+}
+
 // The network let go from its start values with the inputs frozen at t0 until it
 // rests (pseudo-transient continuation along the physical dynamics, events included).
 bool PseudoTransient(const core::Network& net, const SimulationOptions& options, std::vector<double>& y) {
@@ -592,7 +624,10 @@ void InitialState(const core::Network& net, const SimulationOptions& options, st
     if (stats) stats->steady_iterations = s.iterations;
     return;
   } catch (const core::SolverError& newton) {
-    // Newton from the start values failed: let the network settle by itself, then polish.
+    // Newton from the start values failed: on held branches, else let the network settle
+    // by itself, then polish.
+    y = start;
+    if (ActiveSetSteadyState(net, options.t0, y)) return;
     y = start;
     if (!PseudoTransient(net, options, y)) throw;
     try {

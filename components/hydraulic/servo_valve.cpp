@@ -70,7 +70,9 @@ ServoValve::ServoValve(const core::Parameters& p)
       w0_(Positive(p, "w0")),
       zeta_(p.Real("zeta")),
       u0_(p.Real("u0")),
-      x_smooth_(p.Real("x_smooth")) {
+      x_smooth_(p.Real("x_smooth")),
+      V_blocked_(p.Real("V_blocked")),
+      fluid_(p.fluid()) {
   // Both branches must stay positive over the blend: x_smooth < x0/2 and k x_smooth < x0/2.
   if (!(x_smooth_ < 0.5 * x0_ && k_ * x_smooth_ < 0.5 * x0_)) {
     p.Fail("x_smooth", "must be below x0/2 and x0/(2k)");

@@ -89,6 +89,10 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 /// x > 0, holds one branch of each area through a step). The blend stays the default: the
 /// blocked-port steady states of the fig. 3.22-3.24 sweeps at nearly turbulent delta do
 /// not converge with the exact kink (tests/components/servo_valve_test.cpp).
+/// An actuator port left unconnected (port B of the reduced system, plugged) has the dead
+/// volume V_blocked (default 1 cm^3): q += V_blocked/beta_e(p) dp/dt there. Its pressure is
+/// then a state instead of an algebraic balance between a wide and a nearly closed path,
+/// on which IDA's Newton failed at small x0 (a blocked port's own flows, not port A's).
 /// Those closed forms (3.125-3.127) are the turbulent limit; with the laminar part of
 /// (3.99) the simulated blocked-port pressures and leakage differ slightly (e.g. PA(x0)/PS
 /// = 0.8178 instead of 0.82 for table 4.6): see tests/components/servo_valve_test.cpp.
@@ -124,7 +128,9 @@ class ServoValve final : public core::Component<ServoValve> {
                  {"zeta", "1", "spool damping ratio", core::kRequired, 0.0},
                  {"u0", "1", "input offset (mechanical + electrical)", 0.0},
                  {"x_smooth", "1", "half width of a C1 blend of the area branches at x = 0 (0: exact, an event)",
-                  1e-4, 0.0}},
+                  1e-4, 0.0},
+                 {"V_blocked", "m^3", "dead volume of an actuator port left unconnected (blocked by a plug)", 1e-6,
+                  0.0}},
       .vars = {{"x_spool", "1", "spool position", 0.1}, {"v_spool", "1/s", "spool velocity", 10.0}},
       .uses_fluid = true,
       .modes = {{"open_A", "1 while x > 0 (P -> A, B -> T on the x >= 0 branch of 3.119)"}}};
@@ -150,6 +156,10 @@ class ServoValve final : public core::Component<ServoValve> {
     eq.through(kT) = -(q_at + q_bt);
     eq.through(kA) = q_at - q_sa;
     eq.through(kB) = q_bt - q_pb;
+    // A plugged port is a small cavity: without it its pressure is algebraic, balanced
+    // between a wide and a nearly closed orifice, and IDA's Newton fails on it.
+    if (!Connected(kA)) eq.through(kA) += BlockedCapacitance(x.across(kA)) * x.across_dot(kA);
+    if (!Connected(kB)) eq.through(kB) += BlockedCapacitance(x.across(kB)) * x.across_dot(kB);
     eq.output(kX) = x.in(kX) - xs;
     // Scaled by 1/w0 and 1/w0^2: entries times the nominals (0.1, 10 1/s) of order 0.1-1.
     eq.internal(kSpool) = (x.var_dot(kSpool) - vs) / w0_;
@@ -170,10 +180,16 @@ class ServoValve final : public core::Component<ServoValve> {
   T Flow(const T& dp, const T& area) const {
     return OrificeFlow(dp, area, rho_, mu_, Cd_, delta_);
   }
+  template <typename T>
+  T BlockedCapacitance(const T& p) const {
+    return V_blocked_ / fluid_.EffectiveBulkModulus(p);
+  }
 
   double Cd_, delta_, rho_, mu_;
   double w_, x0_, k_;
   double w0_, zeta_, u0_, x_smooth_;
+  double V_blocked_;
+  core::Fluid fluid_;
 };
 
 }  // namespace hydromech::hydraulic
