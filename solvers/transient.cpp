@@ -470,22 +470,20 @@ void TransientRun::Integrate(double tb) {
 }
 
 void TransientRun::Accumulate() {
-  void* mem = ida_->get();
-  long v = 0;
-  IDAGetNumSteps(mem, &v);
-  stats_.steps += v;
-  IDAGetNumResEvals(mem, &v);
-  stats_.residual_evals += v;
-  IDAGetNumJacEvals(mem, &v);
-  stats_.jacobian_evals += v;
-  IDAGetNumLinSolvSetups(mem, &v);
-  stats_.factorizations += v;
-  IDAGetNumNonlinSolvIters(mem, &v);
-  stats_.nonlinear_iterations += v;
-  IDAGetNumErrTestFails(mem, &v);
-  stats_.error_test_failures += v;
-  IDAGetNumNonlinSolvConvFails(mem, &v);
-  stats_.convergence_failures += v;
+  using Counter = int (*)(void*, long*);
+  static const std::pair<Counter, long SolverStats::*> kCounters[] = {
+      {IDAGetNumSteps, &SolverStats::steps},
+      {IDAGetNumResEvals, &SolverStats::residual_evals},
+      {IDAGetNumJacEvals, &SolverStats::jacobian_evals},
+      {IDAGetNumLinSolvSetups, &SolverStats::factorizations},
+      {IDAGetNumNonlinSolvIters, &SolverStats::nonlinear_iterations},
+      {IDAGetNumErrTestFails, &SolverStats::error_test_failures},
+      {IDAGetNumNonlinSolvConvFails, &SolverStats::convergence_failures}};
+  for (const auto& [get, field] : kCounters) {
+    long v = 0;
+    get(ida_->get(), &v);
+    stats_.*field += v;
+  }
 }
 
 std::string TransientRun::Describe(const std::string& headline) const {
