@@ -55,7 +55,8 @@ std::vector<double> RowScales(const core::Network& net, double t, const std::vec
 }  // namespace
 
 SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y,
-                                  const core::Discrete* modes) {
+                                  const SteadyStateOptions& options) {
+  const core::Discrete* modes = options.modes;
   const int n = net.size();
   SundialsWorkspace ws(net);
   ws.SetDiscrete(modes);
@@ -80,9 +81,9 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   KINSetScaledStepTol(kin, 1e-13);
   KINSetNumMaxIters(kin, 500);
   KINSetMaxSetupCalls(kin, 1);  // exact Newton: refactor every iteration
-  // The default cap on a Newton step (1000 times the scaled start vector) stalls a start
-  // from mostly zero values (KIN_MXNEWT_5X_EXCEEDED): the line search guards instead.
-  KINSetMaxNewtonStep(kin, 1e12);
+  // The default cap on a Newton step (1000 times the scaled start vector) can stall a
+  // start from mostly zero values (KIN_MXNEWT_5X_EXCEEDED): then the line search guards alone.
+  if (options.long_steps) KINSetMaxNewtonStep(kin, 1e12);
   const int flag = KINSol(kin, u, KIN_LINESEARCH, uscale, fscale);
   SteadyStateStats stats;
   long v = 0;

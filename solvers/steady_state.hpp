@@ -13,10 +13,15 @@ struct SteadyStateStats {
   double residual_norm = 0.0;  // scaled max-norm at the solution
 };
 
+/// How Newton runs.
+struct SteadyStateOptions {
+  const core::Discrete* modes = nullptr;  // branches to hold (nullptr: free, each switch follows its guard)
+  bool long_steps = false;  // no cap on the Newton step (KINSOL's: 1000 times the scaled start vector)
+};
+
 /// Solves in place from the start guess y. Throws SolverError naming the
-/// equations with the largest scaled residual when Newton fails. `modes`: the
-/// branches to hold (nullptr: free, every switch follows its guard's sign).
+/// equations with the largest scaled residual when Newton fails.
 SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y,
-                                  const core::Discrete* modes = nullptr);
+                                  const SteadyStateOptions& options = {});
 
 }  // namespace hydromech::solvers

@@ -90,7 +90,8 @@ constexpr int kHistory = 8;                // events and steps kept for failure 
 constexpr double kReleaseDwell = 1e-3;     // a chattering component's modes are free for this
                                            // fraction of the span (at most of 10 s), then held again
 constexpr int kMaxReleases = 200;          // releases per run before chattering is an error
-constexpr long kPseudoMaxSteps = 20000;    // pseudo-transient steady state: an oscillating
+constexpr long kPseudoMaxSteps = 1000000;
+constexpr long kPolishEvery = 2000;        // steps between Newton attempts from its state    // pseudo-transient steady state: an oscillating
                                            // (unstable) operating point never rests
 
 // One transient run: IDA with the exact Jacobian, stops at breakpoints and events,
@@ -159,6 +160,7 @@ class TransientRun {
   bool pseudo_ = false, rested_ = false;
   long pseudo_steps_ = 0;
   bool AtRest() const;
+  bool Polish();
 };
 
 double OutputTime(const SimulationOptions& o, long k) { return std::min(o.t0 + k * o.output_interval, o.t_end); }
@@ -445,11 +447,24 @@ bool TransientRun::TakeStep(double tb) {
   if (pseudo_ && ++pseudo_steps_ > kPseudoMaxSteps) {
     throw core::SolverError(Describe("no rest within " + std::to_string(kPseudoMaxSteps) + " steps"));
   }
-  if (pseudo_ && AtRest()) {
+  if (pseudo_ && (AtRest() || pseudo_steps_ % kPolishEvery == 0) && Polish()) {
     rested_ = true;
     return false;
   }
   return t_ < tb - t_eps_;
+}
+
+// Newton from the pseudo-transient's current state; on success that is the steady state.
+bool TransientRun::Polish() {
+  const double* full = Full(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
+  std::vector<double> y(full, full + net_.size());
+  try {
+    SolveSteadyState(net_, o_.t0, y);
+  } catch (const core::SolverError&) {
+    return false;
+  }
+  y_full_ = y;
+  return true;
 }
 
 bool TransientRun::AtRest() const {
@@ -570,7 +585,7 @@ bool ActiveSetSteadyState(const core::Network& net, double t0, std::vector<doubl
   std::unique_ptr<bool[]> crossed(new bool[m]);
   for (int round = 0; round < kMaxSettleRounds; ++round) {
     try {
-      SolveSteadyState(net, t0, y, &d);
+      SolveSteadyState(net, t0, y, {&d, false});
     } catch (const core::SolverError&) {
       return false;
     }
@@ -583,8 +598,9 @@ bool ActiveSetSteadyState(const core::Network& net, double t0, std::vector<doubl
   return false;
 }
 
-// The network let go from its start values with the inputs frozen at t0 until it
-// rests (pseudo-transient continuation along the physical dynamics, events included).
+// The network let go from its start values with the inputs frozen at t0 until Newton
+// converges from its state (pseudo-transient continuation along the physical dynamics,
+// events included): tried every 2000 steps and when it rests; the result is polished.
 bool PseudoTransient(const core::Network& net, const SimulationOptions& options, std::vector<double>& y) {
   SimulationOptions o = options;
   o.init = InitMode::kGiven;
@@ -622,8 +638,14 @@ void InitialState(const core::Network& net, const SimulationOptions& options, st
     if (stats) stats->steady_iterations = s.iterations;
     return;
   } catch (const core::SolverError& newton) {
-    // Newton from the start values failed: on held branches, else let the network settle
-    // by itself, then polish.
+    // Newton from the start values failed: with uncapped steps, on held branches, else
+    // let the network settle by itself, then polish.
+    y = start;
+    try {
+      SolveSteadyState(net, options.t0, y, {nullptr, true});
+      return;
+    } catch (const core::SolverError&) {
+    }
     y = start;
     if (ActiveSetSteadyState(net, options.t0, y)) return;
     y = start;
