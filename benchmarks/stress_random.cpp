@@ -4,7 +4,7 @@
 // its seed, the first line of the message and the `hydromech run ...` command that
 // reproduces it (from the source tree's root), then a summary per scenario.
 //   build/bin/stress_random [--scenario reduced|estop|full_caliper|all] [--runs N] [--seed S]
-//                           [--jobs J] [--wall-limit SECONDS] [--verbose]
+//                           [--jobs J] [--wall-limit SECONDS] [--reduce] [--verbose]
 // Exit code 0 when every run ended without failure, 1 otherwise, 2 for bad arguments.
 #include <algorithm>
 #include <atomic>
@@ -25,7 +25,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: stress_random [--scenario reduced|estop|full_caliper|all] [--runs N] [--seed S] [--jobs J]\n"
-    "                     [--wall-limit SECONDS] [--verbose]\n";
+    "                     [--wall-limit SECONDS] [--reduce] [--verbose]\n";
 constexpr int kDefaultRuns = 100;
 constexpr double kDefaultWallLimit = 60.0;  // s per run
 constexpr size_t kExampleSeeds = 8;         // seeds listed per message group
@@ -37,6 +37,7 @@ struct StressOptions {
   int jobs = 1;
   double wall_limit = kDefaultWallLimit;
   bool verbose = false;
+  bool reduce = false;
 };
 
 StressOptions ParseArguments(int argc, char** argv) {
@@ -59,6 +60,8 @@ StressOptions ParseArguments(int argc, char** argv) {
       o.jobs = std::max(1, std::stoi(value()));
     } else if (a == "--wall-limit") {
       o.wall_limit = std::stod(value());
+    } else if (a == "--reduce") {
+      o.reduce = true;
     } else if (a == "--verbose" || a == "-v") {
       o.verbose = true;
     } else {
@@ -177,7 +180,10 @@ Tally RunScenario(const std::string& scenario, const StressOptions& o) {
     return Tally{};
   }
   std::vector<Variation> variations;
-  for (int k = 0; k < o.runs; ++k) variations.push_back(DrawVariation(scenario, o.seed + k));
+  for (int k = 0; k < o.runs; ++k) {
+    variations.push_back(DrawVariation(scenario, o.seed + k));
+    variations.back().solver.reduce = o.reduce;
+  }
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunResult> results = RunAll(variations, o, run);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -255,6 +255,9 @@ class ComponentBase {
   void SetConnected(int port, bool c) { connected_[port] = c; }
 
   int num_modes() const { return static_cast<int>(decl_->modes.size()); }
+  /// Whether this instance's parameters use its modes at all (a blend instead of the
+  /// event, friction of zero): the root function then skips it. Default: any mode declared.
+  virtual bool UsesModes() const { return num_modes() > 0; }
 
   /// F for the locals y, yp (double). `modes`: this instance's held modes (nullptr:
   /// free); `guards`: where the guards are recorded (nullptr: not needed).

@@ -27,6 +27,7 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
     mode_offset_.push_back(num_modes_);
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
+    if (instances_[i].component->UsesModes()) guarded_.push_back(i);
   }
   BuildNodes(connections);
   BuildPattern();
@@ -669,13 +670,11 @@ std::vector<double> Network::InitialModes(double t, const double* y, const doubl
 }
 
 void Network::Guards(double t, const double* y, const double* yp, const Discrete& d, double* g) const {
-  for (int i = 0; i < num_instances(); ++i) {
-    const ComponentBase& c = *instances_[i].component;
-    if (c.num_modes() == 0) continue;
+  std::fill(g, g + num_modes_, 1.0);  // a mode whose guard the residual skips stays valid
+  for (int i : guarded_) {
     Gather(i, y, yp);
-    double* gi = g + mode_offset_[i];
-    for (int k = 0; k < c.num_modes(); ++k) gi[k] = 1.0;  // a mode whose guard the residual skipped stays valid
-    c.EvalResidual(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(), gi);
+    instances_[i].component->EvalResidual(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(),
+                                          g + mode_offset_[i]);
   }
 }
 

@@ -135,6 +135,7 @@ class Network {
   mutable std::vector<double> lg_;       // guards of one instance
   std::vector<int> mode_offset_;         // instance -> its first global mode
   std::vector<int> mode_owner_;          // global mode -> instance
+  std::vector<int> guarded_;             // instances whose guards the root function evaluates
   int num_modes_ = 0;
 };
 

@@ -32,7 +32,7 @@ class SundialsWorkspace {
   /// Writes alpha dF/dy + beta dF/dy' into J, restoring the pattern first.
   void FillJacobian(SUNMatrix J, double t, const double* y, const double* yp, double alpha, double beta) const;
   void Residual(double t, const double* y, const double* yp, double* f) const;
-  /// Guards of the held modes (root function of IDA).
+  /// Guards of the held modes (the transient's root finding), at the frozen time if set.
   void Guards(double t, const double* y, const double* yp, double* g) const;
   /// The discrete state (held modes, left limit) residuals, Jacobians and guards are
   /// evaluated with; owned by the caller (the transient solver), nullptr: free.

@@ -3,6 +3,7 @@
 #include <ida/ida.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -34,11 +35,6 @@ int IdaJacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatri
                 N_Vector, N_Vector) {
   const auto* ws = static_cast<const SundialsWorkspace*>(user);
   ws->FillJacobian(J, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj);
-  return 0;
-}
-
-int IdaGuards(double t, N_Vector y, N_Vector yp, double* g, void* user) {
-  static_cast<const SundialsWorkspace*>(user)->Guards(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g);
   return 0;
 }
 
@@ -121,6 +117,8 @@ class TransientRun {
   void ConsistentIC(double t, double t_next);
   void AlgebraicDerivatives(double t, double t_next);
   void Settle(double t, double t_next, std::vector<char> crossed);
+  void GuardsNow(double* g);
+  bool CrossedGuard(double t_prev);
   void Snapshot();
   std::vector<char> InvalidModes(double t);
   void RecordEvents(double t, const std::vector<int>& changed, const std::vector<double>& before);
@@ -145,6 +143,8 @@ class TransientRun {
   N_Vector id_ = nullptr;
   std::vector<double> y_full_, yp_full_, g_, g2_, y_last_, yp_last_;
   std::unique_ptr<bool[]> crossed_;  // per mode, for ApplyEvent
+  std::vector<double> g_prev_, g_now_, g_mid_;  // guards at the last step, now, while locating
+  std::vector<char> crossed_now_;
   double t_ = 0.0, t_last_ = 0.0, t_eps_ = 0.0;
   long k_out_ = 0, n_out_ = 0;
   long tiny_steps_ = 0;
@@ -156,7 +156,8 @@ class TransientRun {
   double next_rehold_ = std::numeric_limits<double>::infinity();
   int releases_ = 0;
   std::deque<EventRecord> events_;
-  std::deque<std::pair<double, double>> steps_;  // (t, h) of the last steps
+  std::array<std::pair<double, double>, kHistory> steps_{};  // (t, h) of the last steps, a ring
+  long step_count_ = 0;
   bool pseudo_ = false, rested_ = false;
   long pseudo_steps_ = 0;
   bool AtRest() const;
@@ -187,6 +188,8 @@ void TransientRun::Setup() {
   g_.assign(net_.num_modes(), 0.0);
   g2_.assign(net_.num_modes(), 0.0);
   crossed_.reset(new bool[std::max(1, net_.num_modes())]);
+  for (auto* v : {&g_prev_, &g_now_, &g_mid_}) v->assign(net_.num_modes(), 1.0);
+  crossed_now_.assign(net_.num_modes(), 0);
   burst_by_instance_.assign(net_.num_instances(), 0);
   released_until_.assign(net_.num_instances(), std::numeric_limits<double>::infinity());
   discrete_.modes = net_.InitialModes(o_.t0, y0_full.data(), yp0_full.data());
@@ -224,12 +227,6 @@ void TransientRun::ConfigureIda() {
   Check(IDASetMaxNumItersIC(mem, 30), "IDASetMaxNumItersIC", ida);
   Check(IDASetMaxNumJacsIC(mem, 12), "IDASetMaxNumJacsIC", ida);
   Check(IDASetMaxNumStepsIC(mem, 10), "IDASetMaxNumStepsIC", ida);
-  if (net_.num_modes() > 0) {
-    Check(IDARootInit(mem, net_.num_modes(), IdaGuards), "IDARootInit", ida);
-    std::vector<int> falling(net_.num_modes(), -1);  // a mode ends where its guard falls through zero
-    Check(IDASetRootDirection(mem, falling.data()), "IDASetRootDirection", ida);
-    Check(IDASetNoInactiveRootWarn(mem), "IDASetNoInactiveRootWarn", ida);
-  }
 }
 
 void TransientRun::ConsistentIC(double t, double t_next) {
@@ -280,6 +277,50 @@ void TransientRun::Restart(double t, double t_next) {
   AlgebraicDerivatives(t, t_next);
   Check(IDASetStopTime(ida_->get(), t_next), "IDASetStopTime", *ida_);
   ++stats_.reinitialisations;
+  GuardsNow(g_prev_.data());
+}
+
+void TransientRun::GuardsNow(double* g) {
+  if (net_.num_modes() > 0) ws_->Guards(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_), g);
+}
+
+// Root finding on the guards (a mode ends where its guard falls through zero): checked
+// after every step on the step's end values, located by bisection on IDA's interpolant
+// only when one fell, so a step costs one guard evaluation (IDA's own root finding
+// interpolates at every step). On an event y_, yp_ and t_ are moved to the root.
+bool TransientRun::CrossedGuard(double t_prev) {
+  const int m = net_.num_modes();
+  if (m == 0) return false;
+  GuardsNow(g_now_.data());
+  bool any = false;
+  for (int k = 0; k < m; ++k) any |= g_prev_[k] > 0.0 && g_now_[k] < 0.0;
+  if (!any) {
+    std::swap(g_prev_, g_now_);
+    return false;
+  }
+  double lo = t_prev, hi = t_;
+  const double tol = 100.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t_), std::abs(hi - lo));
+  while (hi - lo > tol) {
+    const double mid = 0.5 * (lo + hi);
+    Check(IDAGetDky(ida_->get(), mid, 0, yout_), "IDAGetDky", *ida_);
+    Check(IDAGetDky(ida_->get(), mid, 1, ypout_), "IDAGetDky", *ida_);
+    ws_->Guards(mid, N_VGetArrayPointer(yout_), N_VGetArrayPointer(ypout_), g_mid_.data());
+    bool fell = false;
+    for (int k = 0; k < m; ++k) fell |= g_prev_[k] > 0.0 && g_mid_[k] < 0.0;
+    if (fell) {
+      hi = mid;
+      std::swap(g_now_, g_mid_);
+    } else {
+      lo = mid;
+    }
+  }
+  if (hi < t_) {
+    Check(IDAGetDky(ida_->get(), hi, 0, y_), "IDAGetDky", *ida_);
+    Check(IDAGetDky(ida_->get(), hi, 1, yp_), "IDAGetDky", *ida_);
+    t_ = hi;
+  }
+  for (int k = 0; k < m; ++k) crossed_now_[k] = g_prev_[k] > 0.0 && g_now_[k] < 0.0;
+  return true;
 }
 
 // Modes whose guard is not positive and not rising at (t, y, y'): no longer valid.
@@ -291,11 +332,11 @@ std::vector<char> TransientRun::InvalidModes(double t) {
   if (m == 0) return invalid;
   const double* y = N_VGetArrayPointer(y_);
   const double* yp = N_VGetArrayPointer(yp_);
-  dae_->Guards(t, y, yp, discrete_, g_.data());
+  ws_->Guards(t, y, yp, g_.data());
   const double delta = 1e-7 * std::max(1e-3, o_.t_end - o_.t0);
   double* b = N_VGetArrayPointer(y2_);
   for (int j = 0; j < n_; ++j) b[j] = y[j] + delta * yp[j];
-  dae_->Guards(t + delta, b, yp, discrete_, g2_.data());
+  ws_->Guards(t + delta, b, yp, g2_.data());
   for (int k = 0; k < m; ++k) {
     const double rate = (g2_[k] - g_[k]) / delta;
     const bool about_to_rise = rate > 0.0 && -g_[k] < 1e-2 * delta * rate;  // back above zero within 1e-9 span
@@ -365,7 +406,10 @@ void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
     const std::vector<double> before = discrete_.modes;
     for (size_t k = 0; k < crossed.size(); ++k) crossed_[k] = crossed[k] != 0;
     const std::vector<int> changed = net_.ApplyEvent(t, y, yp_full_.data(), crossed_.get(), discrete_);
-    if (changed.empty()) return;  // the components keep their modes (e.g. a slip that goes on)
+    if (changed.empty()) {  // the components keep their modes: IDA restarts at the root all the same
+      Restart(t, t_next);
+      return;
+    }
     RecordEvents(t, changed, before);
     Restart(t, t_next);
     crossed = InvalidModes(t);
@@ -402,6 +446,7 @@ void TransientRun::Recover(double tb, const std::string& why) {
     Accumulate();
     Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
     Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
+    GuardsNow(g_prev_.data());
     Settle(t_, tb, InvalidModes(t_));
   } catch (const core::SolverError& e) {
     throw core::SolverError(std::string(e.what()) + "\n  while recovering from: " + why);
@@ -424,8 +469,7 @@ bool TransientRun::TakeStep(double tb) {
   }
   double h_last = 0.0;
   IDAGetLastStep(mem, &h_last);
-  steps_.emplace_back(t_, h_last);
-  if (steps_.size() > kHistory) steps_.pop_front();
+  steps_[step_count_++ % kHistory] = {t_, h_last};  // no allocation per step
   // IDA does not fail when its step collapses to round-off without an error-test or
   // convergence failure in one step: stop rather than spin.
   tiny_steps_ = std::abs(h_last) < 1e-13 * std::max(1.0, std::abs(t_)) ? tiny_steps_ + 1 : 0;
@@ -433,15 +477,10 @@ bool TransientRun::TakeStep(double tb) {
     Recover(tb, "the step size collapsed to " + std::to_string(h_last) + " s");
     return t_ < tb - t_eps_;
   }
+  const bool event = CrossedGuard(std::max(t_last_, t_ - std::abs(h_last)));
   EmitUpTo(t_);
   if (progress_) progress_(t_);
-  if (flag == IDA_ROOT_RETURN) {
-    std::vector<int> roots(net_.num_modes(), 0);
-    IDAGetRootInfo(mem, roots.data());
-    std::vector<char> crossed(roots.size());
-    for (size_t k = 0; k < roots.size(); ++k) crossed[k] = roots[k] != 0;
-    Settle(t_, tb, crossed);
-  }
+  if (event) Settle(t_, tb, crossed_now_);
   Rehold(tb);
   Snapshot();
   if (pseudo_ && ++pseudo_steps_ > kPseudoMaxSteps) {
@@ -521,7 +560,9 @@ std::string TransientRun::Describe(const std::string& headline) const {
         << werr[order[k]];
   }
   msg << "\n  last steps (t, h):";
-  for (const auto& [t, h] : steps_) msg << " (" << t << ", " << h << ")";
+  for (long k = std::max(0L, step_count_ - kHistory); k < step_count_; ++k) {
+    msg << " (" << steps_[k % kHistory].first << ", " << steps_[k % kHistory].second << ")";
+  }
   msg << "\n  modes:";
   for (int k = 0; k < net_.num_modes(); ++k) msg << " " << net_.mode_name(k) << "=" << discrete_.modes[k];
   msg << "\n  last events:";
@@ -550,6 +591,7 @@ SolverStats TransientRun::Run() {
   AlgebraicDerivatives(o_.t0, ends.front());
   Check(IDASetStopTime(ida_->get(), ends.front()), "IDASetStopTime", *ida_);
   Settle(o_.t0, ends.front(), InvalidModes(o_.t0));
+  GuardsNow(g_prev_.data());
   Snapshot();
   output_(o_.t0, Full(o_.t0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), yp_full_.data(), discrete_);
   k_out_ = 1;

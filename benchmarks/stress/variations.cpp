@@ -268,7 +268,7 @@ solvers::SimulationOptions OptionsOf(const netlists::SimulationSettings& s, cons
   o.output_interval = s.output_interval;
   o.init = s.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
   o.max_step = s.max_step;
-  o.reduce = s.reduce;
+  o.reduce = s.reduce || run.reduce;
   return o;
 }
 
@@ -354,6 +354,7 @@ std::string CommandLine(const Variation& v) {
   for (const netlists::Override& o : v.overrides) cmd += " --set " + Quoted(o.name + "=" + o.value);
   if (v.solver.t_end > 0.0) cmd += " --t-end " + Number(v.solver.t_end);
   cmd += " --rtol " + Number(v.solver.rtol);
+  if (v.solver.reduce) cmd += " --reduce";
   if (v.solver.atol) cmd += "  # with simulation.atol = " + Number(*v.solver.atol) + " in the netlist (no CLI flag)";
   return cmd;
 }

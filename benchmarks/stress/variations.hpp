@@ -20,6 +20,7 @@ struct SolverSettings {
   double rtol = 1e-6;
   /// Empty: the netlist's simulation.atol (the CLI has no --atol, so reproducers stay exact).
   std::optional<double> atol;
+  bool reduce = false;  // --reduce: remove constants and dangling unknowns before integrating
 };
 
 struct Variation {

@@ -57,6 +57,7 @@ class Disc final : public core::Component<Disc> {
         stick_slip_ ? law_.Force(x, x.across(kFlange), w, torque, static_ratio_ * torque, tanh_law) : tanh_law;
   }
   void InitialModes(const core::Locals<double>& x, const double*, double* modes) const override;
+  bool UsesModes() const override { return stick_slip_; }
   void OnEvent(const core::Locals<double>& x, const bool* crossed, double* modes) const override;
 
  private:

@@ -167,6 +167,7 @@ class ServoValve final : public core::Component<ServoValve> {
         (x.var_dot(kSpoolVelocity) + 2.0 * zeta_ * w0_ * vs) / (w0_ * w0_) + xs - (x.in(kU) + u0_);
   }
   bool MayDepend(int r, int c) const override;
+  bool UsesModes() const override { return x_smooth_ == 0.0; }
   double OutputNominal(int) const override { return kDeclaration.vars[kSpool].nominal; }
 
   double w() const { return w_; }

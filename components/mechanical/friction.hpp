@@ -47,6 +47,7 @@ class Friction final : public core::Component<Friction> {
     eq.through(kB) = f;
   }
   void InitialModes(const core::Locals<double>& x, const double*, double* modes) const override;
+  bool UsesModes() const override { return stick_slip_ && Fs_ > 0.0; }
   void OnEvent(const core::Locals<double>& x, const bool* crossed, double* modes) const override;
 
  private:
