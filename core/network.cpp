@@ -27,9 +27,11 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
     mode_offset_.push_back(num_modes_);
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
-    if (instances_[i].component->UsesModes()) guarded_.push_back(i);
   }
   BuildNodes(connections);
+  for (int i = 0; i < num_instances(); ++i) {
+    if (instances_[i].component->UsesModes()) guarded_.push_back(i);  // after the connections are known
+  }
   BuildPattern();
   ProbeStructure();
 }

@@ -9,6 +9,8 @@ namespace hydromech::hydraulic {
 /// the cracking pressure, leakage only in reverse.
 ///   X = (p_a - p_b - p_crack) / p_range,  A = A_leak + (A_max - A_leak) X_s,
 ///   q = OrificeFlow(p_a - p_b, A).
+/// With f = 0 the opening's clamp is exact and its ends are events (modes `seated`, `full`);
+/// the default f = 0.01 is the C1 smoothing and needs none.
 class CheckValve final : public core::Component<CheckValve> {
  public:
   enum { kA, kB };
@@ -27,17 +29,19 @@ class CheckValve final : public core::Component<CheckValve> {
                  CdParam(),
                  DeltaParam(),
                  SmoothingParam()},
-      .uses_fluid = true};
+      .uses_fluid = true,
+      .modes = ValveOpeningModes()};
 
   explicit CheckValve(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T q = valve_.Flow(x.across(kA), x.across(kB), T(p_crack_));
+    const T q = valve_.Flow(x, x.across(kA), x.across(kB), T(p_crack_));
     eq.through(kA) = q;
     eq.through(kB) = -q;
   }
   const PressureOpenedOrifice& law() const { return valve_; }
+  bool UsesModes() const override { return valve_.f == 0.0; }
 
  private:
   double p_crack_;

@@ -14,6 +14,8 @@ namespace hydromech::hydraulic {
 ///            sat a C1 clamp to [-1, 1], final approach with time constant eps t_switch, eps = 0.01)
 ///   X = (o - x_ov)/(1 - x_ov),  A = A_leak + (A_max - A_leak) X_s,   q = OrificeFlow(p_a - p_b, A)
 /// Without a connected cmd input the constant command u is used.
+/// Events: mode `energized` switches where cmd crosses the threshold; with f = 0 the
+/// opening's clamp to [0, 1] is exact, its ends the modes `seated` and `full`.
 class DirectionalValve22 final : public core::Component<DirectionalValve22> {
  public:
   enum { kA, kB, kCmd };
@@ -44,7 +46,10 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
                  DeltaParam(),
                  SmoothingParam()},
       .vars = {{"s", "1", "spool position (0 rest, 1 energized)", 1.0}},
-      .uses_fluid = true};
+      .uses_fluid = true,
+      .modes = {ValveOpeningModes()[0], ValveOpeningModes()[1],
+                {"energized", "1 while cmd > threshold (the command switches the solenoid: an event)"}}};
+  enum { kFull, kSeated, kEnergized };
 
   explicit DirectionalValve22(const core::Parameters& p);
 
@@ -56,8 +61,8 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const double u = Connected(kCmd) ? Value(x.in(kCmd)) : u_;
-    const double c = u > threshold_ ? 1.0 : 0.0;
+    const T u = Connected(kCmd) ? T(Value(x.in(kCmd))) : T(u_);  // a switch: no derivative
+    const double c = x.Switch(kEnergized, u - threshold_) ? 1.0 : 0.0;
     const T& s = x.var(0);
     if (ramp_) {
       const T z = (c - s) / kRampBand;
@@ -65,7 +70,9 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
     } else {
       eq.internal(0) = t_switch_ / 3.0 * x.var_dot(0) - (c - s);
     }
-    const T q = law_(x.across(kA) - x.across(kB), Area(s));
+    const T opening = normally_open_ ? 1.0 - s : s;
+    const T q = law_(x.across(kA) - x.across(kB),
+                     ValveArea(x, (opening - overlap_) / (1.0 - overlap_), a_leak_, a_max_, f_, kFull, kSeated));
     eq.through(kA) = q;
     eq.through(kB) = -q;
   }
@@ -74,6 +81,7 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
   void Start(double* y, double* yp) const override;
 
   static constexpr double kRampBand = 0.01;
+  bool UsesModes() const override { return Connected(kCmd) || f_ == 0.0; }
 
  private:
   FlowLaw law_;

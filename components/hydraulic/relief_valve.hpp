@@ -15,6 +15,8 @@ namespace hydromech::hydraulic {
 /// The leakage area keeps dq/dp > 0 when closed. A_max from A_max, d, or q_nom
 /// at the full-open pressure; p_range from p_range, p_full, a pressure-flow
 /// gradient (p_range = q_nom / gradient) or 5 % of p_crack.
+/// With f = 0 the opening's clamp is exact and its ends are events (modes `seated`, `full`);
+/// the default f = 0.01 is the C1 smoothing and needs none.
 class ReliefValve final : public core::Component<ReliefValve> {
  public:
   enum { kA, kB, kSet };
@@ -42,20 +44,22 @@ class ReliefValve final : public core::Component<ReliefValve> {
                  SmoothingParam(),
                  {"control", "", "differential (p_a - p_b) or gauge (p_a)", core::kRequired, -core::kInf,
                   core::kInf, core::ParamKind::kText, "differential"}},
-      .uses_fluid = true};
+      .uses_fluid = true,
+      .modes = ValveOpeningModes()};
 
   explicit ReliefValve(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T p_crack = Connected(kSet) ? x.in(kSet) : T(p_crack_);
-    const T q = valve_.Flow(x.across(kA), x.across(kB), p_crack);
+    const T q = valve_.Flow(x, x.across(kA), x.across(kB), p_crack);
     eq.through(kA) = q;
     eq.through(kB) = -q;
   }
   void Start(double* y, double* yp) const override;
 
   const PressureOpenedOrifice& law() const { return valve_; }
+  bool UsesModes() const override { return valve_.f == 0.0; }
   double p_crack() const { return p_crack_; }
 
  private:

@@ -54,6 +54,21 @@ T ValveArea(const T& opening, double a_leak, double a_max, double f) {
   return a_leak + (a_max - a_leak) * SmoothUnitClamp(opening, f);
 }
 
+/// The same with f = 0 as events: the exact clamp of the opening to [0, 1], the seat
+/// (opening <= 0) and the full opening (>= 1) being modes `seated`, `full` of the
+/// component (docs/events.md). f > 0: the C1 smoothing, no event.
+template <typename T>
+T ValveArea(const core::Locals<T>& x, const T& opening, double a_leak, double a_max, double f, int full, int seated) {
+  if (f > 0.0) return ValveArea(opening, a_leak, a_max, f);
+  return a_leak + (a_max - a_leak) * core::Limit(x, opening, 0.0, 1.0, full, seated);
+}
+/// Modes of a valve whose opening is clamped by events (ValveArea with f = 0).
+inline const std::vector<core::ModeDecl>& ValveOpeningModes() {
+  static const std::vector<core::ModeDecl> modes = {{"full", "1 while fully open (f = 0: the exact clamp)"},
+                                                    {"seated", "1 while on the seat (f = 0: the exact clamp)"}};
+  return modes;
+}
+
 /// Orifice area that passes flow q at pressure drop dp according to OrificeFlow
 /// (bisection on the monotone law; for sizing valves from catalogue flows).
 double AreaForFlow(double q, double dp, double rho, double mu, double Cd, double delta);
@@ -98,6 +113,12 @@ struct PressureOpenedOrifice {
   template <typename T>
   T Flow(const T& p_a, const T& p_b, const T& p_crack) const {
     return law(p_a - p_b, Area(p_a, p_b, p_crack));
+  }
+  /// With the component's opening modes (0 full, 1 seated): events when f = 0.
+  template <typename T>
+  T Flow(const core::Locals<T>& x, const T& p_a, const T& p_b, const T& p_crack) const {
+    const T ctrl = gauge ? p_a : p_a - p_b;
+    return law(p_a - p_b, ValveArea(x, (ctrl - p_crack) / p_range, a_leak, a_max, f, 0, 1));
   }
 };
 

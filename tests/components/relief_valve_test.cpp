@@ -113,6 +113,34 @@ TEST(ReliefValve, LimitsThePressureAtTheSignalSetting) {
   EXPECT_NEAR(tr[1].back(), q_in, 1e-6 * q_in);
 }
 
+// f = 0: the exact linear area law, its seat and full opening as events. The same pump
+// filling a volume cracks the valve (an event where the opening leaves 0) and settles
+// where the linear law passes q_in.
+TEST(ReliefValve, ExactClampWithEventsAtTheSeat) {
+  const double q_in = 20.0 / 60000.0, a_max = 1e-5;
+  const auto net = testing::Load(std::string("{") + kOil + R"(,
+    "components": {
+      "pump": {"type": "hydraulic.Pump", "params": {"q_max": "20 l/min", "p_set": "1000 bar", "G_leak": 0}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "0.5 L", "p0": 0}},
+      "rv": {"type": "hydraulic.ReliefValve", "params": {"p_crack": "80 bar", "p_range": "4 bar", "A_max": 1e-5, "f": 0}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"]],
+    "simulation": {"t_end": 1.0, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
+    "outputs": ["vol.a.p", "rv.a.q"]
+  })");
+  solvers::SolverStats stats;
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net), &stats);
+  EXPECT_GE(stats.events, 1);  // the valve leaves its seat
+  double lo = 80e5, hi = 84e5;  // the linear law, no smoothing zone
+  for (int i = 0; i < 100; ++i) {
+    const double p = 0.5 * (lo + hi), x = (p - 80e5) / 4e5;
+    (Q(p, 1e-6 * a_max + x * (a_max - 1e-6 * a_max)) < q_in ? lo : hi) = p;
+  }
+  EXPECT_NEAR(tr[0].back(), lo, 1.0);
+  EXPECT_NEAR(tr[1].back(), q_in, 1e-6 * q_in);
+}
+
 std::string PoppetNetlist(const std::string& pa, const std::string& extra, double t_end = 0.05) {
   return std::string("{") + kOil + R"(,
     "components": {
