@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -437,10 +438,31 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
     }
   }
 
-  // Terminations at the start values: each physical port's view of the rest of its node.
+  suspect_ = suspect;
+  // Terminations at the start values: errors (index 2 at a line end). The warnings about
+  // slow modal convergence depend on the operating point: TerminationWarnings.
   std::vector<double> y(n), yp(n);
   Start(y.data(), yp.data());
-  std::fill(yp.begin(), yp.end(), 0.0);
+  std::string errors;
+  std::vector<char> driven(num_nodes_, 0);
+  ForEachTermination(y.data(), &driven, [&](int i, int p, const Termination& t) {
+    std::string error, warning;
+    instances_[i].component->CheckTermination(p, t, error, warning);
+    if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
+  });
+  for (int node = 0; node < num_nodes_ && errors.empty(); ++node) {
+    if (suspect[node] && driven[node]) errors = IndexTwoAdvice(suspect, driven);
+  }
+  if (!errors.empty()) throw InputError(errors);
+}
+
+// Each physical port's view of the rest of its node at the state y (y' = 0).
+// `driven` (per node, optional): the across variable is imposed by a component driven by
+// a signal (a source varying in time).
+void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
+                                 const std::function<void(int, int, const Termination&)>& visit) const {
+  const int n = size();
+  std::vector<double> y(y_in, y_in + n), yp(n, 0.0);
   // Per instance: the rows of its port slots (through) against every local, and
   // every row against its port slots (does an equation of its own read the across?).
   std::vector<std::vector<double>> jy(num_instances()), jyp(num_instances()), jcol(num_instances());
@@ -466,17 +488,13 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
       }
     }
   }
-  std::string errors;
-  // Per node: the across variable imposed by a component driven by a signal (a source
-  // that varies in time): with the node structurally index 2, its derivative must follow.
-  std::vector<char> driven(num_nodes_, 0);
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     for (int p = 0; p < c.num_ports(); ++p) {
       const int node = port_node_[i][p];
       if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
       Termination t;
-      t.index_problem = suspect[node] != 0;
+      t.index_problem = suspect_[node] != 0;
       t.blocked = node_ports_[node].size() == 1;
       double g = 0.0;
       for (const PortRef& other : node_ports_[node]) {
@@ -499,23 +517,24 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
           }
         }
         t.across_imposed |= reads_across && through_from_internal;
-        if (reads_across && through_from_internal) {
-          for (int q = 0; q < np; ++q) {
-            driven[node] |= o.declaration().ports[q].domain == Domain::kSignalIn && o.Connected(q);
-          }
+        for (int q = 0; driven != nullptr && reads_across && through_from_internal && q < np; ++q) {
+          (*driven)[node] |= o.declaration().ports[q].domain == Domain::kSignalIn && o.Connected(q);
         }
       }
       t.conductance = std::abs(g);
-      std::string error, warning;
-      c.CheckTermination(p, t, error, warning);
-      if (!warning.empty()) std::fprintf(stderr, "warning: %s: %s\n", instances_[i].path.c_str(), warning.c_str());
-      if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
+      visit(i, p, t);
     }
   }
-  for (int node = 0; node < num_nodes_ && errors.empty(); ++node) {
-    if (suspect[node] && driven[node]) errors = IndexTwoAdvice(suspect, driven);
-  }
-  if (!errors.empty()) throw InputError(errors);
+}
+
+std::vector<std::string> Network::TerminationWarnings(const double* y) const {
+  std::vector<std::string> out;
+  ForEachTermination(y, nullptr, [&](int i, int p, const Termination& t) {
+    std::string error, warning;
+    instances_[i].component->CheckTermination(p, t, error, warning);
+    if (!warning.empty()) out.push_back(instances_[i].path + ": " + warning);
+  });
+  return out;
 }
 
 // A structurally index-2 network that no component explained: name its nodes and the fix.

@@ -5,6 +5,7 @@
 // The sparsity pattern is built once; every Jacobian evaluation writes values
 // into precomputed CSC positions.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -91,6 +92,9 @@ class Network {
   const std::vector<char>& row_has_derivative() const { return row_has_derivative_; }
 
   int num_instances() const { return static_cast<int>(instances_.size()); }
+  /// The components' termination warnings (line ends whose form does not suit their
+  /// termination, spec 1.8.2) at the state y, y' = 0: the operating point, once known.
+  std::vector<std::string> TerminationWarnings(const double* y) const;
   /// For the equation of a node: the start-value parameters (p0, s0, phi0) of the
   /// components on it, as "components.V0.params.p0" (advice when a steady state fails).
   std::vector<std::string> StartValueParameters(int row) const;
@@ -116,6 +120,8 @@ class Network {
   void ProbeStructure();
   void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
+  void ForEachTermination(const double* y, std::vector<char>* driven,
+                          const std::function<void(int, int, const Termination&)>& visit) const;
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
@@ -136,6 +142,7 @@ class Network {
   std::vector<int> mode_offset_;         // instance -> its first global mode
   std::vector<int> mode_owner_;          // global mode -> instance
   std::vector<int> guarded_;             // instances whose guards the root function evaluates
+  std::vector<char> suspect_;            // per node: part of a structurally index-2 subsystem
   int num_modes_ = 0;
 };
 

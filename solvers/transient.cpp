@@ -175,6 +175,7 @@ void TransientRun::Setup() {
   std::vector<double> y0_full, yp0_full;
   InitialState(net_, o_, y0_full, yp0_full, &stats_);
   if (pseudo_) std::fill(yp0_full.begin(), yp0_full.end(), 0.0);
+  if (!pseudo_) stats_.warnings = net_.TerminationWarnings(y0_full.data());
   // A network the reduction settles completely (a source, an orifice, a tank) has
   // nothing to integrate: keep it whole so IDA has its time axis.
   dae_.emplace(net_, o_.t0, y0_full, o_.reduce);

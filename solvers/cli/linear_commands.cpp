@@ -136,6 +136,7 @@ Model Build(const LinearArguments& a) {
   double t = 0.0;
   std::vector<double> y, yp;
   solvers::OperatingPoint(net, OptionsOf(m.net), at, t, y, yp);
+  for (const std::string& w : net.TerminationWarnings(y.data())) std::fprintf(stderr, "warning: %s\n", w.c_str());
   m.sys = solvers::Linearize(net, t, y, yp);
 
   // Output: an alias of the netlist (with its scale) or a probe.

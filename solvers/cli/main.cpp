@@ -132,6 +132,7 @@ int Run(const std::vector<std::string>& args) {
     throw;
   }
   if (tty) std::fprintf(stderr, "\r\033[K");
+  for (const std::string& w : stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   csv.Commit();
   if (!a.quiet) {
     std::fprintf(stderr,
