@@ -86,9 +86,10 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 ///   k directly, or PA_x0 = (PA(x0) - PR)/(PS - PR) with blocked ports (4.11, > 0.8 by 4.12).
 /// The kink of the areas at x = 0 (slope w k -> w) is blended over |x| < x_smooth = 1e-4
 /// (ServoSupplyArea) by default; x_smooth = 0 makes it an event instead (mode `open_A`,
-/// x > 0, holds one branch of each area through a step). The blend stays the default: the
-/// blocked-port steady states of the fig. 3.22-3.24 sweeps at nearly turbulent delta do
-/// not converge with the exact kink (tests/components/servo_valve_test.cpp).
+/// x > 0, holds one branch of each area through a step). With the steady-state fallbacks
+/// of solvers/transient.cpp every test passes with either (the fig. 3.22-3.24 sweeps
+/// included); the blend stays the default until the exact kink has been through the
+/// robustness runs (benchmarks/stress).
 /// An actuator port left unconnected (port B of the reduced system, plugged) has the dead
 /// volume V_blocked (default 1 cm^3): q += V_blocked/beta_e(p) dp/dt there. Its pressure is
 /// then a state instead of an algebraic balance between a wide and a nearly closed path,
