@@ -82,63 +82,57 @@ TEST(ReliefValve, SizedFromNominalFlowOrGradient) {
   EXPECT_THROW(MakeComponent<hydraulic::ReliefValve>({{{"A_max", 1e-5}}, {}, {}}), core::InputError);
 }
 
-// A flow source (a pump far below its compensator setting, no leakage) feeding a volume that only the relief valve drains: the pressure
-// rises and is limited where the valve passes the source flow. The cracking
-// pressure comes from a signal (the electrically set valve 10).
-TEST(ReliefValve, LimitsThePressureAtTheSignalSetting) {
-  const double q_in = 20.0 / 60000.0, a_max = 1e-5;
-  const auto net = testing::Load(std::string("{") + kOil + R"(,
+// A flow source (a 20 l/min pump far below its compensator setting, no leakage) feeding
+// 0.5 L that only the relief valve drains to the tank (cracking at 80 bar,
+// 4 bar range): the pressure rises and is limited where the valve passes the pump flow.
+constexpr double kPumpFlow = 20.0 / 60000.0, kReliefAmax = 1e-5;
+netlists::LoadedNetlist PumpIntoRelief(const std::string& rv_params, const std::string& more_components,
+                                       const std::string& more_connections) {
+  return testing::Load(std::string("{") + kOil + R"(,
     "components": {
       "pump": {"type": "hydraulic.Pump", "params": {"q_max": "20 l/min", "p_set": "1000 bar", "G_leak": 0}},
       "vol": {"type": "hydraulic.Volume", "params": {"V": "0.5 L", "p0": 0}},
-      "set": {"type": "signal.Constant", "params": {"k": 80e5}},
-      "rv": {"type": "hydraulic.ReliefValve", "params": {"p_range": "4 bar", "A_max": 1e-5}},
-      "tank": {"type": "hydraulic.Tank"}
+      "rv": {"type": "hydraulic.ReliefValve", "params": {"p_range": "4 bar", "A_max": 1e-5)" + rv_params + R"(}},
+      "tank": {"type": "hydraulic.Tank"})" + more_components + R"(
     },
-    "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"], ["set.y", "rv.p_set"]],
+    "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"])" + more_connections + R"(],
     "simulation": {"t_end": 1.0, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
     "outputs": ["vol.a.p", "rv.a.q"]
   })");
-  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
-  // The pressure first rises as q_in beta / V, then settles.
-  EXPECT_NEAR(tr[0][5], q_in * 1.8e9 / 0.5e-3 * 0.005, 1e-4 * q_in * 1.8e9 / 0.5e-3 * 0.005);
-  // Steady state from the static law: the area that passes q_in at p is A(p).
+}
+// Steady state from the static law (smoothing f, 3.2a; f = 0: linear): the pressure at
+// which the area A(p) passes the pump flow, by bisection.
+double SettlingPressure(double f) {
   double lo = 80e5, hi = 84e5;
   for (int i = 0; i < 100; ++i) {
-    const double p = 0.5 * (lo + hi), x = (p - 80e5) / 4e5, f = 0.01;
+    const double p = 0.5 * (lo + hi), x = (p - 80e5) / 4e5;
     const double xs = 2.0 / (2.0 - f) * x + f / (2.0 * f - 4.0);
-    (Q(p, 1e-6 * a_max + xs * (a_max - 1e-6 * a_max)) < q_in ? lo : hi) = p;
+    (Q(p, 1e-6 * kReliefAmax + xs * (kReliefAmax - 1e-6 * kReliefAmax)) < kPumpFlow ? lo : hi) = p;
   }
-  EXPECT_NEAR(tr[0].back(), lo, 1.0);
-  EXPECT_NEAR(tr[1].back(), q_in, 1e-6 * q_in);
+  return lo;
 }
 
-// f = 0: the exact linear area law, its seat and full opening as events. The same pump
-// filling a volume cracks the valve (an event where the opening leaves 0) and settles
-// where the linear law passes q_in.
+// The cracking pressure comes from a signal (the electrically set valve 10).
+TEST(ReliefValve, LimitsThePressureAtTheSignalSetting) {
+  const auto net = PumpIntoRelief("", R"(, "set": {"type": "signal.Constant", "params": {"k": 80e5}})",
+                                  R"(, ["set.y", "rv.p_set"])");
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  // The pressure first rises as q_in beta / V, then settles.
+  const double rise = kPumpFlow * 1.8e9 / 0.5e-3 * 0.005;
+  EXPECT_NEAR(tr[0][5], rise, 1e-4 * rise);
+  EXPECT_NEAR(tr[0].back(), SettlingPressure(0.01), 1.0);
+  EXPECT_NEAR(tr[1].back(), kPumpFlow, 1e-6 * kPumpFlow);
+}
+
+// f = 0: the exact linear area law, its seat and full opening as events. The valve leaves
+// its seat (an event where the opening leaves 0) and settles where the linear law passes q_in.
 TEST(ReliefValve, ExactClampWithEventsAtTheSeat) {
-  const double q_in = 20.0 / 60000.0, a_max = 1e-5;
-  const auto net = testing::Load(std::string("{") + kOil + R"(,
-    "components": {
-      "pump": {"type": "hydraulic.Pump", "params": {"q_max": "20 l/min", "p_set": "1000 bar", "G_leak": 0}},
-      "vol": {"type": "hydraulic.Volume", "params": {"V": "0.5 L", "p0": 0}},
-      "rv": {"type": "hydraulic.ReliefValve", "params": {"p_crack": "80 bar", "p_range": "4 bar", "A_max": 1e-5, "f": 0}},
-      "tank": {"type": "hydraulic.Tank"}
-    },
-    "connections": [["pump.p", "vol.a", "rv.a"], ["pump.t", "rv.b", "tank.a"]],
-    "simulation": {"t_end": 1.0, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
-    "outputs": ["vol.a.p", "rv.a.q"]
-  })");
+  const auto net = PumpIntoRelief(R"(, "p_crack": "80 bar", "f": 0)", "", "");
   solvers::SolverStats stats;
   const auto tr = testing::Simulate(net, testing::OptionsOf(net), &stats);
-  EXPECT_GE(stats.events, 1);  // the valve leaves its seat
-  double lo = 80e5, hi = 84e5;  // the linear law, no smoothing zone
-  for (int i = 0; i < 100; ++i) {
-    const double p = 0.5 * (lo + hi), x = (p - 80e5) / 4e5;
-    (Q(p, 1e-6 * a_max + x * (a_max - 1e-6 * a_max)) < q_in ? lo : hi) = p;
-  }
-  EXPECT_NEAR(tr[0].back(), lo, 1.0);
-  EXPECT_NEAR(tr[1].back(), q_in, 1e-6 * q_in);
+  EXPECT_GE(stats.events, 1);
+  EXPECT_NEAR(tr[0].back(), SettlingPressure(0.0), 1.0);
+  EXPECT_NEAR(tr[1].back(), kPumpFlow, 1e-6 * kPumpFlow);
 }
 
 std::string PoppetNetlist(const std::string& pa, const std::string& extra, double t_end = 0.05) {
