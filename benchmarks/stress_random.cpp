@@ -121,12 +121,13 @@ std::vector<RunResult> RunAll(const std::vector<Variation>& variations, const St
   return results;
 }
 
-void PrintFailures(const std::vector<Variation>& variations, const std::vector<RunResult>& results) {
+void PrintFailures(const std::vector<Variation>& variations, const std::vector<RunResult>& results, bool verbose) {
   for (size_t k = 0; k < results.size(); ++k) {
     if (results[k].ok) continue;
+    const std::string message = verbose ? results[k].message : FirstLine(results[k].message);
     std::printf("FAIL %s seed %llu (%s, %.2f s): %s\n    %s\n", variations[k].scenario.c_str(),
                 static_cast<unsigned long long>(variations[k].seed), ExitKindName(results[k].kind),
-                results[k].wall_seconds, FirstLine(results[k].message).c_str(), results[k].command.c_str());
+                results[k].wall_seconds, message.c_str(), results[k].command.c_str());
   }
 }
 
@@ -187,7 +188,7 @@ Tally RunScenario(const std::string& scenario, const StressOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunResult> results = RunAll(variations, o, run);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  PrintFailures(variations, results);
+  PrintFailures(variations, results, o.verbose);
   const Tally t = Count(variations, results);
   PrintSummary(scenario, t, elapsed);
   std::fflush(stdout);
