@@ -9,7 +9,7 @@ namespace hydromech::hydraulic {
 /// fig. 2.2): a metering orifice a -> M in series with a normally open
 /// compensator M -> b that closes as the metering drop grows.
 ///   dp_o = p_a - p_M,   X_c = (dp_o - dp_set) / dp_range
-///   A_c  = A_leak + (A_c,max - A_leak) (1 - X_c,s)          (X_c,s: C1 smoothing 3.2a)
+///   A_c  = A_leak + (A_c,max - A_leak) (1 - X_c,s)          (X_c,s: X_c clamped to [0, 1], f > 0: C1 smoothing 3.2a)
 ///   q    = OrificeFlow(dp_o, A_o) = OrificeFlow(p_M - p_b, A_c)
 /// The internal unknown is the metering drop dp_m = p_a - p_M itself, not p_M: the
 /// compensator area is steep in it, and p_M near the supply pressure would carry the
@@ -18,9 +18,16 @@ namespace hydromech::hydraulic {
 /// drop stays within [dp_set, dp_set + dp_range], so q is between OrificeFlow(dp_set, A_o) and
 /// q_set = OrificeFlow(dp_set + dp_range, A_o) (A_o sized from q_set when given). Below it, or
 /// in reverse (compensator fully open), an orifice. A_o from q_set, A_o, or the input area.
+/// With f = 0 the compensator's clamp is exact and its ends are events (modes `closed`:
+/// down to its leakage, `open`: fully open; docs/events.md). That is the default: dp_m is
+/// an algebraic unknown, and the C1 corner of the smoothed clamp (f > 0) sits in its own
+/// equation with a slope that changes by the compensator's gain across 0.5 % of dp_range,
+/// where IDA's modified Newton, with the Jacobian of one side, diverges on the other
+/// (3 emergency stops in 1000 random variations failed there with f = 0.01).
 class FlowControlValve final : public core::Component<FlowControlValve> {
  public:
   enum { kA, kB, kArea };
+  enum { kClosed, kOpen };  // modes
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.FlowControlValve",
       .doc = "Pressure-compensated flow control valve (spec 3.6, valve 8 of fig. 2.2): metering orifice a -> M "
@@ -39,9 +46,11 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
                  OptionalParam("A_leak", "m^2", "compensator leakage area; default 1e-6 A_c_max"),
                  CdParam(),
                  DeltaParam(),
-                 SmoothingParam()},
+                 SmoothingParam(0.0)},
       .vars = {{"dp_m", "Pa", "metering-orifice drop p_a - p_M (p_M between orifice and compensator)", 1e5}},
-      .uses_fluid = true};
+      .uses_fluid = true,
+      .modes = {{"closed", "1 while the compensator is closed to its leakage (f = 0: the exact clamp)"},
+                {"open", "1 while the compensator is fully open (f = 0: the exact clamp)"}}};
 
   explicit FlowControlValve(const core::Parameters& p);
 
@@ -49,7 +58,9 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T area = Connected(kArea) ? x.in(kArea) : T(a_o_);
     const T& dp_o = x.var(0);
-    const T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - SmoothUnitClamp((dp_o - dp_set_) / dp_range_, f_));
+    // The compensator's closing X: its area falls from A_c_max (X <= 0) to A_leak (X >= 1).
+    const T closing = ValveArea(x, T((dp_o - dp_set_) / dp_range_), 0.0, 1.0, f_, kClosed, kOpen);
+    const T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - closing);
     const T q_o = law_(dp_o, area);
     const T q_c = law_(x.across(kA) - dp_o - x.across(kB), a_c);
     eq.internal(0) = (q_o - q_c) / q_scale_;
@@ -57,6 +68,7 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
     eq.through(kB) = -q_c;
   }
 
+  bool UsesModes() const override { return f_ == 0.0; }
   double metering_area() const { return a_o_; }
   double regulated_flow() const { return q_scale_; }
 

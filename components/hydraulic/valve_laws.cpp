@@ -26,8 +26,9 @@ FlowLaw ReadFlowLaw(const core::Parameters& p) {
 
 core::ParamDecl CdParam() { return {"Cd", "1", "discharge coefficient (turbulent limit of 3.99)", 0.611, 0.0, 1.0}; }
 core::ParamDecl DeltaParam() { return {"delta", "1", "laminar flow coefficient of 3.99", 0.137, 0.0, 10.0}; }
-core::ParamDecl SmoothingParam() {
-  return {"f", "1", "smoothing factor of the opening (spec 3.2a)", 0.01, 0.0, 1.0};
+core::ParamDecl SmoothingParam(double default_f) {
+  return {"f", "1", "smoothing factor of the opening (spec 3.2a); 0: the exact clamp, its ends events", default_f,
+          0.0, 1.0};
 }
 core::ParamDecl OptionalParam(const char* name, const char* unit, const char* doc) {
   return core::OptionalReal(name, unit, doc);

@@ -38,6 +38,15 @@ T StopPenalty(const T& d, double K, double delta) {
   return K * (d - 0.5 * delta);
 }
 
+/// A one-sided stop on a penetration d: with delta > 0 the C1 StopPenalty (no event); with
+/// delta = 0 the exact K max(d, 0), contact being mode `contact` of the component (closes
+/// where d rises through 0, opens where it falls through 0; docs/events.md).
+template <typename T>
+T StopForce(const core::Locals<T>& x, const T& d, double K, double delta, int contact) {
+  if (delta > 0.0) return StopPenalty(d, K, delta);
+  return x.Switch(contact, d) ? K * d : T(0.0);
+}
+
 /// C1 positive part that is exact outside (0, delta): 0 for x <= 0,
 /// 2 x^2/delta - x^3/delta^2 on (0, delta), x beyond. 0 <= result <= x.
 template <typename T>
@@ -88,7 +97,8 @@ FlowLaw ReadFlowLaw(const core::Parameters& p);
 // Parameter declarations shared by the valves.
 core::ParamDecl CdParam();
 core::ParamDecl DeltaParam();
-core::ParamDecl SmoothingParam();  // "f"
+/// "f", the smoothing factor of the opening (3.2a); 0: the exact clamp with events.
+core::ParamDecl SmoothingParam(double default_f = 0.01);
 core::ParamDecl OptionalParam(const char* name, const char* unit, const char* doc);
 
 /// Full-open area from exactly one of A_max, d (A = pi d^2/4) or q_nom (the flow

@@ -70,21 +70,28 @@ TEST(FlowControlValve, IsAnOrificePairBelowTheMinimumDropAndInReverse) {
   }
 }
 
-// Valves 15/8 discharging the accumulator at an emergency stop: the liquid volume
-// falls linearly at about q_set until the drop reaches the minimum.
-TEST(FlowControlValve, DischargesAnAccumulatorAtConstantFlow) {
+// An accumulator at 150 bar discharged through the valve to tank; f: its smoothing.
+testing::Trajectory Discharge(double f, solvers::SolverStats* stats = nullptr) {
   const auto net = testing::Load(R"({
+    "parameters": {"f": 0},
     "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
     "components": {
       "acc": {"type": "hydraulic.Accumulator", "params": {"V0": "4 L", "p_pre": "90 bar", "p0": "150 bar"}},
-      "fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min"}},
+      "fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min", "f": "f"}},
       "tank": {"type": "hydraulic.Tank"}
     },
     "connections": [["acc.a", "fcv.a"], ["fcv.b", "tank.a"]],
     "simulation": {"t_end": 12, "rtol": 1e-8, "atol": 1e-8, "output_interval": "0.5 s", "init": "given"},
     "outputs": ["acc.V", "acc.a.p", "fcv.a.q"]
-  })");
-  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  })",
+                                 {{"f", std::to_string(f)}});
+  return testing::Simulate(net, testing::OptionsOf(net), stats);
+}
+
+// Valves 15/8 discharging the accumulator at an emergency stop: the liquid volume
+// falls linearly at about q_set until the drop reaches the minimum.
+TEST(FlowControlValve, DischargesAnAccumulatorAtConstantFlow) {
+  const auto tr = Discharge(0.0);
   const double v0 = tr[0][0];
   ASSERT_GT(v0, 1e-3);
   size_t i = 1;
@@ -94,6 +101,22 @@ TEST(FlowControlValve, DischargesAnAccumulatorAtConstantFlow) {
   EXPECT_GT(i, 8u);             // held its flow for several seconds
   EXPECT_LT(tr[1].back(), 1e5);  // and emptied the accumulator: V_L = 1.5 L at 10 l/min takes 9 s
   EXPECT_LE(tr[0].back(), 0.0);
+}
+
+// The default f = 0: the compensator's clamp is exact, and where the falling pressure no
+// longer holds the set flow it opens fully (an event, mode `open`). The C1 smoothing
+// (f = 0.01) differs only inside 0.5 % of dp_range at the clamp's ends: the discharged
+// volumes agree within 0.1 % of the 1.5 L.
+TEST(FlowControlValve, ExactCompensatorClampSwitchesByEventsAndAgreesWithTheSmoothing) {
+  solvers::SolverStats exact_stats, smooth_stats;
+  const auto exact = Discharge(0.0, &exact_stats);
+  const auto smooth = Discharge(0.01, &smooth_stats);
+  EXPECT_GE(exact_stats.events, 1);
+  EXPECT_EQ(smooth_stats.events, 0);
+  ASSERT_EQ(exact.t.size(), smooth.t.size());
+  for (size_t i = 0; i < exact.t.size(); ++i) {
+    EXPECT_NEAR(exact[0][i], smooth[0][i], 1.5e-6) << exact.t[i];
+  }
 }
 
 }  // namespace
