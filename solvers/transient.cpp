@@ -86,6 +86,13 @@ constexpr int kHistory = 8;                // events and steps kept for failure 
 constexpr double kReleaseDwell = 1e-3;     // a chattering component's modes are free for this
                                            // fraction of the span (at most of 10 s), then held again
 constexpr int kMaxReleases = 200;          // releases per run before chattering is an error
+// A stall (docs/events.md): within a window of steps, convergence failures on a large share
+// of them while the time advanced is a negligible share of the span.
+constexpr long kStallWindow = 500;          // steps per check
+constexpr double kStallFailureShare = 0.2;  // convergence failures per step
+constexpr double kStallAdvance = 1e-5;      // of the span (at most of 10 s) per window
+constexpr int kStallOrder = 2;              // BDF order while stalled (BDF1-2 are A-stable)
+constexpr int kMaxOrder = 5;                // IDA's default and allocation
 constexpr long kPseudoMaxSteps = 1000000;
 constexpr long kPolishEvery = 2000;        // steps between Newton attempts from its state    // pseudo-transient steady state: an oscillating
                                            // (unstable) operating point never rests
@@ -125,6 +132,7 @@ class TransientRun {
   void Release(double t);
   void Rehold(double tb);
   void Recover(double tb, const std::string& why);
+  void WatchForStall(double tb);
   void Accumulate();
   const double* Full(double t, const double* yr, const double* ypr);
   std::string Describe(const std::string& headline) const;
@@ -155,6 +163,10 @@ class TransientRun {
   std::vector<double> released_until_;  // per instance; +inf: held
   double next_rehold_ = std::numeric_limits<double>::infinity();
   int releases_ = 0;
+  long window_steps_ = 0;  // stall watch: steps and convergence failures since window_t0_
+  long window_failures0_ = 0;
+  double window_t0_ = 0.0;
+  double low_order_until_ = -1.0;  // IDA's order is limited to kStallOrder before this time
   std::deque<EventRecord> events_;
   std::array<std::pair<double, double>, kHistory> steps_{};  // (t, h) of the last steps, a ring
   long step_count_ = 0;
@@ -483,6 +495,7 @@ bool TransientRun::TakeStep(double tb) {
   if (progress_) progress_(t_);
   if (event) Settle(t_, tb, crossed_now_);
   Rehold(tb);
+  WatchForStall(tb);
   Snapshot();
   if (pseudo_ && ++pseudo_steps_ > kPseudoMaxSteps) {
     throw core::SolverError(Describe("no rest within " + std::to_string(kPseudoMaxSteps) + " steps"));
@@ -492,6 +505,37 @@ bool TransientRun::TakeStep(double tb) {
     return false;
   }
   return t_ < tb - t_eps_;
+}
+
+// BDF of order 3-5 is not stable near the imaginary axis. A lightly damped oscillation
+// (a contact without damping) next to a stiff, strongly nonlinear node (a turbulent
+// orifice into a passage volume, whose Newton iteration cycles like Newton on sqrt)
+// can hold IDA at steps of 1e-7 s with a convergence failure every other step for
+// millions of steps. Detected per window of steps, such a stall is integrated at order
+// <= 2 for a dwell (as long as a chattering release), then the order is free again.
+void TransientRun::WatchForStall(double tb) {
+  void* mem = ida_->get();
+  if (low_order_until_ >= 0.0 && t_ >= low_order_until_) {
+    low_order_until_ = -1.0;
+    Check(IDASetMaxOrd(mem, kMaxOrder), "IDASetMaxOrd", *ida_);
+  }
+  long failures = 0;
+  IDAGetNumNonlinSolvConvFails(mem, &failures);
+  failures += stats_.convergence_failures;  // IDA's counter restarts at every IDAReInit (Accumulate)
+  if (window_steps_ == 0) {
+    window_failures0_ = failures;
+    window_t0_ = t_;
+  }
+  if (++window_steps_ < kStallWindow) return;
+  const double span = std::min(o_.t_end - o_.t0, kZenoSpan);
+  const bool stalled = failures - window_failures0_ > kStallFailureShare * kStallWindow &&
+                       t_ - window_t0_ < kStallAdvance * span;
+  window_steps_ = 0;
+  if (!stalled || low_order_until_ >= 0.0) return;
+  low_order_until_ = t_ + kReleaseDwell * span;
+  ++stats_.low_order_dwells;
+  Check(IDASetMaxOrd(mem, kStallOrder), "IDASetMaxOrd", *ida_);
+  Restart(t_, tb);  // order 1 from the current state, its history forgotten
 }
 
 // Newton from the pseudo-transient's current state; on success that is the steady state.

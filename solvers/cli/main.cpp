@@ -139,12 +139,12 @@ int Run(const std::vector<std::string>& args) {
                  "%s: t = %g..%g s, %d unknowns integrated (%d settled by the reduction), %ld nonzeros\n"
                  "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
                  "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
-                 "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld\n"
+                 "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld, low-order dwells %ld\n"
                  "  wall time %.4f s\nwrote %s\n",
                  net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.eliminated, stats.nonzeros, stats.steps,
                  stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
                  stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
-                 stats.recoveries, stats.releases, stats.wall_seconds, out_path.c_str());
+                 stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
   }
   if (!a.stats_json.empty()) {
     solvers::AtomicFile js(a.stats_json);
@@ -153,11 +153,11 @@ int Run(const std::vector<std::string>& args) {
                  "  \"residual_evals\": %ld,\n  \"jacobian_evals\": %ld,\n  \"klu_factorizations\": %ld,\n"
                  "  \"nonlinear_iterations\": %ld,\n  \"error_test_failures\": %ld,\n"
                  "  \"convergence_failures\": %ld,\n  \"reinitialisations\": %ld,\n  \"events\": %ld,\n"
-                 "  \"recoveries\": %ld,\n  \"releases\": %ld,\n  \"steady_iterations\": %ld,\n  \"wall_seconds\": %.6f\n}\n",
+                 "  \"recoveries\": %ld,\n  \"releases\": %ld,\n  \"low_order_dwells\": %ld,\n  \"steady_iterations\": %ld,\n  \"wall_seconds\": %.6f\n}\n",
                  net.name.c_str(), stats.unknowns, stats.nonzeros, stats.steps, stats.residual_evals,
                  stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations, stats.error_test_failures,
                  stats.convergence_failures, stats.reinitialisations, stats.events, stats.recoveries, stats.releases,
-                 stats.steady_iterations, stats.wall_seconds);
+                 stats.low_order_dwells, stats.steady_iterations, stats.wall_seconds);
     js.Commit();
   }
   return 0;

@@ -35,6 +35,23 @@ void ExpectNoFailures(const std::string& scenario) {
   EXPECT_EQ(failures, 0) << failures << " of " << kRuns << " variations of " << scenario << " failed";
 }
 
+// Emergency stops that failed in 1000 variations and what each now exercises:
+// 210, 462, 530: IDA_CONV_FAIL at h ~ 5e-13 where flow control valve 8's compensator
+// began to close with the C1 smoothed clamp (its exact clamp with events is the default
+// now); 19: a stall at steps of 1e-7 s (BDF order 3-5 next to a turbulent orifice into a
+// passage volume): 860 000 steps in the 0.3 s after the stop without the low-order dwell,
+// about 200 000 for the whole run with it.
+TEST(Robustness, EmergencyStopsThatOnceFailed) {
+  const RunOptions options{HYDROMECH_SOURCE_DIR, 60.0};
+  for (const std::uint64_t seed : {19, 210, 462, 530}) {
+    const Variation v = DrawVariation("estop", seed);
+    const RunResult r = RunVariation(v, options);
+    EXPECT_TRUE(r.ok) << "estop seed " << seed << " (" << ExitKindName(r.kind) << "): " << r.message << "\n    "
+                      << r.command;
+    EXPECT_LT(r.steps, 500000) << "estop seed " << seed << " stalled: " << r.command;
+  }
+}
+
 TEST(Robustness, ReducedBrakeSystemRandomVariations) { ExpectNoFailures("reduced"); }
 TEST(Robustness, BrakeChannelEmergencyStopRandomVariations) { ExpectNoFailures("estop"); }
 TEST(Robustness, FullCaliperRandomVariations) { ExpectNoFailures("full_caliper"); }
