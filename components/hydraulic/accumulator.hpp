@@ -16,6 +16,8 @@ namespace hydromech::hydraulic {
 ///         dV_L/dt = G_in (p_a - p_L).
 /// Below the pre-charge the separator sits on the empty stop: V_L <= 0, the
 /// accumulator holds no fluid and only the stop compliance 1/K_s remains.
+/// With stop_width = 0 the stops are exact, p_HS = K_s min(V_L, 0) + K_s max(V_L - V_C, 0)
+/// and P+(V_L) = max(V_L, 0), as events (modes `empty`, `full`).
 /// Optional thermal time constant tau_th (Pourmovahed & Otis 1990, spec 2.2):
 /// theta = T_g/T_w, dtheta/dt = -(n - 1) theta (dV_G/dt)/V_G + (1 - theta)/tau_th,
 /// p_G + p_atm = (p_pr + p_atm)(V_T/V_G) theta; n is then the ratio of specific
@@ -26,6 +28,7 @@ namespace hydromech::hydraulic {
 class Accumulator final : public core::Component<Accumulator> {
  public:
   enum { kA };
+  enum { kEmpty, kFull };  // modes
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Accumulator",
       .doc = "Gas-charged accumulator (spec valves-accumulator 2.2, Simscape Gas-Charged Accumulator (IL)): "
@@ -45,7 +48,8 @@ class Accumulator final : public core::Component<Accumulator> {
                  {"K_s", "Pa/m^3", "hard-stop stiffness; default 1e3 (p_full + p_atm)/V_C (penetration "
                                    "<= 1e-3 V_C at the full pressure)",
                   core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
-                 {"stop_width", "1", "stop smoothing width dV relative to V_C", 1e-4, 1e-8, 0.1},
+                 {"stop_width", "1", "stop smoothing width dV relative to V_C; 0: exact stops as events", 1e-4, 0.0,
+                  0.1},
                  {"G_in", "m^3/s/Pa", "inlet (neck) conductance; unset: no inlet resistance", core::kRequired, 0.0,
                   core::kInf, core::ParamKind::kReal, "", true},
                  {"tau_th", "s", "gas heat-transfer time constant; unset: polytropic law", core::kRequired, 0.0,
@@ -53,30 +57,46 @@ class Accumulator final : public core::Component<Accumulator> {
                  {"p_atm", "Pa", "atmospheric pressure (the gas law is absolute)", 101325.0, 0.0},
                  {"p0", "Pa", "start pressure (init given): V_L from the charging curve", core::kRequired,
                   -core::kInf, core::kInf, core::ParamKind::kReal, "", true}},
-      .vars = {{"V", "m^3", "liquid volume V_L", 1e-3}}};
+      .vars = {{"V", "m^3", "liquid volume V_L", 1e-3}},
+      .modes = {{"empty", "1 while the separator sits on the empty stop, V_L < 0 (stop_width = 0)"},
+                {"full", "1 while the gas is compressed to V_dead, V_L > V_C (stop_width = 0)"}}};
 
   explicit Accumulator(const core::Parameters& p);
 
+  /// Gas volume at the liquid volume's positive part.
   template <typename T>
-  T GasVolume(const T& v_l) const {
-    return Max(T(v_t_) - SmoothPositive(v_l, dv_), T(0.5 * v_dead_));
+  T GasVolume(const T& v_plus) const {
+    return Max(T(v_t_) - v_plus, T(0.5 * v_dead_));
   }
-  template <typename T>
-  T StopPressure(const T& v_l) const {
-    return StopPenalty(v_l - v_c_, k_s_, dv_) - StopPenalty(-v_l, k_s_, dv_);
-  }
-  /// Liquid-side pressure p_L for the liquid volume and the adiabat variable phi (1 without tau_th).
+  /// Liquid-side pressure p_L for the liquid volume and the adiabat variable phi (1 without tau_th),
+  /// the C1 stops (no held modes needed).
   template <typename T>
   T LiquidPressure(const T& v_l, const T& phi) const {
-    const T v_g = GasVolume(v_l);
-    return p_pre_abs_ * phi * pow(v_t_ / v_g, n_) - p_atm_ + StopPressure(v_l);
+    const T stops = StopPenalty(v_l - v_c_, k_s_, dv_) - StopPenalty(-v_l, k_s_, dv_);
+    return GasPressure(SmoothPositive(v_l, dv_), phi) + stops;
+  }
+  /// The same with the stops as events when stop_width = 0.
+  template <typename T>
+  T LiquidPressure(const core::Locals<T>& x, const T& v_l, const T& phi, T* v_plus) const {
+    if (dv_ > 0.0) {
+      *v_plus = SmoothPositive(v_l, dv_);
+      return LiquidPressure(v_l, phi);
+    }
+    const T empty = StopForce(x, T(-v_l), k_s_, 0.0, kEmpty);
+    *v_plus = x.Mode(kEmpty, v_l <= 0.0) != 0.0 ? T(0.0) : v_l;
+    return GasPressure(*v_plus, phi) - empty + StopForce(x, T(v_l - v_c_), k_s_, 0.0, kFull);
+  }
+  template <typename T>
+  T GasPressure(const T& v_plus, const T& phi) const {
+    return p_pre_abs_ * phi * pow(v_t_ / GasVolume(v_plus), n_) - p_atm_;
   }
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T& v_l = x.var(0);
     const T phi = thermal_ ? x.var(1) : T(1.0);
-    const T p_l = LiquidPressure(v_l, phi);
+    T v_plus;
+    const T p_l = LiquidPressure(x, v_l, phi, &v_plus);
     if (g_in_ > 0.0) {
       // The neck flow is the port's flow: the node sees the conductance G_in.
       const T q = g_in_ * (x.across(kA) - p_l);
@@ -87,12 +107,13 @@ class Accumulator final : public core::Component<Accumulator> {
       eq.internal(0) = (x.across(kA) - p_l) / 1e5;
     }
     if (thermal_) {
-      const T theta = phi * pow(v_t_ / GasVolume(v_l), n_ - 1.0);  // T_g / T_w
+      const T theta = phi * pow(v_t_ / GasVolume(v_plus), n_ - 1.0);  // T_g / T_w
       eq.internal(1) = theta * x.var_dot(1) - phi * (1.0 - theta) / tau_th_;
     }
   }
 
   void Start(double* y, double* yp) const override;
+  bool UsesModes() const override { return dv_ == 0.0; }
 
   /// Charging curve inverted: V_L with p_L(V_L, phi) = p, by bisection (p_L increases with V_L).
   double VolumeAt(double p, double phi = 1.0) const;

@@ -16,9 +16,12 @@ namespace hydromech::hydraulic {
 /// n is the optional signal input speed (drive speed / nominal speed, 1 when not
 /// connected): a stopping motor (an emergency stop) ramps it to 0.
 /// Ports: p delivers q_out (through(p) = -q_out), t supplies it (through(t) = q_out).
+/// With f = 0 the compensator's clamp is exact and its ends are events (modes `deadhead`:
+/// eps_ss = 0 at and above p_set, `full_flow`: eps_ss = 1 below p_set - p_band).
 class Pump final : public core::Component<Pump> {
  public:
   enum { kP, kT, kSpeed };
+  enum { kDeadhead, kFullFlow };  // modes
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Pump",
       .doc = "Variable-displacement pressure-compensated pump, flow source (thesis 2.1): displacement fraction eps, "
@@ -37,19 +40,22 @@ class Pump final : public core::Component<Pump> {
                  {"tau", "s", "swash-plate (compensator) time constant; 0: instantaneous", 0.0, 0.0},
                  {"eps0", "1", "start displacement fraction (init given, tau > 0)", 1.0, 0.0, 1.0},
                  SmoothingParam()},
-      .vars = {{"eps", "1", "displacement fraction (swash-plate angle / maximum)", 1.0}}};
+      .vars = {{"eps", "1", "displacement fraction (swash-plate angle / maximum)", 1.0}},
+      .modes = {{"deadhead", "1 while the compensator holds no flow (p - p_t >= p_set; f = 0: the exact clamp)"},
+                {"full_flow", "1 while below the regulation band (f = 0: the exact clamp)"}}};
 
   explicit Pump(const core::Parameters& p);
 
+  /// eps_ss: 1 - the compensator's clamp (events with f = 0).
   template <typename T>
-  T SteadyFraction(const T& dp) const {
-    return 1.0 - SmoothUnitClamp((dp - p_set_ + p_band_) / p_band_, f_);
+  T SteadyFraction(const core::Locals<T>& x, const T& dp) const {
+    return 1.0 - ValveArea(x, T((dp - p_set_ + p_band_) / p_band_), 0.0, 1.0, f_, kDeadhead, kFullFlow);
   }
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T dp = x.across(kP) - x.across(kT);
     const T& eps = x.var(0);
-    eq.internal(0) = tau_ * x.var_dot(0) - (SteadyFraction(dp) - eps);
+    eq.internal(0) = tau_ * x.var_dot(0) - (SteadyFraction(x, dp) - eps);
     const T n = Connected(kSpeed) ? x.in(kSpeed) : T(1.0);
     const T q = q_max_ * n * eps - g_leak_ * dp;
     eq.through(kP) = -q;
@@ -57,6 +63,7 @@ class Pump final : public core::Component<Pump> {
   }
   void Start(double* y, double* yp) const override;
   double leakage_conductance() const { return g_leak_; }
+  bool UsesModes() const override { return f_ == 0.0; }
 
  private:
   double q_max_, p_set_, p_band_, g_leak_, tau_, eps0_, f_;

@@ -111,6 +111,18 @@ TEST(Accumulator, DischargeBelowPrechargeDeliversItsWholeVolume) {
   EXPECT_GT(tr[1].back(), -1e-4 * 1e-3);  // only the stop compliance p_pre/K_s plus half the smoothing width
 }
 
+// stop_width = 0: the empty stop is exact and an event. On it the gas volume is V_T (the
+// gas at its pre-charge) and only the stop's compliance remains: p = p_pre + K_s V_L.
+TEST(Accumulator, ExactEmptyStopIsAnEvent) {
+  const auto net = testing::Load(ChargeNetlist(1.4, 0.0, 100e5, R"(, "stop_width": 0, "K_s": 1e13)"));
+  solvers::SolverStats stats;
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net), &stats);
+  EXPECT_GE(stats.events, 1);
+  EXPECT_NEAR(tr[1][0], ChargingCurve(100e5, 1e-3, 50e5, 1.4), 1e-9);
+  ASSERT_LT(tr[1].back(), 0.0);
+  EXPECT_NEAR(tr[1].back(), (tr[0].back() - 50e5) / 1e13, 1e-9 * 50e5 / 1e13);
+}
+
 // Thermal time constant (Pourmovahed & Otis): a fast charge (neck time constant
 // ~ 40 ms) against tau_th = 20 s follows the adiabat; after many tau_th the gas is
 // back at the wall temperature and the volume is the isothermal one.

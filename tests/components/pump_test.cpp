@@ -77,6 +77,30 @@ TEST(Pump, DeadheadPressureWithDrainLeakage) {
   EXPECT_LT(kPset - tr[0][0], 0.03 * kBand);  // G band / q_max = 1.5e-3 of p_set below it
 }
 
+// f = 0 (every test here): the compensator's clamp is exact and its ends are events. A
+// pump charging a closed volume from 100 bar leaves full flow at p_set - p_band (an event)
+// and settles at the deadhead pressure of the linear law.
+TEST(Pump, ExactCompensatorLeavesFullFlowByAnEvent) {
+  const double g = 1e-12;
+  const auto net = testing::Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "pump": {"type": "hydraulic.Pump",
+               "params": {"q_max": "40 l/min", "p_set": "150 bar", "p_band": "10 bar", "f": 0, "G_leak": 1e-12}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "0.2 L", "p0": "100 bar"}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["pump.p", "vol.a"], ["pump.t", "tank.a"]],
+    "simulation": {"t_end": 0.5, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms", "init": "given"},
+    "outputs": ["vol.a.p", "pump.eps"]
+  })");
+  solvers::SolverStats stats;
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net), &stats);
+  EXPECT_GE(stats.events, 1);
+  EXPECT_NEAR(tr[1][0], 1.0, 1e-12);  // full displacement below the band (in regulation after 0.7 ms)
+  EXPECT_NEAR(tr[0].back(), kQmax * kPset / kBand / (kQmax / kBand + g), 10.0);
+}
+
 TEST(Pump, SwashPlateFollowsAFirstOrderLag) {
   // Outlet held at p_set - band/2 by a source: eps_ss = 0.5; from eps0 = 1,
   // eps(t) = 0.5 + 0.5 exp(-t/tau) and the delivered flow q_max eps - G p.

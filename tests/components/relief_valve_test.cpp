@@ -220,6 +220,39 @@ TEST(ReliefValveDynamic, StrokeIsLimitedByTheStop) {
   EXPECT_NEAR(tr[0][0], 1e-3 + excess / 1e8 + 0.5e-6, 1e-8);
 }
 
+// stop_width = 0: the exact stops as events. At the stroke end the lift is x_max plus the
+// penetration alone (no half smoothing width), held by the stop and the spring together:
+// (A_s dp - k (x_max + x_pre)) / (K_c + k); between the stops the spring balance.
+TEST(ReliefValveDynamic, ExactStopsAsEvents) {
+  const double excess = kSeat * 30e5 - 5e4 * 1e-3;
+  for (const auto& [dp, x_expected] : {std::pair{130e5, 1e-3 + excess / (1e8 + 5e4)}, std::pair{105e5, kSeat * 5e5 / 5e4}}) {
+    const auto net =
+        testing::Load(PoppetNetlist(R"(, "params": {"p": )" + std::to_string(dp) + "}", R"(, "stop_width": 0)"));
+    auto opt = testing::OptionsOf(net);
+    opt.t_end = 1e-3;
+    const auto tr = testing::Simulate(net, opt);
+    EXPECT_NEAR(tr[0][0], x_expected, 1e-12) << dp;
+  }
+  // Cracking from the seat: a pressure ramp through p_crack lifts the poppet off (an event).
+  const auto net = testing::Load(std::string("{") + kOil + R"(,
+    "components": {
+      "ramp": {"type": "signal.Table", "params": {"points": [[0, 95e5], [0.02, 105e5]]}},
+      "pa": {"type": "hydraulic.PressureSource"},
+      "rv": {"type": "hydraulic.ReliefValveDynamic",
+             "params": {"d_s": "8 mm", "p_crack": "100 bar", "k": 5e4, "m": 0.02, "x_max": "1 mm", "stop_width": 0}},
+      "tank": {"type": "hydraulic.Tank"}
+    },
+    "connections": [["ramp.y", "pa.p_in"], ["pa.a", "rv.a"], ["rv.b", "tank.a"]],
+    "simulation": {"t_end": 0.04, "rtol": 1e-8, "atol": 1e-8, "output_interval": "1 ms"},
+    "outputs": ["rv.x"]
+  })");
+  solvers::SolverStats stats;
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net), &stats);
+  EXPECT_GE(stats.events, 1);
+  EXPECT_LT(tr[0][5], 0.0);                                // seated at 97.5 bar: only the seat compliance
+  EXPECT_NEAR(tr[0].back(), kSeat * 5e5 / 5e4, 1e-3 * kSeat * 5e5 / 5e4);  // lifted to the balance at 105 bar
+}
+
 // The poppet valve and the static valve with the same characteristic
 // (A_max = pi d_s x_max, p_range = k x_max / A_s) relieve the same flow at nearly
 // the same pressure.
