@@ -84,12 +84,10 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 ///   x0 directly, or from the null leakage QS0 at supply-return pressure dp_QS0 (4.8):
 ///     x0 = QS0 / (sqrt(2) Cd sqrt(2/rho) w sqrt(dp_QS0)), (3.127) at x = 0.
 ///   k directly, or PA_x0 = (PA(x0) - PR)/(PS - PR) with blocked ports (4.11, > 0.8 by 4.12).
-/// The kink of the areas at x = 0 (slope w k -> w) is blended over |x| < x_smooth = 1e-4
-/// (ServoSupplyArea) by default; x_smooth = 0 makes it an event instead (mode `open_A`,
-/// x > 0, holds one branch of each area through a step). With the steady-state fallbacks
-/// of solvers/transient.cpp every test passes with either (the fig. 3.22-3.24 sweeps
-/// included); the blend stays the default until the exact kink has been through the
-/// robustness runs (benchmarks/stress).
+/// The kink of the areas at x = 0 (slope w k -> w) is exact by default: an event (mode
+/// `open_A`, x > 0, holds one branch of each area through a step). x_smooth > 0 blends the
+/// branches C1 over |x| < x_smooth instead (ServoSupplyArea; 1e-4 was the default before
+/// the events), no event.
 /// An actuator port left unconnected (port B of the reduced system, plugged) has the dead
 /// volume V_blocked (default 1 cm^3): q += V_blocked/beta_e(p) dp/dt there. Its pressure is
 /// then a state instead of an algebraic balance between a wide and a nearly closed path,
@@ -129,7 +127,7 @@ class ServoValve final : public core::Component<ServoValve> {
                  {"zeta", "1", "spool damping ratio", core::kRequired, 0.0},
                  {"u0", "1", "input offset (mechanical + electrical)", 0.0},
                  {"x_smooth", "1", "half width of a C1 blend of the area branches at x = 0 (0: exact, an event)",
-                  1e-4, 0.0},
+                  0.0, 0.0},
                  {"V_blocked", "m^3", "dead volume of an actuator port left unconnected (blocked by a plug)", 1e-6,
                   0.0}},
       .vars = {{"x_spool", "1", "spool position", 0.1}, {"v_spool", "1/s", "spool velocity", 10.0}},

@@ -7,7 +7,7 @@
 // r: relative position, v = dr/dt; f has the sign of a damper force (it opposes v).
 // Stick is the tangential stiffness of the contact around the position where it
 // stuck: a load below Fs is held with the elastic deflection f/k and no creep.
-// Entering stick keeps f continuous (anchor = r - state Fk (1 - 1e-6) / k); breaking away
+// Entering stick keeps f continuous (anchor = r - (state Fk (1 - 1e-6) - d v) / k); breaking away
 // slips in the direction of f.
 #include <cmath>
 
@@ -45,8 +45,10 @@ struct StickSlip {
     if (s != 0.0) {
       // f continuous, a hair inside the static force: with Fs = Fk the stick guard
       // Fs - |f| would start at round-off (k r eps) and a contact at rest would flip.
+      // The damping term too: v at the located root is round-off, but d v can exceed the
+      // margin of a small Fk, and the contact would flip between stick and slip.
       modes[state] = 0.0;
-      modes[state + 1] = r - s * Fk * (1.0 - kEntryMargin) / k;
+      modes[state + 1] = r - (s * Fk * (1.0 - kEntryMargin) - d * v) / k;
       return;
     }
     const double f = k * (r - modes[state + 1]) + d * v;
