@@ -41,6 +41,7 @@ target_link_libraries(hydromech_components PUBLIC hydromech_core Eigen3::Eigen)
 add_library(hydromech_netlists STATIC
   netlists/catalog.cpp
   netlists/expression.cpp
+  netlists/json_access.cpp
   netlists/loader.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 

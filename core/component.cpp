@@ -1,6 +1,7 @@
 #include "core/component.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/registry.hpp"
@@ -79,8 +80,15 @@ const auto& Lookup(const M& map, const std::string& name, const Parameters& p) {
 double Parameters::Real(const std::string& name) const { return Lookup(reals_, name, *this).value; }
 
 int Parameters::Integer(const std::string& name) const {
+  // The range is checked before the cast: converting a double outside int's range is undefined.
+  constexpr double kLo = std::numeric_limits<int>::min(), kHi = std::numeric_limits<int>::max();
   const double v = Real(name);
-  if (std::floor(v) != v) Fail(name, "expected a whole number, got " + std::to_string(v));
+  if (!(v >= kLo && v <= kHi) || std::floor(v) != v) {
+    std::ostringstream s;
+    s << "expected a whole number from " << std::numeric_limits<int>::min() << " to "
+      << std::numeric_limits<int>::max() << ", got " << v;
+    Fail(name, s.str());
+  }
   return static_cast<int>(v);
 }
 

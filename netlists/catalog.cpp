@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/errors.hpp"
+#include "netlists/json_access.hpp"
+
 namespace hydromech::netlists {
 
 namespace {
@@ -36,28 +39,35 @@ struct Subcircuit {
   std::vector<std::pair<std::string, std::string>> ports, parameters;
 };
 
-/// The subcircuit files of a library folder, sorted by name; unreadable files are skipped.
+/// One subcircuit file through the checked accessors (a core::InputError for a malformed one).
+Subcircuit ReadSubcircuit(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const Json j = ParseJson(text.str(), path.string());
+  ExpectObject(j, path.string(), "a JSON object (a subcircuit)");
+  Subcircuit sc;
+  sc.file = path.filename().string();
+  sc.name = OptionalString(j, "name", "", path.stem().string());
+  sc.description = OptionalString(j, "description", "");
+  for (const auto& [k, v] : OptionalObject(j, "ports", "").items()) sc.ports.emplace_back(k, ExpectString(v, "ports." + k));
+  for (const auto& [k, v] : OptionalObject(j, "parameters", "").items()) {
+    sc.parameters.emplace_back(k, v.is_string() ? v.get<std::string>() : Describe(v));
+  }
+  return sc;
+}
+
+/// The subcircuit files of a library folder, sorted by name; unreadable or malformed files are skipped.
 std::vector<Subcircuit> Subcircuits(const std::string& dir) {
   std::vector<Subcircuit> out;
   if (dir.empty() || !std::filesystem::is_directory(dir)) return out;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
-    std::ifstream in(entry.path());
-    std::stringstream text;
-    text << in.rdbuf();
-    const auto j = nlohmann::ordered_json::parse(text.str(), nullptr, false, true);
-    if (j.is_discarded() || !j.is_object()) continue;
-    Subcircuit sc;
-    sc.file = entry.path().filename().string();
-    sc.name = j.value("name", entry.path().stem().string());
-    sc.description = j.value("description", "");
-    if (j.contains("ports")) {
-      for (const auto& [k, v] : j["ports"].items()) sc.ports.emplace_back(k, v.is_string() ? v.get<std::string>() : "");
+    try {
+      out.push_back(ReadSubcircuit(entry.path()));
+    } catch (const core::InputError&) {
+      // Skipped: `hydromech run` names the problem when a netlist uses the file.
     }
-    if (j.contains("parameters")) {
-      for (const auto& [k, v] : j["parameters"].items()) sc.parameters.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
-    }
-    out.push_back(std::move(sc));
   }
   std::sort(out.begin(), out.end(), [](const Subcircuit& a, const Subcircuit& b) { return a.name < b.name; });
   return out;
@@ -141,7 +151,7 @@ std::string CatalogMarkdown(const core::Registry& registry, const std::string& l
   s << "# Component reference\n\n"
     << "Generated from the component declarations by `hydromech components --markdown`; do not edit by hand.\n"
     << "Units are SI; netlists may give any unit of the same dimension (`\"145 bar\"`).\n\n";
-  for (const auto& [type, entry] : registry.entries()) s << "- [`" << type << "`](#" << [&] {
+  for (const auto& [type, entry] : registry.entries()) s << "- [`" << type << "`](#" << [&type = type] {
       std::string a;
       for (char ch : type) {
         if (std::isalnum(static_cast<unsigned char>(ch))) a += static_cast<char>(std::tolower(ch));

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 
 #include "core/errors.hpp"
 
@@ -22,6 +23,17 @@ class Parser {
   }
 
  private:
+  static constexpr int kMaxNesting = 100;  // parentheses and signs: the parser recurses on each
+  static constexpr double kMaxDimensionExponent = 64.0;
+  /// One level of recursion, bounded so that "((((...))))" is an error, not a stack overflow.
+  struct Nesting {
+    explicit Nesting(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxNesting) parser.Fail("nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    }
+    ~Nesting() { --parser.depth_; }
+    Parser& parser;
+  };
+
   [[noreturn]] void Fail(const std::string& why) const {
     throw core::InputError("expected a number or quantity, got \"" + s_ + "\" (" + why + ")");
   }
@@ -75,10 +87,15 @@ class Parser {
     if (a.has_unit && std::floor(e.si) != e.si) Fail("a quantity with a unit needs a whole exponent");
     core::Quantity r = a;
     r.si = std::pow(a.si, e.si);
-    for (int& x : r.dim.exponent) x = static_cast<int>(x * e.si);
+    for (int& x : r.dim.exponent) {
+      const double d = x * e.si;  // checked before the cast: a double outside int's range is undefined
+      if (x != 0 && !(std::abs(d) <= kMaxDimensionExponent)) Fail("the exponent of a unit would exceed 64");
+      x = x == 0 ? 0 : static_cast<int>(d);
+    }
     return r;
   }
   core::Quantity Unary() {
+    const Nesting nesting(*this);
     if (Eat('-')) {
       core::Quantity q = Unary();
       q.si = -q.si;
@@ -90,6 +107,7 @@ class Parser {
   core::Quantity Primary() {
     Skip();
     if (Eat('(')) {
+      const Nesting nesting(*this);
       core::Quantity q = Sum();
       if (!Eat(')')) Fail("missing ')'");
       return q;
@@ -120,6 +138,7 @@ class Parser {
   const std::string& s_;
   const NameLookup& lookup_;
   size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -1,26 +1,28 @@
 #include "netlists/loader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "netlists/expression.hpp"
+#include "netlists/json_access.hpp"
 
 namespace hydromech::netlists {
 
-using Json = nlohmann::ordered_json;
 using core::InputError;
 
 namespace {
 
-std::string Dump(const Json& j) {
-  std::string s = j.dump();
-  return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 void CheckKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
@@ -28,13 +30,8 @@ void CheckKeys(const Json& obj, const std::string& path, const std::set<std::str
     if (allowed.count(key)) continue;
     std::string names;
     for (const std::string& a : allowed) names += " " + a;
-    throw InputError(path + (path.empty() ? "" : ".") + key + ": unknown key (expected one of:" + names + ")");
+    throw InputError(Member(path, key) + ": unknown key (expected one of:" + names + ")");
   }
-}
-
-const Json& Require(const Json& obj, const std::string& key, const std::string& path) {
-  if (!obj.contains(key)) throw InputError(path + ": missing \"" + key + "\"");
-  return obj.at(key);
 }
 
 /// A scope of named parameter values (netlist level, or one subcircuit instance).
@@ -46,26 +43,14 @@ class Scope {
     return parent_ ? parent_->Find(name) : std::nullopt;
   }
   void Set(const std::string& name, core::Quantity q) { values_[name] = q; }
-  std::vector<std::string> Names() const {
-    std::vector<std::string> n;
-    for (const auto& [k, v] : values_) n.push_back(k);
-    return n;
-  }
 
  private:
   const Scope* parent_;
   std::map<std::string, core::Quantity> values_;
 };
 
-/// A number, a quantity string ("145 bar") or an expression over parameters ("PS*0.82").
-core::Quantity EvaluateValue(const Json& v, const std::string& path, const Scope& scope) {
-  if (v.is_number()) {
-    core::Quantity q;
-    q.si = v.get<double>();
-    return q;
-  }
-  if (!v.is_string()) throw InputError(path + ": expected a number or quantity, got " + Dump(v));
-  const std::string s = v.get<std::string>();
+/// A quantity string ("145 bar") or an expression over parameters ("PS*0.82").
+core::Quantity EvaluateString(const std::string& s, const std::string& path, const Scope& scope) {
   try {
     return core::ParseQuantity(s);
   } catch (const InputError& quantity_error) {
@@ -81,6 +66,20 @@ core::Quantity EvaluateValue(const Json& v, const std::string& path, const Scope
     }
     throw InputError(path + ": " + quantity_error.what());
   }
+}
+
+/// A number, a quantity string or an expression; always finite.
+core::Quantity EvaluateValue(const Json& v, const std::string& path, const Scope& scope) {
+  core::Quantity q;
+  if (v.is_number()) {
+    q.si = v.get<double>();
+  } else if (v.is_string()) {
+    q = EvaluateString(v.get<std::string>(), path, scope);
+  } else {
+    FailType(v, path, "a number or quantity");
+  }
+  if (!std::isfinite(q.si)) throw InputError(path + ": expected a finite value, got " + Describe(v) + " = " + FormatNumber(q.si));
+  return q;
 }
 
 double RealValue(const Json& v, const std::string& path, const Scope& scope, const std::string& unit) {
@@ -100,27 +99,48 @@ double RealValue(const Json& v, const std::string& path, const Scope& scope, con
 }
 
 core::Table TableValue(const Json& v, const std::string& path, const Scope& scope) {
-  if (!v.is_array()) throw InputError(path + ": expected an array of rows like [[0, 1], [2, 3]], got " + Dump(v));
+  ExpectArray(v, path, "an array of rows like [[0, 1], [2, 3]]");
   core::Table t;
   for (size_t i = 0; i < v.size(); ++i) {
-    const std::string rp = path + "[" + std::to_string(i) + "]";
-    if (!v[i].is_array()) throw InputError(rp + ": expected a row [t, y], got " + Dump(v[i]));
+    const std::string rp = Element(path, i);
+    ExpectArray(v[i], rp, "a row [t, y]");
     std::vector<double> row;
-    for (size_t k = 0; k < v[i].size(); ++k) {
-      row.push_back(RealValue(v[i][k], rp + "[" + std::to_string(k) + "]", scope, ""));
-    }
+    for (size_t k = 0; k < v[i].size(); ++k) row.push_back(RealValue(v[i][k], Element(rp, k), scope, ""));
     t.push_back(std::move(row));
   }
   return t;
 }
 
+/// One of the names in `choices` (a string), mapped to its value.
+template <typename E>
+E ChoiceValue(const Json& v, const std::string& path, const std::map<std::string, E>& choices, const char* expected) {
+  auto it = v.is_string() ? choices.find(v.get<std::string>()) : choices.end();
+  if (it == choices.end()) FailType(v, path, expected);
+  return it->second;
+}
+
+void CheckFluid(const core::Fluid& f, const std::string& path) {
+  if (f.rho <= 0.0 || f.nu <= 0.0 || f.beta_l <= 0.0) throw InputError(path + ": rho, nu and beta_l must be positive");
+  const auto require = [&](bool ok, const char* key, const char* what) {
+    if (!ok) throw InputError(path + "." + key + ": " + what);
+  };
+  require(f.K0 > 0.0, "K0", "must be positive (bulk modulus at P = 0, 3.17)");
+  require(std::isfinite(f.m), "m", "must be finite");
+  require(f.R >= 0.0 && std::isfinite(f.R), "R", "must be >= 0 (air volume fraction at P0, 3.48)");
+  require(f.gamma > 0.0, "gamma", "must be positive");
+  require(f.P0 > 0.0, "P0", "must be positive (absolute atmospheric pressure)");
+  require(f.T > 0.0, "T", "must be an absolute temperature > 0 K");
+  require(f.T0 > 0.0, "T0", "must be an absolute temperature > 0 K");
+  require(std::isfinite(f.lambda), "lambda", "must be finite");
+}
+
 core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string& path, const Scope& scope) {
-  if (!j.is_object()) throw InputError(path + ": expected an object");
+  ExpectObject(j, path, "an object {rho, nu, ...}");
   CheckKeys(j, path, {"rho", "nu", "lambda", "T", "T0", "beta_l", "K0", "m", "R", "gamma", "P0", "liquid", "air", "doc"});
   core::Fluid f;
   f.name = name;
   const auto real = [&](const char* key, const char* unit, double& out) {
-    if (j.contains(key)) out = RealValue(j.at(key), path + "." + key, scope, unit);
+    if (const Json* v = Find(j, key)) out = RealValue(*v, path + "." + key, scope, unit);
   };
   real("rho", "kg/m^3", f.rho);
   real("nu", "m^2/s", f.nu);
@@ -134,40 +154,20 @@ core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string
   real("R", "1", f.R);
   real("gamma", "1", f.gamma);
   real("P0", "Pa", f.P0);
-  if (j.contains("liquid")) {
-    const std::string s = j.at("liquid").is_string() ? j.at("liquid").get<std::string>() : "";
+  if (const Json* v = Find(j, "liquid")) {
     static const std::map<std::string, core::LiquidBulkModel> kModels{
         {"constant", core::LiquidBulkModel::kConstant},
         {"secant", core::LiquidBulkModel::kSecant},
         {"tangent", core::LiquidBulkModel::kTangent},
         {"tangent_true_strain", core::LiquidBulkModel::kTangentTrueStrain}};
-    auto it = kModels.find(s);
-    if (it == kModels.end()) {
-      throw InputError(path + ".liquid: expected constant, secant, tangent or tangent_true_strain, got " +
-                       Dump(j.at("liquid")));
-    }
-    f.liquid = it->second;
+    f.liquid = ChoiceValue(*v, path + ".liquid", kModels, "constant, secant, tangent or tangent_true_strain");
   }
-  if (j.contains("air")) {
-    const std::string s = j.at("air").is_string() ? j.at("air").get<std::string>() : "";
+  if (const Json* v = Find(j, "air")) {
     static const std::map<std::string, core::AirModel> kModels{
         {"none", core::AirModel::kNone}, {"cho", core::AirModel::kCho}, {"cho_exp", core::AirModel::kChoExp}};
-    auto it = kModels.find(s);
-    if (it == kModels.end()) throw InputError(path + ".air: expected none, cho or cho_exp, got " + Dump(j.at("air")));
-    f.air = it->second;
+    f.air = ChoiceValue(*v, path + ".air", kModels, "none, cho or cho_exp");
   }
-  if (f.rho <= 0.0 || f.nu <= 0.0 || f.beta_l <= 0.0) throw InputError(path + ": rho, nu and beta_l must be positive");
-  const auto require = [&](bool ok, const char* key, const char* what) {
-    if (!ok) throw InputError(path + "." + key + ": " + what);
-  };
-  require(f.K0 > 0.0, "K0", "must be positive (bulk modulus at P = 0, 3.17)");
-  require(std::isfinite(f.m), "m", "must be finite");
-  require(f.R >= 0.0 && std::isfinite(f.R), "R", "must be >= 0 (air volume fraction at P0, 3.48)");
-  require(f.gamma > 0.0, "gamma", "must be positive");
-  require(f.P0 > 0.0, "P0", "must be positive (absolute atmospheric pressure)");
-  require(f.T > 0.0, "T", "must be an absolute temperature > 0 K");
-  require(f.T0 > 0.0, "T0", "must be an absolute temperature > 0 K");
-  require(std::isfinite(f.lambda), "lambda", "must be finite");
+  CheckFluid(f, path);
   return f;
 }
 
@@ -180,13 +180,9 @@ struct Builder {
   std::map<std::string, int> instance_index;         // flattened name -> index
   std::map<std::string, std::string> exposed;        // "cal.p" -> "cal.piston.a"
   std::vector<std::pair<std::vector<std::string>, std::string>> connections;  // flattened port names, path
+  std::vector<std::string> chain;                     // the subcircuit types being expanded, outermost first
 
-  const core::Fluid& FluidFor(const Json& comp, const std::string& path, const std::string& inherited) {
-    std::string name = inherited;
-    if (comp.contains("fluid")) {
-      if (!comp.at("fluid").is_string()) throw InputError(path + ".fluid: expected the name of a fluid");
-      name = comp.at("fluid").get<std::string>();
-    }
+  const core::Fluid& FluidFor(const std::string& name, const std::string& path) const {
     if (name.empty()) {
       static const core::Fluid kDefault;
       if (fluids.size() == 1) return fluids.begin()->second;
@@ -200,87 +196,115 @@ struct Builder {
 
   void AddCircuit(const Json& circuit, const std::string& path, const std::string& prefix, const Scope& scope,
                   double count, const std::string& fluid) {
+    const std::string comps_path = Member(path, "components");
     const Json& comps = Require(circuit, "components", path);
-    if (!comps.is_object()) throw InputError(path + ".components: expected an object {name: {type, params}}");
+    ExpectObject(comps, comps_path, "an object {name: {type, params}}");
     for (const auto& [name, comp] : comps.items()) {
-      const std::string cpath = path + (path.empty() ? "" : ".") + "components." + name;
-      if (name.empty() || name.find('.') != std::string::npos) {
-        throw InputError(cpath + ": instance names must be non-empty and contain no '.'");
+      AddComponent(name, comp, Member(comps_path, name), prefix, scope, count, fluid);
+    }
+    if (const Json* conns = Find(circuit, "connections")) AddConnections(*conns, Member(path, "connections"), prefix);
+  }
+
+  void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
+                    const Scope& scope, double count, const std::string& fluid) {
+    if (name.empty() || name.find('.') != std::string::npos) {
+      throw InputError(cpath + ": instance names must be non-empty and contain no '.'");
+    }
+    ExpectObject(comp, cpath, "an object with \"type\"");
+    CheckKeys(comp, cpath, {"type", "params", "count", "fluid", "doc"});
+    const std::string type = ExpectString(Require(comp, "type", cpath), cpath + ".type");
+    const double n = Multiplicity(comp, cpath, scope, count);
+    const Json& params = OptionalObject(comp, "params", cpath);
+    const std::string full = prefix + name;
+    const Json* fluid_json = Find(comp, "fluid");
+    const std::string fluid_name = fluid_json ? ExpectString(*fluid_json, cpath + ".fluid", "the name of a fluid") : fluid;
+    if (auto sub = subcircuits.find(type); sub != subcircuits.end()) {
+      AddSubcircuit(sub->second, type, params, cpath, full, scope, n, fluid_name);
+      return;
+    }
+    const core::Registry::Entry* entry = registry.Find(type);
+    if (entry == nullptr) {
+      throw InputError(cpath + ".type: unknown component type \"" + type + "\" (hydromech components lists the types)");
+    }
+    if (instances.size() >= kMaxInstances) {
+      throw InputError(cpath + ": more than " + std::to_string(kMaxInstances) +
+                       " component instances after flattening the subcircuits");
+    }
+    const core::Declaration& decl = *entry->declaration;
+    const core::GivenValues given = GivenValuesOf(decl, params, cpath, scope);
+    const core::Fluid& f = decl.uses_fluid ? FluidFor(fluid_name, cpath) : core::Fluid{};
+    core::Parameters p = core::BuildParameters(decl, full, cpath, given, f);
+    instance_index[full] = static_cast<int>(instances.size());
+    instances.push_back(core::InstanceSpec{entry->create(p), n, cpath});
+  }
+
+  /// The enclosing multiplicity times the instance's "count" (a whole number, bounded).
+  static double Multiplicity(const Json& comp, const std::string& cpath, const Scope& scope, double count) {
+    const Json* count_json = Find(comp, "count");
+    if (count_json == nullptr) return count;
+    const double c = RealValue(*count_json, cpath + ".count", scope, "1");
+    const std::string limit = std::to_string(static_cast<long long>(kMaxCount));
+    if (!(c >= 1.0 && c <= kMaxCount) || c != std::floor(c)) {
+      throw InputError(cpath + ".count: expected a whole number from 1 to " + limit + ", got " + FormatNumber(c));
+    }
+    if (count * c > kMaxCount) {
+      throw InputError(cpath + ".count: the multiplicity " + FormatNumber(count * c) +
+                       " (this count times the counts of the enclosing subcircuit instances) exceeds " + limit);
+    }
+    return count * c;
+  }
+
+  static core::GivenValues GivenValuesOf(const core::Declaration& decl, const Json& params, const std::string& cpath,
+                                         const Scope& scope) {
+    core::GivenValues given;
+    for (const auto& [pname, pval] : params.items()) {
+      const std::string ppath = cpath + ".params." + pname;
+      const core::ParamDecl* d = nullptr;
+      for (const core::ParamDecl& candidate : decl.params) {
+        if (candidate.name == pname) d = &candidate;
       }
-      if (!comp.is_object()) throw InputError(cpath + ": expected an object with \"type\"");
-      CheckKeys(comp, cpath, {"type", "params", "count", "fluid", "doc"});
-      const Json& type_json = Require(comp, "type", cpath);
-      if (!type_json.is_string()) throw InputError(cpath + ".type: expected a string");
-      const std::string type = type_json.get<std::string>();
-      double n = count;
-      if (comp.contains("count")) {
-        const double c = RealValue(comp.at("count"), cpath + ".count", scope, "1");
-        if (!(c >= 1.0) || c != std::floor(c)) throw InputError(cpath + ".count: expected a whole number >= 1");
-        n *= c;
-      }
-      const Json params = comp.contains("params") ? comp.at("params") : Json::object();
-      if (!params.is_object()) throw InputError(cpath + ".params: expected an object");
-      const std::string full = prefix + name;
-      const std::string fluid_name = comp.contains("fluid") ? comp.at("fluid").get<std::string>() : fluid;
-      if (auto sub = subcircuits.find(type); sub != subcircuits.end()) {
-        AddSubcircuit(sub->second, type, params, cpath, full, scope, n, fluid_name);
+      if (d == nullptr) {
+        given.reals[pname] = 0.0;  // BuildParameters names the unknown parameter
         continue;
       }
-      const core::Registry::Entry* entry = registry.Find(type);
-      if (entry == nullptr) {
-        throw InputError(cpath + ".type: unknown component type \"" + type +
-                         "\" (hydromech components lists the types)");
-      }
-      core::GivenValues given;
-      for (const auto& [pname, pval] : params.items()) {
-        const std::string ppath = cpath + ".params." + pname;
-        const core::ParamDecl* decl = nullptr;
-        for (const core::ParamDecl& d : entry->declaration->params) {
-          if (d.name == pname) decl = &d;
-        }
-        if (decl == nullptr) {
-          given.reals[pname] = 0.0;  // BuildParameters names the unknown parameter
-          continue;
-        }
-        switch (decl->kind) {
-          case core::ParamKind::kReal: given.reals[pname] = RealValue(pval, ppath, scope, decl->unit); break;
-          case core::ParamKind::kText:
-            if (!pval.is_string()) throw InputError(ppath + ": expected a string, got " + Dump(pval));
-            given.texts[pname] = pval.get<std::string>();
-            break;
-          case core::ParamKind::kTable: given.tables[pname] = TableValue(pval, ppath, scope); break;
-        }
-      }
-      const core::Fluid& f = entry->declaration->uses_fluid ? FluidFor(comp, cpath, fluid) : core::Fluid{};
-      core::Parameters p = core::BuildParameters(*entry->declaration, full, cpath, given, f);
-      instance_index[full] = static_cast<int>(instances.size());
-      instances.push_back(core::InstanceSpec{entry->create(p), n, cpath});
-    }
-    if (circuit.contains("connections")) {
-      const Json& conns = circuit.at("connections");
-      const std::string cp = path + (path.empty() ? "" : ".") + "connections";
-      if (!conns.is_array()) throw InputError(cp + ": expected an array of lists of \"instance.port\"");
-      for (size_t i = 0; i < conns.size(); ++i) {
-        const std::string ip = cp + "[" + std::to_string(i) + "]";
-        if (!conns[i].is_array() || conns[i].empty()) {
-          throw InputError(ip + ": expected a list of \"instance.port\" strings, got " + Dump(conns[i]));
-        }
-        std::vector<std::string> ports;
-        for (size_t k = 0; k < conns[i].size(); ++k) {
-          if (!conns[i][k].is_string()) throw InputError(ip + "[" + std::to_string(k) + "]: expected \"instance.port\"");
-          ports.push_back(prefix + conns[i][k].get<std::string>());
-        }
-        connections.emplace_back(std::move(ports), ip);
+      switch (d->kind) {
+        case core::ParamKind::kReal: given.reals[pname] = RealValue(pval, ppath, scope, d->unit); break;
+        case core::ParamKind::kText: given.texts[pname] = ExpectString(pval, ppath); break;
+        case core::ParamKind::kTable: given.tables[pname] = TableValue(pval, ppath, scope); break;
       }
     }
+    return given;
+  }
+
+  void AddConnections(const Json& conns, const std::string& cp, const std::string& prefix) {
+    CheckConnectionList(conns, cp);
+    for (size_t i = 0; i < conns.size(); ++i) {
+      std::vector<std::string> ports;
+      for (const Json& port : conns[i]) ports.push_back(prefix + port.get<std::string>());
+      connections.emplace_back(std::move(ports), Element(cp, i));
+    }
+  }
+
+  /// A subcircuit may not contain itself, directly or through others, and nests at most kMaxSubcircuitDepth deep.
+  void EnterSubcircuit(const std::string& type, const std::string& cpath) {
+    const bool cycle = std::find(chain.begin(), chain.end(), type) != chain.end();
+    chain.push_back(type);
+    if (!cycle && chain.size() <= static_cast<size_t>(kMaxSubcircuitDepth)) return;
+    std::string shown;
+    for (const std::string& t : chain) shown += (shown.empty() ? "" : " -> ") + t;
+    if (cycle) throw InputError(cpath + ".type: subcircuit " + type + " contains itself (" + shown + ")");
+    throw InputError(cpath + ".type: subcircuits nested deeper than " + std::to_string(kMaxSubcircuitDepth) +
+                     " levels (" + shown + ")");
   }
 
   void AddSubcircuit(const Json& def, const std::string& type, const Json& params, const std::string& cpath,
                      const std::string& full, const Scope& parent_scope, double count, const std::string& fluid) {
+    EnterSubcircuit(type, cpath);
+    const std::string sp = "subcircuits." + type;
     // Parameters: the definition's defaults (in its own scope), overridden by the instance's values
     // (evaluated in the parent scope).
     Scope scope(nullptr);
-    const Json defaults = def.contains("parameters") ? def.at("parameters") : Json::object();
+    const Json& defaults = OptionalObject(def, "parameters", sp, "an object {name: default}");
     for (const auto& [pname, pval] : params.items()) {
       if (!defaults.contains(pname)) {
         std::string names;
@@ -292,14 +316,14 @@ struct Builder {
     }
     for (const auto& [pname, pval] : defaults.items()) {
       if (params.contains(pname)) continue;
-      scope.Set(pname, EvaluateValue(pval, "subcircuits." + type + ".parameters." + pname, scope));
+      scope.Set(pname, EvaluateValue(pval, sp + ".parameters." + pname, scope));
     }
-    AddCircuit(def, "subcircuits." + type + "(" + full + ")", full + ".", scope, count, fluid);
-    if (def.contains("ports")) {
-      for (const auto& [pname, inner] : def.at("ports").items()) {
-        exposed[full + "." + pname] = full + "." + inner.get<std::string>();
-      }
+    AddCircuit(def, sp + "(" + full + ")", full + ".", scope, count, fluid);
+    const Json& ports = OptionalObject(def, "ports", sp, "an object {port: \"instance.port\"}");
+    for (const auto& [pname, inner] : ports.items()) {
+      exposed[full + "." + pname] = full + "." + ExpectString(inner, sp + ".ports." + pname, "\"instance.port\"");
     }
+    chain.pop_back();
   }
 
   std::string ResolveExposed(std::string port) const {
@@ -333,48 +357,45 @@ struct Builder {
   }
 };
 
-Json ParseJson(const std::string& text, const std::string& source) {
-  try {
-    return Json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    size_t line = 1, col = 1;
-    for (size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string what = e.what();
-    if (const size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " + what);
-  }
-}
-
+/// A netlist or subcircuit file: not a directory or a device (/dev/zero never ends), at most 64 MiB.
 std::string ReadFile(const std::string& path, const std::string& what) {
+  constexpr size_t kMaxFileBytes = size_t{64} << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(what + ": cannot read " + path + " (a directory)");
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec)) {
+    throw InputError(what + ": cannot read " + path + " (a device, not a file)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + ": cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) throw InputError(what + ": " + path + " is larger than 64 MiB");
+  }
+  return text;
+}
+
+/// --set VALUE: JSON when it parses as JSON, else a quantity string such as 150bar.
+Json OverrideValue(const Override& o) {
+  try {
+    return ParseJson(o.value, "--set " + o.name);
+  } catch (const InputError&) {
+    return Json(o.value);
+  }
 }
 
 void ApplyOverrides(Json& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
-    Json value;
-    try {
-      value = Json::parse(o.value);
-    } catch (const Json::parse_error&) {
-      value = o.value;  // a quantity string such as 150bar
-    }
+    const Json value = OverrideValue(o);
     const std::string where = "--set " + o.name;
     const size_t dot = o.name.find('.');
+    const Json* params = Find(root, "parameters");
     if (dot == std::string::npos) {
-      if (!root.contains("parameters") || !root["parameters"].contains(o.name)) {
+      if (params == nullptr || Find(*params, o.name) == nullptr) {
         std::string names;
-        if (root.contains("parameters")) {
-          for (const auto& [k, v] : root["parameters"].items()) names += " " + k;
+        if (params != nullptr && params->is_object()) {
+          for (const auto& [k, v] : params->items()) names += " " + k;
         }
         throw InputError(where + ": the netlist has no parameter '" + o.name + "' (parameters:" + names +
                          "; a component parameter is instance.name)");
@@ -383,34 +404,170 @@ void ApplyOverrides(Json& root, const std::vector<Override>& overrides) {
       continue;
     }
     const std::string inst = o.name.substr(0, dot), param = o.name.substr(dot + 1);
-    if (!root.contains("components") || !root["components"].contains(inst)) {
-      throw InputError(where + ": no component named '" + inst + "'");
-    }
+    const Json* comps = Find(root, "components");
+    if (comps == nullptr || Find(*comps, inst) == nullptr) throw InputError(where + ": no component named '" + inst + "'");
     Json& comp = root["components"][inst];
+    ExpectObject(comp, where + ": components." + inst, "an object with \"type\"");
     if (param == "count") {
       comp["count"] = value;
-    } else {
-      comp["params"][param] = value;
+      continue;
+    }
+    Json& comp_params = comp["params"];
+    if (!comp_params.is_null()) ExpectObject(comp_params, where + ": components." + inst + ".params");
+    comp_params[param] = value;
+  }
+}
+
+/// One netlist file in a chain of "extends": its path as written and as compared.
+struct ExtendsLink {
+  std::string shown;
+  std::string canonical;
+};
+
+ExtendsLink LinkOf(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::path c = std::filesystem::weakly_canonical(path, ec);
+  return ExtendsLink{path.lexically_normal().string(), ec ? path.lexically_normal().string() : c.string()};
+}
+
+std::string Shown(const std::vector<ExtendsLink>& chain) {
+  std::string s;
+  for (const ExtendsLink& l : chain) s += (s.empty() ? "" : " -> ") + l.shown;
+  return s;
+}
+
+/// Appends the base to the chain; a file that extends itself (through others) or a chain
+/// deeper than kMaxExtendsDepth is an error naming the chain.
+void EnterExtends(std::vector<ExtendsLink>& chain, const std::filesystem::path& path, const std::string& where) {
+  const ExtendsLink link = LinkOf(path);
+  bool cycle = false;
+  for (const ExtendsLink& l : chain) cycle |= l.canonical == link.canonical;
+  chain.push_back(link);
+  if (cycle) throw InputError(where + "extends: a cycle of netlists extending each other (" + Shown(chain) + ")");
+  if (chain.size() > static_cast<size_t>(kMaxExtendsDepth) + 1) {
+    throw InputError(where + "extends: nested deeper than " + std::to_string(kMaxExtendsDepth) + " levels (" +
+                     Shown(chain) + ")");
+  }
+}
+
+/// The keys that "extends" merges must have the types the merge expects. prefix: "" for
+/// the top netlist, "<file>: " for a base.
+void CheckMergeable(const Json& doc, const std::string& prefix) {
+  for (const char* key : {"parameters", "fluids", "subcircuits", "simulation", "components"}) {
+    if (const Json* v = Find(doc, key)) ExpectObject(*v, prefix + key);
+  }
+  if (const Json* c = Find(doc, "connections")) CheckConnectionList(*c, prefix + "connections");
+  if (const Json* d = Find(doc, "disconnect")) {
+    ExpectArray(*d, prefix + "disconnect", "a list of \"instance.port\"");
+    for (size_t i = 0; i < d->size(); ++i) ExpectString((*d)[i], Element(prefix + "disconnect", i), "\"instance.port\"");
+  }
+}
+
+/// "disconnect": ports taken out of the base's nodes, so that an element can be
+/// inserted between them (a pipe between the valve block and the stand).
+void ApplyDisconnect(const Json& ports, Json& conns, const std::string& where) {
+  for (const Json& port : ports) {
+    bool found = false;
+    Json kept = Json::array();
+    for (const Json& c : conns) {
+      Json node = Json::array();
+      for (const Json& q : c) {
+        if (q == port) {
+          found = true;
+        } else {
+          node.push_back(q);
+        }
+      }
+      if (node.size() > 1) kept.push_back(node);
+    }
+    if (!found) throw InputError(where + "disconnect: " + Describe(port) + " is not connected in the base netlist");
+    conns = kept;
+  }
+}
+
+/// Removes the ports of instance `name` from the connections.
+void RemovePortsOf(const std::string& name, Json& conns) {
+  Json kept = Json::array();
+  for (const Json& c : conns) {
+    Json node = Json::array();
+    for (const Json& port : c) {
+      if (port.get<std::string>().rfind(name + ".", 0) != 0) node.push_back(port);
+    }
+    if (node.size() > 1) kept.push_back(node);
+  }
+  conns = kept;
+}
+
+/// A component entry replaces the base's or, without a new "type", merges into it (params key by key);
+/// null deletes the base's component and its ports.
+void MergeComponents(const Json& derived, Json& merged, Json& conns, const std::string& where) {
+  Json& comps = merged["components"];
+  if (comps.is_null()) comps = Json::object();
+  for (const auto& [name, comp] : derived.items()) {
+    if (comp.is_null()) {
+      if (!comps.contains(name)) {
+        throw InputError(where + "components." + name + ": null deletes a component of the base, but it has none named '" +
+                         name + "'");
+      }
+      comps.erase(name);
+      RemovePortsOf(name, conns);
+      continue;
+    }
+    Json* base = comps.contains(name) ? &comps[name] : nullptr;
+    const Json* type = Find(comp, "type");
+    if (base == nullptr || !base->is_object() || !comp.is_object() || (type && *type != base->value("type", Json()))) {
+      comps[name] = comp;
+      continue;
+    }
+    for (const auto& [k, v] : comp.items()) {
+      Json& target = (*base)[k];
+      if (k == "params" && v.is_object() && (target.is_object() || target.is_null())) {
+        for (const auto& [pk, pv] : v.items()) target[pk] = pv;
+      } else {
+        target = v;
+      }
     }
   }
 }
 
+/// A connection that names a port already connected in the base joins that node.
+void JoinConnections(const Json& derived, Json& conns) {
+  for (const Json& c : derived) {
+    Json node = c;
+    Json rest = Json::array();
+    for (const Json& old : conns) {
+      bool shares = false;
+      for (const Json& port : old) {
+        for (const Json& q : c) shares |= port == q;
+      }
+      if (!shares) {
+        rest.push_back(old);
+        continue;
+      }
+      for (const Json& port : old) {
+        bool dup = false;
+        for (const Json& q : node) dup |= port == q;
+        if (!dup) node.push_back(port);
+      }
+    }
+    rest.push_back(node);
+    conns = rest;
+  }
+}
 
-/// "extends": a netlist that starts from another and changes parts of it.
-/// Parameters, fluids, subcircuits and simulation keys override; a component
-/// entry replaces the base's (or, without a new "type", merges its params);
-/// null deletes a component and its ports from the connections; a connection
-/// that names a port already connected in the base joins that node; outputs
-/// replace the base's.
-Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
-  if (!root.contains("extends")) return root;
-  if (depth > 8) throw InputError("extends: nested too deeply (a cycle?)");
-  if (!root["extends"].is_string()) throw InputError("extends: expected the path of a netlist");
-  const std::filesystem::path path = std::filesystem::path(base_dir) / root["extends"].get<std::string>();
+Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsLink>& chain);
+
+/// The base netlist of root["extends"], itself resolved, its subcircuit files made absolute.
+Json LoadBase(const Json& root, const std::string& base_dir, std::vector<ExtendsLink>& chain, const std::string& where) {
+  const std::string rel = ExpectString(Require(root, "extends", ""), where + "extends", "the path of a netlist");
+  const std::filesystem::path path = (std::filesystem::path(base_dir) / rel).lexically_normal();
+  EnterExtends(chain, path, where);
   const std::string dir = path.parent_path().string();
-  Json base = ParseJson(ReadFile(path.string(), "extends"), path.string());
+  Json base = ParseJson(ReadFile(path.string(), where + "extends"), path.string());
   if (!base.is_object()) throw InputError(path.string() + ": the netlist must be a JSON object");
-  base = ResolveExtends(std::move(base), dir.empty() ? "." : dir, depth + 1);
+  base = ResolveExtends(std::move(base), dir.empty() ? "." : dir, chain);
+  chain.pop_back();
+  CheckMergeable(base, path.string() + ": ");
   if (base.contains("subcircuits")) {
     for (auto& [name, def] : base["subcircuits"].items()) {
       if (def.is_string()) {
@@ -418,7 +575,20 @@ Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
       }
     }
   }
-  Json merged = base;
+  return base;
+}
+
+/// "extends": a netlist that starts from another and changes parts of it.
+/// Parameters, fluids, subcircuits and simulation keys override; a component
+/// entry replaces the base's (or, without a new "type", merges its params);
+/// null deletes a component and its ports from the connections; a connection
+/// that names a port already connected in the base joins that node; outputs
+/// replace the base's. chain: the netlists being resolved, outermost first.
+Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsLink>& chain) {
+  if (!root.contains("extends")) return root;
+  const std::string where = chain.size() > 1 ? chain.back().shown + ": " : "";
+  CheckMergeable(root, where);
+  Json merged = LoadBase(root, base_dir, chain, where);
   merged.erase("extends");
   merged.erase("disconnect");
   for (const char* key : {"name", "description", "notes", "outputs"}) {
@@ -426,89 +596,164 @@ Json ResolveExtends(Json root, const std::string& base_dir, int depth) {
   }
   for (const char* key : {"parameters", "fluids", "subcircuits", "simulation"}) {
     if (!root.contains(key)) continue;
-    if (!root[key].is_object()) throw InputError(std::string(key) + ": expected an object");
-    for (const auto& [k, v] : root[key].items()) merged[key][k] = v;
+    Json& target = merged[key];
+    if (target.is_null()) target = Json::object();
+    for (const auto& [k, v] : root[key].items()) target[k] = v;
   }
-  Json& conns = merged["connections"];
-  if (!conns.is_array()) conns = Json::array();
-  // "disconnect": ports taken out of the base's nodes, so that an element can be
-  // inserted between them (a pipe between the valve block and the stand).
-  if (root.contains("disconnect")) {
-    if (!root["disconnect"].is_array()) throw InputError("disconnect: expected a list of \"instance.port\"");
-    for (const Json& port : root["disconnect"]) {
-      bool found = false;
-      Json kept = Json::array();
-      for (const Json& c : conns) {
-        Json node = Json::array();
-        for (const Json& q : c) {
-          if (q == port) {
-            found = true;
-          } else {
-            node.push_back(q);
-          }
-        }
-        if (node.size() > 1) kept.push_back(node);
-      }
-      if (!found) throw InputError("disconnect: " + Dump(port) + " is not connected in the base netlist");
-      conns = kept;
+  // A copy, not a reference into merged: inserting a key into an ordered_json may move its members.
+  Json conns = merged.contains("connections") ? merged["connections"] : Json::array();
+  if (root.contains("disconnect")) ApplyDisconnect(root["disconnect"], conns, where);
+  if (root.contains("components")) MergeComponents(root["components"], merged, conns, where);
+  if (root.contains("connections")) JoinConnections(root["connections"], conns);
+  merged["connections"] = std::move(conns);
+  return merged;
+}
+
+void LoadParameters(const Json& root, Scope& top) {
+  const Json& params = OptionalObject(root, "parameters", "", "an object {name: value}");
+  for (const auto& [name, value] : params.items()) top.Set(name, EvaluateValue(value, "parameters." + name, top));
+}
+
+void LoadFluids(const Json& root, const Scope& top, std::map<std::string, core::Fluid>& fluids) {
+  const Json& defs = OptionalObject(root, "fluids", "", "an object {name: {rho, nu, ...}}");
+  for (const auto& [name, f] : defs.items()) fluids[name] = ParseFluid(name, f, "fluids." + name, top);
+}
+
+void LoadSubcircuits(const Json& root, const std::string& base_dir, std::map<std::string, Json>& subcircuits) {
+  const Json& defs = OptionalObject(root, "subcircuits", "", "an object {type name: definition or file}");
+  for (const auto& [name, def] : defs.items()) {
+    const std::string sp = "subcircuits." + name;
+    if (def.is_string()) {
+      // A library file, relative to this netlist.
+      const std::string file = (std::filesystem::path(base_dir) / def.get<std::string>()).string();
+      Json sub = ParseJson(ReadFile(file, sp), file);
+      if (!sub.is_object()) throw InputError(file + ": a subcircuit must be a JSON object");
+      subcircuits[name] = std::move(sub);
+    } else if (def.is_object()) {
+      subcircuits[name] = def;
+    } else {
+      FailType(def, sp, "an object or the path of a subcircuit file");
     }
+    CheckKeys(subcircuits[name], sp, {"description", "doc", "ports", "parameters", "components", "connections", "name"});
   }
-  if (root.contains("components")) {
-    if (!root["components"].is_object()) throw InputError("components: expected an object");
-    for (const auto& [name, comp] : root["components"].items()) {
-      Json& comps = merged["components"];
-      if (comp.is_null()) {
-        if (!comps.contains(name)) throw InputError("components." + name + ": null deletes a component of the base, but it has none named '" + name + "'");
-        comps.erase(name);
-        Json kept = Json::array();
-        for (const Json& c : conns) {
-          Json node = Json::array();
-          for (const Json& port : c) {
-            const std::string s = port.is_string() ? port.get<std::string>() : "";
-            if (s.rfind(name + ".", 0) != 0) node.push_back(port);
-          }
-          if (node.size() > 1) kept.push_back(node);
-        }
-        conns = kept;
-      } else if (comps.contains(name) && comp.is_object() &&
-                 (!comp.contains("type") || comp["type"] == comps[name]["type"])) {
-        for (const auto& [k, v] : comp.items()) {
-          if (k == "params" && v.is_object()) {
-            for (const auto& [pk, pv] : v.items()) comps[name]["params"][pk] = pv;
-          } else {
-            comps[name][k] = v;
-          }
-        }
-      } else {
-        comps[name] = comp;
-      }
+}
+
+/// Nodes: the connections, with the exposed ports of subcircuits resolved to their inner port.
+/// A port in two connections of a subcircuit boundary merges them; at one level it is an error
+/// (the network reports it). Connections that share a port reached through an exposed port merge.
+std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
+  std::vector<core::ConnectionSpec> conns;
+  for (const auto& [ports, path] : b.connections) {
+    core::ConnectionSpec spec;
+    spec.path = path;
+    for (size_t k = 0; k < ports.size(); ++k) spec.ports.push_back(b.Resolve(ports[k], Element(path, k)));
+    conns.push_back(std::move(spec));
+  }
+  std::vector<core::ConnectionSpec> merged;
+  std::map<std::pair<int, int>, size_t> owner;
+  for (size_t c = 0; c < conns.size(); ++c) {
+    core::ConnectionSpec& spec = conns[c];
+    std::optional<size_t> target;
+    for (const core::PortRef& r : spec.ports) {
+      auto it = owner.find({r.instance, r.port});
+      if (it != owner.end()) target = it->second;
     }
-  }
-  if (root.contains("connections")) {
-    if (!root["connections"].is_array()) throw InputError("connections: expected an array");
-    for (const Json& c : root["connections"]) {
-      Json node = c;
-      Json rest = Json::array();
-      for (const Json& old : conns) {
-        bool shares = false;
-        for (const Json& port : old) {
-          for (const Json& q : c) shares |= port == q;
-        }
-        if (!shares) {
-          rest.push_back(old);
-          continue;
-        }
-        for (const Json& port : old) {
-          bool dup = false;
-          for (const Json& q : node) dup |= port == q;
-          if (!dup) node.push_back(port);
+    bool through_exposed = false;
+    for (const std::string& raw : b.connections[c].first) through_exposed |= target && b.ResolveExposed(raw) != raw;
+    if (target && through_exposed) {
+      for (const core::PortRef& r : spec.ports) {
+        bool dup = false;
+        for (const core::PortRef& q : merged[*target].ports) dup |= q.instance == r.instance && q.port == r.port;
+        if (!dup) {
+          merged[*target].ports.push_back(r);
+          owner[{r.instance, r.port}] = *target;
         }
       }
-      rest.push_back(node);
-      conns = rest;
+      continue;
     }
+    for (const core::PortRef& r : spec.ports) owner[{r.instance, r.port}] = merged.size();
+    merged.push_back(std::move(spec));
   }
   return merged;
+}
+
+SimulationSettings LoadSimulation(const Json& root, const Scope& top) {
+  SimulationSettings sim;
+  const Json* s = Find(root, "simulation");
+  if (s == nullptr) return sim;
+  ExpectObject(*s, "simulation");
+  CheckKeys(*s, "simulation", {"t0", "t_end", "rtol", "atol", "output_interval", "init", "max_step", "reduce"});
+  const auto real = [&](const char* key, const char* unit, double& v) {
+    if (const Json* x = Find(*s, key)) v = RealValue(*x, std::string("simulation.") + key, top, unit);
+  };
+  real("t0", "s", sim.t0);
+  real("t_end", "s", sim.t_end);
+  real("rtol", "1", sim.rtol);
+  real("atol", "1", sim.atol);
+  real("output_interval", "s", sim.output_interval);
+  real("max_step", "s", sim.max_step);
+  if (const Json* r = Find(*s, "reduce")) sim.reduce = ExpectBool(*r, "simulation.reduce");
+  if (const Json* init = Find(*s, "init")) {
+    if (!init->is_string() || (*init != "steady" && *init != "given")) {
+      FailType(*init, "simulation.init", "\"steady\" or \"given\"");
+    }
+    sim.init = init->get<std::string>();
+  }
+  if (!(sim.rtol > 0.0)) throw InputError("simulation.rtol: must be positive");
+  if (!(sim.atol > 0.0)) throw InputError("simulation.atol: must be positive");
+  if (!(sim.output_interval > 0.0)) throw InputError("simulation.output_interval: must be positive");
+  if (!(sim.t_end > sim.t0)) throw InputError("simulation.t_end: must be after t0");
+  return sim;
+}
+
+std::vector<OutputSpec> LoadOutputs(const Json& root, const Scope& top, const core::Network& network) {
+  std::vector<OutputSpec> outputs;
+  const Json* o = Find(root, "outputs");
+  if (o == nullptr) {
+    for (const std::string& v : network.variable_names()) outputs.push_back({v, v});
+    return outputs;
+  }
+  ExpectArray(*o, "outputs");
+  for (size_t i = 0; i < o->size(); ++i) {
+    const Json& item = (*o)[i];
+    const std::string op = Element("outputs", i);
+    OutputSpec spec;
+    const Json* var = Find(item, "var");
+    if (item.is_string()) {
+      spec.name = spec.variable = item.get<std::string>();
+    } else if (var != nullptr && var->is_string()) {
+      CheckKeys(item, op, {"name", "var", "scale", "doc"});
+      spec.variable = var->get<std::string>();
+      if (const Json* scale = Find(item, "scale")) spec.scale = RealValue(*scale, op + ".scale", top, "");
+      spec.name = OptionalString(item, "name", op, spec.variable);
+    } else {
+      throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\", \"scale\": factor}");
+    }
+    outputs.push_back(spec);
+  }
+  return outputs;
+}
+
+/// Probes resolve against the flattened names; an exposed subcircuit port
+/// ("stand.p") is translated to its inner port when the name does not resolve as is.
+core::Network::Probe ProbeOf(const std::string& var, const core::Network& network, const Builder& b, size_t i) {
+  try {
+    return network.FindProbe(var);
+  } catch (const InputError& direct) {
+    const bool der = var.rfind("der(", 0) == 0;
+    const std::string body = der ? var.substr(4) : var;
+    for (const auto& [outer, inner] : b.exposed) {
+      if (body.rfind(outer, 0) != 0 ||
+          !(body.size() == outer.size() || body[outer.size()] == '.' || body[outer.size()] == ')')) {
+        continue;
+      }
+      try {
+        return network.FindProbe((der ? "der(" : "") + b.ResolveExposed(outer) + body.substr(outer.size()));
+      } catch (const InputError&) {
+      }
+    }
+    throw InputError(Element("outputs", i) + ": " + direct.what());
+  }
 }
 
 }  // namespace
@@ -532,166 +777,24 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
   CheckKeys(root, "", {"name", "description", "version", "extends", "disconnect", "parameters", "fluids",
                        "subcircuits", "components", "connections", "simulation", "outputs", "notes"});
-  root = ResolveExtends(std::move(root), base_dir, 0);
+  std::vector<ExtendsLink> chain{LinkOf(source)};
+  root = ResolveExtends(std::move(root), base_dir, chain);
   ApplyOverrides(root, overrides);
 
   LoadedNetlist out;
-  if (root.contains("name")) out.name = root["name"].is_string() ? root["name"].get<std::string>() : "";
-  if (root.contains("description") && root["description"].is_string()) out.description = root["description"];
-
+  out.name = OptionalString(root, "name", "");
+  out.description = OptionalString(root, "description", "");
   Scope top;
-  if (root.contains("parameters")) {
-    if (!root["parameters"].is_object()) throw InputError("parameters: expected an object {name: value}");
-    for (const auto& [name, value] : root["parameters"].items()) {
-      top.Set(name, EvaluateValue(value, "parameters." + name, top));
-    }
-  }
-
-  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}};
-  if (root.contains("fluids")) {
-    if (!root["fluids"].is_object()) throw InputError("fluids: expected an object {name: {rho, nu, ...}}");
-    for (const auto& [name, f] : root["fluids"].items()) b.fluids[name] = ParseFluid(name, f, "fluids." + name, top);
-  }
-  if (root.contains("subcircuits")) {
-    for (const auto& [name, def] : root["subcircuits"].items()) {
-      const std::string sp = "subcircuits." + name;
-      if (def.is_string()) {
-        // A library file, relative to this netlist.
-        const std::string file = (std::filesystem::path(base_dir) / def.get<std::string>()).string();
-        Json sub = ParseJson(ReadFile(file, sp), file);
-        if (!sub.is_object()) throw InputError(file + ": a subcircuit must be a JSON object");
-        b.subcircuits[name] = std::move(sub);
-      } else if (def.is_object()) {
-        b.subcircuits[name] = def;
-      } else {
-        throw InputError(sp + ": expected an object or the path of a subcircuit file");
-      }
-      CheckKeys(b.subcircuits[name], sp, {"description", "doc", "ports", "parameters", "components", "connections", "name"});
-    }
-  }
+  LoadParameters(root, top);
+  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}, {}};
+  LoadFluids(root, top, b.fluids);
+  LoadSubcircuits(root, base_dir, b.subcircuits);
   b.AddCircuit(root, "", "", top, 1.0, "");
-
-  // Nodes: union of the connections, with the exposed ports of subcircuits merged into their inner port.
-  std::vector<core::ConnectionSpec> conns;
-  for (const auto& [ports, path] : b.connections) {
-    core::ConnectionSpec spec;
-    spec.path = path;
-    for (size_t k = 0; k < ports.size(); ++k) {
-      const std::string where = path + "[" + std::to_string(k) + "]";
-      const core::PortRef ref = b.Resolve(ports[k], where);
-      spec.ports.push_back(ref);
-    }
-    conns.push_back(std::move(spec));
-  }
-  // A port in two connections of a subcircuit boundary merges them; at one level it is an error
-  // (the network reports it). Merge connections that share a port reached through an exposed port.
-  std::vector<core::ConnectionSpec> merged;
-  std::map<std::pair<int, int>, size_t> owner;
-  for (core::ConnectionSpec& spec : conns) {
-    std::optional<size_t> target;
-    for (const core::PortRef& r : spec.ports) {
-      auto it = owner.find({r.instance, r.port});
-      if (it != owner.end()) target = it->second;
-    }
-    bool through_exposed = false;
-    if (target) {
-      for (size_t k = 0; k < spec.ports.size(); ++k) {
-        const auto& raw = b.connections[&spec - conns.data()].first[k];
-        if (b.ResolveExposed(raw) != raw) through_exposed = true;
-      }
-    }
-    if (target && through_exposed) {
-      for (const core::PortRef& r : spec.ports) {
-        bool dup = false;
-        for (const core::PortRef& q : merged[*target].ports) dup |= q.instance == r.instance && q.port == r.port;
-        if (!dup) {
-          merged[*target].ports.push_back(r);
-          owner[{r.instance, r.port}] = *target;
-        }
-      }
-      continue;
-    }
-    for (const core::PortRef& r : spec.ports) owner[{r.instance, r.port}] = merged.size();
-    merged.push_back(std::move(spec));
-  }
-
-  out.network = std::make_unique<core::Network>(std::move(b.instances), merged);
-
-  if (root.contains("simulation")) {
-    const Json& s = root["simulation"];
-    if (!s.is_object()) throw InputError("simulation: expected an object");
-    CheckKeys(s, "simulation", {"t0", "t_end", "rtol", "atol", "output_interval", "init", "max_step", "reduce"});
-    const auto real = [&](const char* key, const char* unit, double& v) {
-      if (s.contains(key)) v = RealValue(s.at(key), std::string("simulation.") + key, top, unit);
-    };
-    real("t0", "s", out.simulation.t0);
-    real("t_end", "s", out.simulation.t_end);
-    real("rtol", "1", out.simulation.rtol);
-    real("atol", "1", out.simulation.atol);
-    real("output_interval", "s", out.simulation.output_interval);
-    real("max_step", "s", out.simulation.max_step);
-    if (s.contains("reduce")) {
-      if (!s["reduce"].is_boolean()) throw InputError("simulation.reduce: expected true or false, got " + Dump(s["reduce"]));
-      out.simulation.reduce = s["reduce"].get<bool>();
-    }
-    if (s.contains("init")) {
-      if (!s["init"].is_string() || (s["init"] != "steady" && s["init"] != "given")) {
-        throw InputError("simulation.init: expected \"steady\" or \"given\", got " + Dump(s["init"]));
-      }
-      out.simulation.init = s["init"].get<std::string>();
-    }
-    if (!(out.simulation.rtol > 0.0)) throw InputError("simulation.rtol: must be positive");
-    if (!(out.simulation.atol > 0.0)) throw InputError("simulation.atol: must be positive");
-    if (!(out.simulation.output_interval > 0.0)) throw InputError("simulation.output_interval: must be positive");
-    if (!(out.simulation.t_end > out.simulation.t0)) throw InputError("simulation.t_end: must be after t0");
-  }
-
-  if (root.contains("outputs")) {
-    const Json& o = root["outputs"];
-    if (!o.is_array()) throw InputError("outputs: expected an array");
-    for (size_t i = 0; i < o.size(); ++i) {
-      const std::string op = "outputs[" + std::to_string(i) + "]";
-      OutputSpec spec;
-      if (o[i].is_string()) {
-        spec.name = spec.variable = o[i].get<std::string>();
-      } else if (o[i].is_object() && o[i].contains("var") && o[i]["var"].is_string()) {
-        CheckKeys(o[i], op, {"name", "var", "scale", "doc"});
-        spec.variable = o[i]["var"].get<std::string>();
-        if (o[i].contains("scale")) spec.scale = RealValue(o[i]["scale"], op + ".scale", top, "");
-        spec.name = o[i].contains("name") ? o[i]["name"].get<std::string>() : spec.variable;
-      } else {
-        throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\", \"scale\": factor}");
-      }
-      out.outputs.push_back(spec);
-    }
-  } else {
-    for (const std::string& v : out.network->variable_names()) out.outputs.push_back({v, v});
-  }
-  // Probes resolve against the flattened names; an exposed subcircuit port
-  // ("stand.p") is translated to its inner port when the name does not resolve as is.
-  for (size_t i = 0; i < out.outputs.size(); ++i) {
-    const std::string& var = out.outputs[i].variable;
-    try {
-      out.probes.push_back(out.network->FindProbe(var));
-      continue;
-    } catch (const InputError& direct) {
-      const bool der = var.rfind("der(", 0) == 0;
-      const std::string body = der ? var.substr(4) : var;
-      for (const auto& [outer, inner] : b.exposed) {
-        if (body.rfind(outer, 0) != 0 || !(body.size() == outer.size() || body[outer.size()] == '.' ||
-                                           body[outer.size()] == ')')) {
-          continue;
-        }
-        try {
-          out.probes.push_back(
-              out.network->FindProbe((der ? "der(" : "") + b.ResolveExposed(outer) + body.substr(outer.size())));
-          break;
-        } catch (const InputError&) {
-        }
-      }
-      if (out.probes.size() != i + 1) throw InputError("outputs[" + std::to_string(i) + "]: " + direct.what());
-    }
-  }
+  std::vector<core::ConnectionSpec> nodes = NodesOf(b);  // before the instances move into the network
+  out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes));
+  out.simulation = LoadSimulation(root, top);
+  out.outputs = LoadOutputs(root, top, *out.network);
+  for (size_t i = 0; i < out.outputs.size(); ++i) out.probes.push_back(ProbeOf(out.outputs[i].variable, *out.network, b, i));
   return out;
 }
 

@@ -320,7 +320,9 @@ TEST(ServoValveSweep, LeakageFlowFigure324) {
 TEST(ServoValve, RatingParameterisationSection413) {
   const std::string rating = R"("Q_rated": "40 l/min", "I_rated": "300 mA", "I_lin": "249 mA", "Cd": 0.63)";
   const std::string dyn = R"("k": 0.1, "w0": 160, "zeta": 0.6)";
-  const ServoValve& v = ValveOf(LoadValve("{" + rating + R"(, "QS0": "1.00 l/min", "dp_QS0": "210 bar", )" + dyn + "}"));
+  // The netlist owns the valve: keep it alive while the reference is used.
+  const netlists::LoadedNetlist net = LoadValve("{" + rating + R"(, "QS0": "1.00 l/min", "dp_QS0": "210 bar", )" + dyn + "}");
+  const ServoValve& v = ValveOf(net);
   std::printf("rating: w = %.4f mm^2 (4.7: 14.3), x0 = %.5f (4.8: 0.006), A0 = %.4f mm^2 (4.14/4.16: 0.086)\n",
               v.w() * 1e6, v.x0(), v.A0() * 1e6);
   EXPECT_NEAR(v.w(), 14.26e-6, 0.01e-6);  // (4.4), (4.7)
@@ -330,7 +332,9 @@ TEST(ServoValve, RatingParameterisationSection413) {
   const double a0_414 = std::sqrt(2.0) * 0.5 * kLpm / (0.63 * std::sqrt(2.0 / kRho) * std::sqrt(210e5));
   EXPECT_NEAR(v.A0(), a0_414, 1e-12 * a0_414);
   // (4.17): the whole 5 % quiescent flow through the main stage gives x0 = 3.59 mA / 300 mA = 0.012.
-  const ServoValve& vmax = ValveOf(LoadValve("{" + rating + R"(, "QS0": "2 l/min", "dp_QS0": "210 bar", )" + dyn + "}"));
+  const netlists::LoadedNetlist net_max =
+      LoadValve("{" + rating + R"(, "QS0": "2 l/min", "dp_QS0": "210 bar", )" + dyn + "}");
+  const ServoValve& vmax = ValveOf(net_max);
   EXPECT_NEAR(vmax.x0() * 0.3, 3.59e-3, 0.005e-3);
   EXPECT_NEAR(vmax.x0(), 0.012, 1e-4);
 }

@@ -1,0 +1,59 @@
+#pragma once
+// The JSON boundary (issue 10, item 5): every read of a netlist document goes through
+// these checked accessors. A value of the wrong type, a number that is not finite or
+// out of range, nesting that is too deep: each is a core::InputError whose message
+// starts with the JSON path of the value ("components.fcv8.params.q_set: expected a
+// number or quantity, got an object"), never an nlohmann exception (CLI exit 2, not 1).
+// nlohmann-json stays in netlists/: include this header from netlists/*.cpp and tests only.
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace hydromech::netlists {
+
+using Json = nlohmann::ordered_json;
+
+/// Limits of the JSON boundary, named in the messages that enforce them.
+inline constexpr int kMaxJsonDepth = 128;          // nested arrays and objects in one document
+inline constexpr int kMaxSubcircuitDepth = 16;     // a subcircuit instantiating a subcircuit ...
+inline constexpr int kMaxExtendsDepth = 8;         // a netlist extending a netlist ...
+inline constexpr double kMaxCount = 1e6;           // "count" of an instance, and of nested counts together
+inline constexpr std::size_t kMaxInstances = 100000;  // component instances after flattening
+
+/// "components" + "fcv8" -> "components.fcv8"; "" + "name" -> "name".
+std::string Member(const std::string& path, const std::string& key);
+/// "connections" + 2 -> "connections[2]".
+std::string Element(const std::string& path, std::size_t index);
+
+/// A value as a message shows it: a scalar as JSON (strings quoted, cut at 60
+/// characters), "an object", "an array", "an empty array".
+std::string Describe(const Json& v);
+
+/// Throws "<path>: expected <what>, got <Describe(v)>".
+[[noreturn]] void FailType(const Json& v, const std::string& path, const std::string& what);
+
+const Json& ExpectObject(const Json& v, const std::string& path, const std::string& what = "an object");
+const Json& ExpectArray(const Json& v, const std::string& path, const std::string& what = "an array");
+std::string ExpectString(const Json& v, const std::string& path, const std::string& what = "a string");
+bool ExpectBool(const Json& v, const std::string& path);
+
+/// obj[key] when obj is an object that has key, else nullptr (never throws).
+const Json* Find(const Json& obj, const std::string& key);
+/// obj[key], which must exist: "<path>: missing \"key\"".
+const Json& Require(const Json& obj, const std::string& key, const std::string& path);
+/// obj[key] as a string when present (a type error names <path>.<key>), else fallback.
+std::string OptionalString(const Json& obj, const std::string& key, const std::string& path,
+                           const std::string& fallback = "");
+/// obj[key] as an object when present, else an empty object.
+const Json& OptionalObject(const Json& obj, const std::string& key, const std::string& path,
+                    const std::string& what = "an object");
+
+/// A list of connections [["a.p", "b.q"], ...]: each a non-empty array of strings.
+void CheckConnectionList(const Json& conns, const std::string& path);
+
+/// Parses a document; // and /* */ comments are allowed. Errors:
+/// "<source>:<line>:<col>: malformed JSON: ..." for syntax, "<source>: <JSON path>: ..."
+/// for a number beyond the range of double or nesting deeper than kMaxJsonDepth.
+Json ParseJson(const std::string& text, const std::string& source);
+
+}  // namespace hydromech::netlists
