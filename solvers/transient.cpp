@@ -120,10 +120,10 @@ class TransientRun {
   void Integrate(double tb);
   bool TakeStep(double tb);
   void EmitUpTo(double t);
-  void Restart(double t, double t_next, double h0 = 0.0);
+  void Restart(double t, double t_next);
   void ConsistentIC(double t, double t_next);
   void AlgebraicDerivatives(double t, double t_next);
-  void Settle(double t, double t_next, std::vector<char> crossed, double h0 = 0.0);
+  void Settle(double t, double t_next, std::vector<char> crossed);
   void GuardsNow(double* g);
   bool CrossedGuard(double t_prev);
   void Snapshot();
@@ -167,7 +167,6 @@ class TransientRun {
   long window_failures0_ = 0;
   double window_t0_ = 0.0;
   double low_order_until_ = -1.0;  // IDA's order is limited to kStallOrder before this time
-  bool optimistic_ = false;  // restarted at an event with the step before it, no step taken since
   std::deque<EventRecord> events_;
   std::array<std::pair<double, double>, kHistory> steps_{};  // (t, h) of the last steps, a ring
   long step_count_ = 0;
@@ -284,12 +283,9 @@ void TransientRun::AlgebraicDerivatives(double t, double t_next) {
   Check(IDAReInit(mem, t, y_, yp_), "IDAReInit", *ida_);
 }
 
-// h0: IDA's first step from t (0: IDA's own estimate, from |y'| and the segment).
-void TransientRun::Restart(double t, double t_next, double h0) {
+void TransientRun::Restart(double t, double t_next) {
   Accumulate();  // IDAReInit resets IDA's counters: add them up per segment
   Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
-  Check(IDASetInitStep(ida_->get(), h0), "IDASetInitStep", *ida_);
-  optimistic_ = h0 > 0.0;
   ConsistentIC(t, t_next);
   AlgebraicDerivatives(t, t_next);
   Check(IDASetStopTime(ida_->get(), t_next), "IDASetStopTime", *ida_);
@@ -415,15 +411,8 @@ void TransientRun::Rehold(double tb) {
   Settle(t_, tb, InvalidModes(t_));
 }
 
-// Flips the crossed modes and re-initialises until every held mode is valid. The state
-// is continuous through an event: IDA restarts with the step it had before it, not with
-// its own first-step estimate from |y'| (a rattling contact with an event every few
-// steps spent most of its steps growing h back from that estimate: 12 times slower).
-// h0 is that step for an event found after a step; 0 (IDA's estimate) after an input
-// breakpoint, where y' jumps, and after a recovery. Where the first step after the event
-// fails with it (y' of an algebraic unknown jumps with the mode), TakeStep restarts from
-// the event with IDA's estimate.
-void TransientRun::Settle(double t, double t_next, std::vector<char> crossed, double h0) {
+// Flips the crossed modes and re-initialises until every held mode is valid.
+void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
   for (int round = 0; round < kMaxSettleRounds; ++round) {
     if (std::none_of(crossed.begin(), crossed.end(), [](char c) { return c != 0; })) return;
     const double* y = Full(t, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
@@ -431,11 +420,11 @@ void TransientRun::Settle(double t, double t_next, std::vector<char> crossed, do
     for (size_t k = 0; k < crossed.size(); ++k) crossed_[k] = crossed[k] != 0;
     const std::vector<int> changed = net_.ApplyEvent(t, y, yp_full_.data(), crossed_.get(), discrete_);
     if (changed.empty()) {  // the components keep their modes: IDA restarts at the root all the same
-      Restart(t, t_next, h0);
+      Restart(t, t_next);
       return;
     }
     RecordEvents(t, changed, before);
-    Restart(t, t_next, h0);
+    Restart(t, t_next);
     crossed = InvalidModes(t);
   }
   throw core::SolverError(Describe("no consistent mode: the modes kept flipping at t = " + std::to_string(t) + " s"));
@@ -469,7 +458,6 @@ void TransientRun::Recover(double tb, const std::string& why) {
   try {
     Accumulate();
     Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
-    Check(IDASetInitStep(ida_->get(), 0.0), "IDASetInitStep", *ida_);
     Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
     GuardsNow(g_prev_.data());
     Settle(t_, tb, InvalidModes(t_));
@@ -488,15 +476,6 @@ void TransientRun::Snapshot() {
 bool TransientRun::TakeStep(double tb) {
   void* mem = ida_->get();
   const int flag = IDASolve(mem, tb, &t_, y_, yp_, IDA_ONE_STEP);
-  if (flag < 0 && optimistic_) {  // the step before the event was too long after it
-    std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_));
-    std::copy(yp_last_.begin(), yp_last_.end(), N_VGetArrayPointer(yp_));
-    t_ = t_last_;
-    ida_->ClearError();
-    Restart(t_, tb);
-    return t_ < tb - t_eps_;
-  }
-  optimistic_ = false;
   if (flag < 0) {
     Recover(tb, "IDA failed (" + FlagName(flag) + ")" + (ida_->error().empty() ? "" : ": " + ida_->error()));
     return t_ < tb - t_eps_;
@@ -514,7 +493,7 @@ bool TransientRun::TakeStep(double tb) {
   const bool event = CrossedGuard(std::max(t_last_, t_ - std::abs(h_last)));
   EmitUpTo(t_);
   if (progress_) progress_(t_);
-  if (event) Settle(t_, tb, crossed_now_, std::abs(h_last));
+  if (event) Settle(t_, tb, crossed_now_);
   Rehold(tb);
   WatchForStall(tb);
   Snapshot();

@@ -177,8 +177,8 @@ TEST(SignalSaturation, Limits) {
     "simulation": {"t_end": 1.0, "output_interval": 0.01},
     "outputs": ["r.y", "sat.y"]})");
   const auto tr = testing::Simulate(net, testing::OptionsOf(net));
-  for (size_t i = 0; i < tr.t.size(); ++i) {  // interpolated between IDA's steps: to round-off
-    EXPECT_NEAR(tr[1][i], std::min(2.0, std::max(-1.0, tr[0][i])), 1e-13) << "t = " << tr.t[i];
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    EXPECT_DOUBLE_EQ(tr[1][i], std::min(2.0, std::max(-1.0, tr[0][i]))) << "t = " << tr.t[i];
   }
   EXPECT_EQ(tr[1].front(), -1.0);
   EXPECT_EQ(tr[1].back(), 2.0);
