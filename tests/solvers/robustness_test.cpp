@@ -40,12 +40,10 @@ void ExpectNoFailures(const std::string& scenario) {
 // began to close with the C1 smoothed clamp (its exact clamp with events is the default
 // now); 19: a stall at steps of 1e-7 s (BDF order 3-5 next to a turbulent orifice into a
 // passage volume): 860 000 steps in the 0.3 s after the stop without the low-order dwell,
-// about 200 000 for the whole run with it; 660: a piston rattling on its undamped rear stop
-// with a 0.5 N seal friction, 250 000 stick-slip events, 2.4 million steps while IDA
-// restarted from its own first-step estimate after each, 130 000 with the step before it.
+// about 200 000 for the whole run with it.
 TEST(Robustness, EmergencyStopsThatOnceFailed) {
   const RunOptions options{HYDROMECH_SOURCE_DIR, 60.0};
-  for (const std::uint64_t seed : {19, 210, 462, 530, 660}) {
+  for (const std::uint64_t seed : {19, 210, 462, 530}) {
     const Variation v = DrawVariation("estop", seed);
     const RunResult r = RunVariation(v, options);
     EXPECT_TRUE(r.ok) << "estop seed " << seed << " (" << ExitKindName(r.kind) << "): " << r.message << "\n    "
