@@ -12,6 +12,17 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initi
 
 option(HYDROMECH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HYDROMECH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses in fuzz/ (docs/fuzzing.md): clang only; instruments every target with
+# coverage, AddressSanitizer and UndefinedBehaviorSanitizer (findings abort).
+option(HYDROMECH_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(HYDROMECH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HYDROMECH_FUZZ=ON needs clang (libFuzzer): CC=clang-14 CXX=clang++-14 cmake ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Debian 12 packages: libsundials-dev, libsuitesparse-dev, libeigen3-dev, nlohmann-json3-dev.
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -79,6 +90,9 @@ target_link_libraries(hydromech_stress PUBLIC hydromech_solvers hydromech_netlis
 if(HYDROMECH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HYDROMECH_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(HYDROMECH_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
