@@ -323,7 +323,10 @@ void AppendExponent(std::string& out, std::string_view symbol, int exponent) {
 
 Unit ParseUnit(std::string_view text) {
   const auto [scale, dim] = UnitParser(Trim(text), "invalid unit " + Quoted(text)).Parse();
-  return Unit{PowerOfTen(scale.exp10) * scale.numerator / scale.denominator, dim};
+  const double factor = PowerOfTen(scale.exp10) * scale.numerator / scale.denominator;
+  // A unit's powers (psi^99) can overflow its scale: an error, not NaN or inf.
+  if (!std::isfinite(factor) || factor == 0.0) throw InputError("invalid unit " + Quoted(text) + ": scale out of range");
+  return Unit{factor, dim};
 }
 
 Quantity ParseQuantity(std::string_view text) {
@@ -388,6 +391,7 @@ Quantity ParseQuantity(std::string_view text) {
   const auto value = ParseDecimal(mantissa + "e" + std::to_string(exp10));
   if (!value) throw InputError(context + ": number out of range");
   quantity.si = *value * scale.numerator / scale.denominator;
+  if (!std::isfinite(quantity.si)) throw InputError(context + ": number out of range");  // psi^99/psi^99
   return quantity;
 }
 

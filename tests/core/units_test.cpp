@@ -309,5 +309,15 @@ TEST(DescribeDimension, GenericFallback) {
   EXPECT_EQ(DescribeDimension(Dim(2, 0, 0, 1, -1, 2)), "[kg^2 A K^-1 rad^2]");
 }
 
+// Fuzz finding (fuzz/findings): the scale of a unit's high powers overflowed std::pow
+// unchecked, giving NaN (psi^99/psi^99) or inf (1e-300 psi^99); both are input errors now.
+TEST(ParseQuantity, OverflowingUnitScaleIsAnInputError) {
+  EXPECT_THROW(ParseQuantity("1 psi^99/psi^99"), InputError);
+  EXPECT_THROW(ParseQuantity("1e-300 psi^99"), InputError);
+  EXPECT_THROW(ParseUnit("psi^99/psi^99"), InputError);
+  EXPECT_NEAR(ParseQuantity("2 psi^2/psi^2").si, 2.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace hydromech::core
+
