@@ -78,13 +78,9 @@ class Accumulator final : public core::Component<Accumulator> {
   /// The same with the stops as events when stop_width = 0.
   template <typename T>
   T LiquidPressure(const core::Locals<T>& x, const T& v_l, const T& phi, T* v_plus) const {
-    if (dv_ > 0.0) {
-      *v_plus = SmoothPositive(v_l, dv_);
-      return LiquidPressure(v_l, phi);
-    }
-    const T empty = StopForce(x, T(-v_l), k_s_, 0.0, kEmpty);
-    *v_plus = x.Mode(kEmpty, v_l <= 0.0) != 0.0 ? T(0.0) : v_l;
-    return GasPressure(*v_plus, phi) - empty + StopForce(x, T(v_l - v_c_), k_s_, 0.0, kFull);
+    *v_plus = PositivePart(x, v_l, dv_, kEmpty);
+    const T stops = StopForce(x, T(v_l - v_c_), k_s_, dv_, kFull) - StopForce(x, T(-v_l), k_s_, dv_, kEmpty);
+    return GasPressure(*v_plus, phi) + stops;
   }
   template <typename T>
   T GasPressure(const T& v_plus, const T& phi) const {

@@ -70,7 +70,7 @@ class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
     const T dp = x.across(kA) - x.across(kB);
     const T p_crack = Connected(kSet) ? x.in(kSet) : T(p_crack_);
     const T seat = StopForce(x, T(-lift), k_c_, dx_, kSeated);
-    const T lift_plus = dx_ > 0.0 ? SmoothPositive(lift, dx_) : (x.Mode(kSeated, lift <= 0.0) != 0.0 ? T(0.0) : lift);
+    const T lift_plus = PositivePart(x, lift, dx_, kSeated);
     const T area = Area(lift_plus);
     const T force = a_s_ * (dp - p_crack) - k_ * lift - b_ * v - k_ff_ * area * dp + seat -
                     StopForce(x, T(lift - x_max_), k_c_, dx_, kAtMax);

@@ -56,6 +56,15 @@ T SmoothPositive(const T& x, double delta) {
   return x * x * (2.0 / delta - x / (delta * delta));
 }
 
+/// The positive part of v beside a stop on -v (StopForce(x, -v, K, delta, stop)): with
+/// delta > 0 the C1 SmoothPositive; with delta = 0 the exact max(v, 0), its branch held by
+/// the stop's mode `stop` (1 while v < 0).
+template <typename T>
+T PositivePart(const core::Locals<T>& x, const T& v, double delta, int stop) {
+  if (delta > 0.0) return SmoothPositive(v, delta);
+  return x.Mode(stop, v <= 0.0) != 0.0 ? T(0.0) : v;
+}
+
 /// Valve area between leakage and full opening for a normalised opening (spec 3.2):
 /// A = A_leak + (A_max - A_leak) X_s.
 template <typename T>
