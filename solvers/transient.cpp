@@ -91,11 +91,16 @@ constexpr int kMaxReleases = 200;          // releases per run before chattering
 constexpr long kStallWindow = 500;          // steps per check
 constexpr double kStallFailureShare = 0.2;  // convergence failures per step
 constexpr double kStallAdvance = 1e-5;      // of the span (at most of 10 s) per window
-constexpr int kStallOrder = 2;              // BDF order while stalled (BDF1-2 are A-stable)
+// After a mode change (an impact, a seat closing) the stiff contact mode rings, lightly
+// damped: BDF of order 3-5 is not A-stable and IDA, unlike CVODE, has no stability-limit
+// detection, so it may resolve (or amplify) the ringing for seconds. The order is limited
+// for a dwell after every event.
+constexpr double kEventOrderDwell = 2e-3;   // of the span (at most of 10 s)
+constexpr int kLowOrder = 2;                // BDF order in a dwell (BDF1-2 are A-stable)
 constexpr int kMaxOrder = 5;                // IDA's default and allocation
-constexpr long kPseudoMaxSteps = 1000000;
-constexpr long kPolishEvery = 2000;        // steps between Newton attempts from its state    // pseudo-transient steady state: an oscillating
+constexpr long kPseudoMaxSteps = 1000000;  // pseudo-transient steady state: an oscillating
                                            // (unstable) operating point never rests
+constexpr long kPolishEvery = 2000;        // steps between Newton attempts from its state
 
 // One transient run: IDA with the exact Jacobian, stops at breakpoints and events,
 // re-initialises there, output by interpolation. The discrete state (held modes,
@@ -133,6 +138,7 @@ class TransientRun {
   void Rehold(double tb);
   void Recover(double tb, const std::string& why);
   void WatchForStall(double tb);
+  void LimitOrder(double until);  // BDF order <= kLowOrder until then (WatchForStall restores it)
   void Accumulate();
   const double* Full(double t, const double* yr, const double* ypr);
   std::string Describe(const std::string& headline) const;
@@ -166,7 +172,7 @@ class TransientRun {
   long window_steps_ = 0;  // stall watch: steps and convergence failures since window_t0_
   long window_failures0_ = 0;
   double window_t0_ = 0.0;
-  double low_order_until_ = -1.0;  // IDA's order is limited to kStallOrder before this time
+  double low_order_until_ = -1.0;  // IDA's order is limited to kLowOrder before this time
   std::deque<EventRecord> events_;
   std::array<std::pair<double, double>, kHistory> steps_{};  // (t, h) of the last steps, a ring
   long step_count_ = 0;
@@ -424,6 +430,7 @@ void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
       return;
     }
     RecordEvents(t, changed, before);
+    LimitOrder(t + kEventOrderDwell * std::min(o_.t_end - o_.t0, kZenoSpan));
     Restart(t, t_next);
     crossed = InvalidModes(t);
   }
@@ -532,10 +539,14 @@ void TransientRun::WatchForStall(double tb) {
                        t_ - window_t0_ < kStallAdvance * span;
   window_steps_ = 0;
   if (!stalled || low_order_until_ >= 0.0) return;
-  low_order_until_ = t_ + kReleaseDwell * span;
   ++stats_.low_order_dwells;
-  Check(IDASetMaxOrd(mem, kStallOrder), "IDASetMaxOrd", *ida_);
+  LimitOrder(t_ + kReleaseDwell * span);
   Restart(t_, tb);  // order 1 from the current state, its history forgotten
+}
+
+void TransientRun::LimitOrder(double until) {
+  if (low_order_until_ < 0.0) Check(IDASetMaxOrd(ida_->get(), kLowOrder), "IDASetMaxOrd", *ida_);
+  low_order_until_ = std::max(low_order_until_, until);
 }
 
 // Newton from the pseudo-transient's current state; on success that is the steady state.
