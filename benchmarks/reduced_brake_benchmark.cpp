@@ -28,15 +28,33 @@ struct Run {
   long steps = 0, jacobians = 0;
 };
 
+netlists::LoadedNetlist Load(const std::string& points) {
+  return netlists::LoadNetlistFile(std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
+                                   {{"u.points", points}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
+}
+
 const netlists::LoadedNetlist& Netlist() {
-  static const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
-      std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
-      {{"u.points", reference::Scenario1PointsJson()}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
+  static const netlists::LoadedNetlist net = Load(reference::Scenario1PointsJson());
   return net;
 }
 
-Run RunNetlist(double rtol, bool reduce = false) {
-  const netlists::LoadedNetlist& net = Netlist();
+// Scenario 1 with its current steps k ms later, k = 0..kShifts-1. One trajectory's cost at
+// rtol 1e-4 hangs on how long the integrator follows the ringing of the undamped rear stop
+// after the impact (docs/performance.md): it moves by a factor of 10 between shifts of 1 ms.
+// The ensemble's mean is the firm measure.
+constexpr int kShifts = 16;
+const std::vector<netlists::LoadedNetlist>& Shifted() {
+  static const std::vector<netlists::LoadedNetlist> nets = [] {
+    std::vector<netlists::LoadedNetlist> v;
+    for (int k = 0; k < kShifts; ++k) {
+      v.push_back(Load(reference::Scenario1PointsJson(1e-3 * k)));
+    }
+    return v;
+  }();
+  return nets;
+}
+
+Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& net = Netlist()) {
   size_t ip = 0, ix = 0;
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     if (net.outputs[k].name == "p_brake") ip = k;
@@ -89,6 +107,25 @@ void BM_Scenario1(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
+// Mean time and steps per run over the shifted scenarios (4 of them at 1e-8).
+void BM_Shifted(benchmark::State& state) {
+  const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const int n = state.range(0) >= 8 ? 4 : kShifts;
+  double steps = 0.0, most = 0.0;
+  for (auto _ : state) {
+    steps = most = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double s = static_cast<double>(RunNetlist(rtol, false, Shifted()[k]).steps);
+      steps += s / n;
+      most = std::max(most, s);
+    }
+  }
+  state.counters["mean_steps"] = steps;
+  state.counters["max_steps"] = most;
+  state.counters["runs"] = n;
+}
+BENCHMARK(BM_Shifted)->Name("netlist_shifted")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
+
 // The optional reduction (8 integrated unknowns instead of 17); at rtol = atol = 1e-8 its step
 // collapses at the lining lift-off (docs/performance.md), so only 1e-4 and 1e-6.
 void BM_Scenario1Reduced(benchmark::State& state) {
@@ -129,6 +166,15 @@ class TableReporter : public benchmark::ConsoleReporter {
                   r->second.time, c(*r, "steps"), c(*r, "jacobians"), c(*r, "err_p_bar"), c(*r, "err_x_um"),
                   n->second.time / r->second.time);
     }
+    }
+    std::printf("\nscenario 1 with its steps shifted by 0, 1, 2, ... ms: mean per run\n");
+    std::printf("%-6s | %12s %11s %11s %5s\n", "rtol", "ms per run", "mean steps", "max steps", "runs");
+    for (int e = 4; e <= 8; e += 2) {
+      const auto n = rows_.find("netlist_shifted/" + std::to_string(e));
+      if (n == rows_.end()) continue;
+      const auto c = [&](const char* k) { return static_cast<double>(n->second.counters.at(k)); };
+      std::printf("1e-%-3d | %12.1f %11.0f %11.0f %5.0f\n", e, n->second.time / c("runs"), c("mean_steps"),
+                  c("max_steps"), c("runs"));
     }
   }
 

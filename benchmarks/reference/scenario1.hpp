@@ -12,12 +12,17 @@ inline const std::vector<std::pair<double, double>> kScenario1Input = {
     {0.0, 0.0}, {1.0, 0.05}, {12.0, -0.15}, {16.0, 0.0}};
 inline constexpr double kScenario1End = 24.0;
 
-/// The same table as a --set value for the netlist's signal.Table "u".
-inline std::string Scenario1PointsJson() {
+/// The same table as a --set value for the netlist's signal.Table "u", its steps (t > 0)
+/// `delay` seconds later.
+inline std::string Scenario1PointsJson(double delay = 0.0) {
   std::string s = "[";
   for (size_t i = 0; i < kScenario1Input.size(); ++i) {
-    s += (i ? "," : "") + std::string("[") + std::to_string(kScenario1Input[i].first) + "," +
-         std::to_string(kScenario1Input[i].second) + "]";
+    const auto& [t, u] = kScenario1Input[i];
+    s += i ? ",[" : "[";
+    s += std::to_string(t > 0.0 ? t + delay : t);
+    s += ",";
+    s += std::to_string(u);
+    s += "]";
   }
   return s + "]";
 }
