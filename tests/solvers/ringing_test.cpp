@@ -1,0 +1,38 @@
+// The post-event low-order dwell (docs/events.md, step 8). In scenario 1 of the reduced
+// brake system the piston reaches the caliper's undamped rear stop (10 GN/m, 3.144) at
+// about 7.4 s and rings there at 2.4 kHz. Without the dwell, IDA at rtol 1e-4 followed
+// that ringing at BDF order 5 until about 12 s in these runs (input steps 13, 14 and 15 ms
+// later than scenario 1): 155 360, 153 295 and 159 736 steps. With it they take 4 000 to
+// 21 000. A step count is deterministic: no timing here.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "benchmarks/reference/scenario1.hpp"
+#include "components/register.hpp"
+#include "netlists/loader.hpp"
+#include "solvers/transient.hpp"
+
+namespace hydromech {
+namespace {
+
+long Steps(double delay, double rtol) {
+  const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
+      std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
+      {{"u.points", reference::Scenario1PointsJson(delay)}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
+  solvers::SimulationOptions o;
+  o.t_end = reference::kScenario1End;
+  o.rtol = o.atol = rtol;
+  o.output_interval = 0.01;
+  return solvers::Simulate(*net.network, o, [](double, const double*, const double*, const core::Discrete&) {})
+      .steps;
+}
+
+TEST(Transient, RingingAfterAnImpactDoesNotHoldTheStepsAtLooseTolerance) {
+  for (const double delay : {13e-3, 14e-3, 15e-3}) {
+    EXPECT_LT(Steps(delay, 1e-4), 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
+  }
+}
+
+}  // namespace
+}  // namespace hydromech
