@@ -24,10 +24,15 @@ struct ChannelRun {
     const auto it = std::lower_bound(tr.t.begin(), tr.t.end(), t - 1e-9);
     return (*this)[n][static_cast<size_t>(it - tr.t.begin())];
   }
-  /// First output time >= t0 where column n reaches level (from below).
+  /// First time >= t0 where column n reaches level from below, interpolated linearly
+  /// between output times (as scripts/csv_metrics.sh when ... above, which the example
+  /// scripts and the docs' figures use).
   double When(const std::string& n, double level, double t0) const {
-    for (size_t i = 0; i < tr.t.size(); ++i) {
-      if (tr.t[i] >= t0 && (*this)[n][i] >= level) return tr.t[i];
+    const std::vector<double>& v = (*this)[n];
+    for (size_t i = 1; i < tr.t.size(); ++i) {
+      if (tr.t[i] < t0 || v[i] < level) continue;
+      if (v[i - 1] >= level || tr.t[i - 1] < t0) return tr.t[i];
+      return tr.t[i - 1] + (level - v[i - 1]) / (v[i] - v[i - 1]) * (tr.t[i] - tr.t[i - 1]);
     }
     return NAN;
   }
@@ -90,11 +95,20 @@ TEST(BrakeChannel, EmergencyStopAppliesFastAndHoldsTheReliefPressure) {
   const double touch_with = with.When("F_clamp", 1.0, t0) - t0, touch_without = without.When("F_clamp", 1.0, t0) - t0;
   const double t90_with = with.When("F_clamp", 0.9 * final_with, t0) - t0;
   const double t90_without = without.When("F_clamp", 0.9 * final_without, t0) - t0;
-  // The prime-application valve closes the air gap within its 200 ms window, a few times
-  // faster than relief valve 9 alone.
-  EXPECT_LT(touch_with, 0.1);
-  EXPECT_GT(touch_without, 3.0 * touch_with);
-  EXPECT_LT(t90_with, t90_without);
+  // The prime-application valve closes the air gap within its 200 ms window, about 9 times
+  // faster than relief valve 9 alone: the figures of README.md and docs/brake-channel.md,
+  // to their resolution of 1 ms (the output interval) and 0.1 kN.
+  EXPECT_NEAR(touch_with, 0.034, 1e-3);
+  EXPECT_NEAR(t90_with, 0.226, 1e-3);
+  EXPECT_NEAR(touch_without, 0.305, 1e-3);
+  EXPECT_NEAR(t90_without, 0.528, 1e-3);
+  EXPECT_NEAR(final_with, 316.2e3, 0.1e3);
+  // Valve 8 empties the accumulator 3.97 s after t0 (docs/brake-channel.md).
+  const auto empty = std::find_if(with.tr.t.begin(), with.tr.t.end(), [&](double t) {
+    return t > t0 && with.At("V_acc", t) <= 0.0;
+  });
+  ASSERT_NE(empty, with.tr.t.end());
+  EXPECT_NEAR(*empty - t0, 3.97, 0.01);
   EXPECT_GT(with.At("q_10", t0 + 0.02), 50.0 / 60000.0);  // valve 10 dumps a large flow
   EXPECT_LT(std::abs(without.At("q_10", t0 + 0.02)), 1e-7);
 }
@@ -109,7 +123,10 @@ TEST(BrakeChannel, FortyMetresOfPipeDelayTheApplication) {
   const double touch_direct = direct.When("F_clamp", 1.0, t0) - t0;
   const double touch_piped = piped.When("F_clamp", 1.0, t0) - t0;
   EXPECT_GT(touch_piped, 2.0 * touch_direct);
-  EXPECT_LT(touch_piped, 0.5);
+  // The figures of README.md and docs/brake-channel.md (1 ms, 0.1 kN).
+  EXPECT_NEAR(touch_piped, 0.155, 1e-3);
+  EXPECT_NEAR(piped.When("F_clamp", 0.9 * piped.At("F_clamp", 10.9), t0) - t0, 0.423, 1e-3);
+  EXPECT_NEAR(piped.At("F_clamp", 10.9), 321.8e3, 0.1e3);
   EXPECT_NEAR(piped.At("F_clamp", 10.9), direct.At("F_clamp", 10.9), 0.05 * direct.At("F_clamp", 10.9));
   EXPECT_NEAR(piped.At("x_piston", t0 - 0.01), -2e-3, 1e-5);  // released before the stop
 }

@@ -6,6 +6,9 @@
 // and / (1 + wR) on the way down.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "benchmarks/reference/reduced_brake_reference.hpp"
 #include "test_support.hpp"
 
 namespace hydromech {
@@ -34,14 +37,24 @@ Loop RunLoop(double wR) {
 TEST(StaticCharacteristic, ReleaseAndApplicationPressuresWithDin2092Friction) {
   const Loop plain = RunLoop(0.0);
   const Loop friction = RunLoop(0.04);
-  // Without friction the loop closes; the release pressure is above p0 = F0/A = 101.3 bar
+  // Without friction the loop closes at the release pressure, above p0 = F0/A = 101.3 bar
   // by the lining's share of the stiffness (3.156).
-  EXPECT_NEAR(plain.pr, plain.pa, 0.1e5);
-  EXPECT_GT(plain.pr, 75.6e3 / 74.6e-4);
-  EXPECT_LT(plain.pr, 115e5);
-  // With friction the band is F/(1 - wR) up and F/(1 + wR) down (0.2 bar: output resolution).
-  EXPECT_NEAR(friction.pr, plain.pr / (1.0 - 0.04), 0.2e5);
-  EXPECT_NEAR(friction.pa, plain.pa / (1.0 + 0.04), 0.2e5);
+  // Closed form, from the independent hand-written model (benchmarks/reference): at
+  // lift-off the lining is back at zero strain, x = -eps10 tl, so the stack is compressed
+  // to s20 + eps10 tl and pr = F_stack(s20 + eps10 tl) / A = 106.7 bar (README, docs).
+  const reference::ReferenceParameters rp;
+  const reference::ReducedBrakeModel model(rp);
+  const reference::Preload pre = model.preload();
+  const double pr = model.StackForce(pre.s20 + pre.eps10 * rp.tl) / rp.A;
+  std::printf("pr closed form %.3f bar; simulated up %.3f, down %.3f; wR = 0.04: %.3f, %.3f bar\n", pr * 1e-5,
+              plain.pr * 1e-5, plain.pa * 1e-5, friction.pr * 1e-5, friction.pa * 1e-5);
+  EXPECT_NEAR(pr, 106.7e5, 0.05e5);
+  // The ramp moves 0.024 bar per output interval; the pipe lags it by less than 0.05 bar.
+  EXPECT_NEAR(plain.pr, pr, 0.05e5);
+  EXPECT_NEAR(plain.pa, pr, 0.05e5);
+  // With friction the band is F/(1 - wR) up and F/(1 + wR) down: 111.2 and 102.6 bar.
+  EXPECT_NEAR(friction.pr, pr / (1.0 - 0.04), 0.05e5);
+  EXPECT_NEAR(friction.pa, pr / (1.0 + 0.04), 0.05e5);
 }
 
 }  // namespace
