@@ -589,8 +589,13 @@ Json LoadBase(const Json& root, const std::string& base_dir, std::vector<Extends
 /// that names a port already connected in the base joins that node; outputs
 /// replace the base's. chain: the netlists being resolved, outermost first.
 Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsLink>& chain) {
-  if (!root.contains("extends")) return root;
   const std::string where = chain.size() > 1 ? chain.back().shown + ": " : "";
+  if (!root.contains("extends")) {
+    if (root.is_object() && root.contains("disconnect")) {
+      throw InputError(where + "disconnect: takes ports out of a base netlist's nodes; this netlist has no \"extends\"");
+    }
+    return root;
+  }
   CheckMergeable(root, where);
   Json merged = LoadBase(root, base_dir, chain, where);
   merged.erase("extends");

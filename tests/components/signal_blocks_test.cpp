@@ -8,7 +8,9 @@
 #include "components/signal/ramp.hpp"
 #include "components/signal/sine.hpp"
 #include "components/signal/square.hpp"
+#include "components/signal/table.hpp"
 #include "components/signal/triangle.hpp"
+#include "core/errors.hpp"
 #include "test_support.hpp"
 
 namespace hydromech {
@@ -29,6 +31,60 @@ std::vector<double> BreakpointsOf(const C& c, double t0, double t1) {
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+signal::Table MakeTable(const core::Table& points, const std::string& interpolation) {
+  core::GivenValues v;
+  v.tables["points"] = points;
+  v.texts["interpolation"] = interpolation;
+  return signal::Table(core::BuildParameters(signal::Table::kDeclaration, "u", "components.u", v));
+}
+
+TEST(SignalTable, HoldTakesTheLeftLimitAtEachPoint) {
+  const auto u = MakeTable({{0.0, 1.0}, {0.5, 3.0}, {2.0, -1.0}}, "hold");
+  EXPECT_EQ(u.Value(-1.0, false), 1.0);  // constant before the first point
+  EXPECT_EQ(u.Value(0.25, false), 1.0);
+  EXPECT_EQ(u.Value(0.5, true), 1.0);  // the left limit at a step: the value before it
+  EXPECT_EQ(u.Value(0.5, false), 3.0);
+  EXPECT_EQ(u.Value(1.999, false), 3.0);
+  EXPECT_EQ(u.Value(2.0, true), 3.0);
+  EXPECT_EQ(u.Value(2.0, false), -1.0);
+  EXPECT_EQ(u.Value(50.0, false), -1.0);  // and after the last
+  EXPECT_EQ(BreakpointsOf(u, 0.0, 10.0), (std::vector<double>{0.0, 0.5, 2.0}));
+}
+
+TEST(SignalTable, LinearInterpolatesAndIsContinuous) {
+  const auto u = MakeTable({{0.0, 1.0}, {0.5, 3.0}, {2.0, -1.0}}, "linear");
+  EXPECT_EQ(u.Value(-1.0, false), 1.0);
+  EXPECT_DOUBLE_EQ(u.Value(0.25, false), 2.0);
+  EXPECT_DOUBLE_EQ(u.Value(0.5, true), 3.0);
+  EXPECT_DOUBLE_EQ(u.Value(0.5, false), 3.0);
+  EXPECT_DOUBLE_EQ(u.Value(1.25, false), 1.0);
+  EXPECT_DOUBLE_EQ(u.Value(2.0, true), -1.0);
+  EXPECT_EQ(u.Value(3.0, false), -1.0);
+  // The kinks are breakpoints too: the solver does not integrate across a slope change.
+  EXPECT_EQ(BreakpointsOf(u, 0.1, 10.0), (std::vector<double>{0.5, 2.0}));
+  const auto single = MakeTable({{1.0, 7.0}}, "linear");
+  EXPECT_EQ(single.Value(0.0, false), 7.0);
+  EXPECT_EQ(single.Value(5.0, false), 7.0);
+}
+
+TEST(SignalTable, BadTablesNameTheParameter) {
+  const std::vector<std::pair<core::Table, std::string>> bad = {
+      {{}, "needs at least one point"},
+      {{{0.0, 1.0}, {0.0, 2.0}}, "times must increase (row 1)"},
+      {{{0.0, 1.0}, {1.0}}, "row 1 must be [t, y]"},
+  };
+  for (const auto& [points, message] : bad) {
+    try {
+      MakeTable(points, "hold");
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("components.u.params.points"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(MakeTable({{0.0, 1.0}}, "spline"), core::InputError);
 }
 
 TEST(SignalSine, ValuesAndStart) {

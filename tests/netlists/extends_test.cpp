@@ -84,5 +84,39 @@ TEST(Extends, DisconnectInsertsAnElementBetweenTwoPorts) {
   EXPECT_THROW(netlists::LoadNetlistFile(bad, {}, DefaultRegistry()), core::InputError);
 }
 
+// Three levels: each level's parameters, component params and simulation keys override
+// the level below; a component added in the middle and deleted on top is gone.
+TEST(Extends, NestedThreeLevels) {
+  testing::TempDir dir;
+  dir.Write("base.json", kBase);
+  dir.Write("middle.json", R"({
+    "extends": "base.json",
+    "parameters": {"P": "20 bar"},
+    "components": {"r2": {"type": "hydraulic.LaminarRestriction", "params": {"G": 3e-11}}},
+    "connections": [["src.a", "r2.a"], ["r2.b", "vol.a"]],
+    "simulation": {"t_end": 0.3}})");
+  const std::string top = dir.Write("top.json", R"({
+    "extends": "middle.json",
+    "parameters": {"G": 4e-11},
+    "components": {"r2": null},
+    "outputs": ["vol.a.p", "src.a.q"]})");
+  const auto net = netlists::LoadNetlistFile(top, {}, DefaultRegistry());
+  EXPECT_EQ(net.simulation.t_end, 0.3);          // from the middle
+  EXPECT_EQ(net.simulation.output_interval, 0.05);  // from the base
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  // Empty volume at t = 0: only r (G = 4e-11 from the top) at P = 20 bar (from the middle).
+  EXPECT_NEAR(tr[1][0], -4e-11 * 20e5, 1e-12);  // IDACalcIC: 1e-8 relative
+}
+
+TEST(Extends, DisconnectWithoutExtendsIsAnError) {
+  try {
+    testing::Load(R"({"disconnect": ["vol.a"],)" + std::string(kBase).substr(1));
+    FAIL() << "disconnect without extends accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disconnect: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no \"extends\""), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace hydromech

@@ -134,5 +134,35 @@ TEST(Breakpoints, StepInputIsNotSmeared) {
   ASSERT_NEAR(tr.t[10], 0.5, 1e-12);
 }
 
+// Table steps between output times (0.13 s, 0.47 s on a 0.1 s grid) and an end off the
+// grid (0.95 s): outputs at 0, 0.1, ..., 0.9 and at t_end, each interpolated from IDA's
+// steps and equal to the closed form piecewise, the steps themselves not on any output.
+TEST(Outputs, OffTheGridAndBetweenInputSteps) {
+  const auto net = Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "u": {"type": "signal.Table", "params": {"interpolation": "hold",
+            "points": [[0, "10 bar"], [0.13, "100 bar"], [0.47, "40 bar"]]}},
+      "src": {"type": "hydraulic.PressureSource"},
+      "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}
+    },
+    "connections": [["u.y", "src.p_in"], ["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": {"t_end": 0.95, "rtol": 1e-9, "atol": 1e-9, "output_interval": 0.1},
+    "outputs": ["vol.a.p"]
+  })");
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  const double tau = 1e-3 / (1e-11 * 1.8e9);
+  const auto exact = [&](double t) {
+    if (t <= 0.13) return 10e5;  // steady start at the first level
+    const double p1 = 100e5 - 90e5 * std::exp(-(std::min(t, 0.47) - 0.13) / tau);
+    return t <= 0.47 ? p1 : 40e5 + (p1 - 40e5) * std::exp(-(t - 0.47) / tau);
+  };
+  ASSERT_EQ(tr.t.size(), 11u);
+  for (size_t i = 0; i < 10; ++i) EXPECT_NEAR(tr.t[i], 0.1 * static_cast<double>(i), 1e-12);
+  EXPECT_EQ(tr.t.back(), 0.95);
+  for (size_t i = 0; i < tr.t.size(); ++i) EXPECT_NEAR(tr[0][i], exact(tr.t[i]), 1e-6 * 100e5) << "t = " << tr.t[i];
+}
+
 }  // namespace
 }  // namespace hydromech

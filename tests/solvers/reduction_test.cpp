@@ -20,6 +20,7 @@ TEST(Reduction, ReducedBrakeSystemSameTrajectoryWithFewerUnknowns) {
   solvers::SimulationOptions opt = testing::OptionsOf(net);
   opt.t_end = 4.0;
   opt.output_interval = 0.05;
+  opt.rtol = opt.atol = 1e-9;  // both integrate the same equations: they agree to the tolerance
   solvers::SolverStats full_stats, reduced_stats;
   const auto full = testing::Simulate(net, opt, &full_stats);
   opt.reduce = true;
@@ -31,7 +32,7 @@ TEST(Reduction, ReducedBrakeSystemSameTrajectoryWithFewerUnknowns) {
   const size_t cols = net.outputs.size();
   for (size_t i = 0; i < full.t.size(); ++i) {
     for (size_t k = 0; k < cols; ++k) {
-      const double scale = 1e-3 * std::abs(full[k][i]) + (net.outputs[k].name == "p_brake" ? 2e3 : 1e-9);
+      const double scale = 2e-6 * std::abs(full[k][i]) + (net.outputs[k].name == "p_brake" ? 2.0 : 1e-12);
       EXPECT_NEAR(reduced[k][i], full[k][i], scale) << net.outputs[k].name << " at t = " << full.t[i];
     }
   }
