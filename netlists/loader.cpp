@@ -686,30 +686,28 @@ std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
   return merged;
 }
 
-SimulationSettings LoadSimulation(const Json& root, const Scope& top) {
-  SimulationSettings sim;
+/// The "simulation" block, key by key from solvers::SimulationOptionTable().
+solvers::SimulationOptions LoadSimulation(const Json& root, const Scope& top) {
+  using Kind = solvers::SimulationOption::Kind;
+  solvers::SimulationOptions sim;
   const Json* s = Find(root, "simulation");
   if (s == nullptr) return sim;
   ExpectObject(*s, "simulation");
-  CheckKeys(*s, "simulation", {"t0", "t_end", "rtol", "atol", "output_interval", "init", "max_step", "reduce"});
-  const auto real = [&](const char* key, const char* unit, double& v) { ReadReal(*s, "simulation", key, top, unit, v); };
-  real("t0", "s", sim.t0);
-  real("t_end", "s", sim.t_end);
-  real("rtol", "1", sim.rtol);
-  real("atol", "1", sim.atol);
-  real("output_interval", "s", sim.output_interval);
-  real("max_step", "s", sim.max_step);
-  if (const Json* r = Find(*s, "reduce")) sim.reduce = ExpectBool(*r, "simulation.reduce");
-  if (const Json* init = Find(*s, "init")) {
-    if (!init->is_string() || (*init != "steady" && *init != "given")) {
-      FailType(*init, "simulation.init", "\"steady\" or \"given\"");
+  std::set<std::string> keys;
+  for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) keys.insert(o.key);
+  CheckKeys(*s, "simulation", keys);
+  for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) {
+    const Json* v = Find(*s, o.key);
+    if (v == nullptr) continue;
+    const std::string where = std::string("simulation.") + o.key;
+    if (o.kind == Kind::kReal) solvers::SetReal(sim, o, RealValue(*v, where, top, o.unit), where);
+    if (o.kind == Kind::kSwitch) sim.*o.on = ExpectBool(*v, where);
+    if (o.kind == Kind::kInit) {
+      if (!v->is_string()) FailType(*v, where, "\"steady\" or \"given\"");
+      solvers::SetInit(sim, v->get<std::string>(), where);
     }
-    sim.init = init->get<std::string>();
   }
-  if (!(sim.rtol > 0.0)) throw InputError("simulation.rtol: must be positive");
-  if (!(sim.atol > 0.0)) throw InputError("simulation.atol: must be positive");
-  if (!(sim.output_interval > 0.0)) throw InputError("simulation.output_interval: must be positive");
-  if (!(sim.t_end > sim.t0)) throw InputError("simulation.t_end: must be after t0");
+  solvers::Validate(sim);
   return sim;
 }
 

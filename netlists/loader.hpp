@@ -7,6 +7,7 @@
 
 #include "core/network.hpp"
 #include "core/registry.hpp"
+#include "solvers/simulation_options.hpp"  // header only: the settings table
 
 namespace hydromech::netlists {
 
@@ -17,16 +18,6 @@ struct Override {
   std::string value;
 };
 
-struct SimulationSettings {
-  double t0 = 0.0;
-  double t_end = 1.0;
-  double rtol = 1e-6;
-  double atol = 1e-6;
-  double output_interval = 1e-3;
-  std::string init = "steady";  // steady | given
-  double max_step = 0.0;
-  bool reduce = false;  // remove constants and dangling unknowns before integrating
-};
 
 struct OutputSpec {
   std::string name;      // column header (alias or the variable)
@@ -38,7 +29,7 @@ struct LoadedNetlist {
   std::string name;
   std::string description;
   std::unique_ptr<core::Network> network;
-  SimulationSettings simulation;
+  solvers::SimulationOptions simulation;
   std::vector<OutputSpec> outputs;
   std::vector<core::Network::Probe> probes;  // one per output
 };

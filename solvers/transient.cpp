@@ -91,15 +91,6 @@ constexpr int kMaxReleases = 200;          // releases per run before chattering
 constexpr long kStallWindow = 500;          // steps per check
 constexpr double kStallFailureShare = 0.2;  // convergence failures per step
 constexpr double kStallAdvance = 1e-5;      // of the span (at most of 10 s) per window
-// After a mode change (an impact, a seat closing) the stiff contact mode rings, lightly
-// damped. At loose tolerances IDA's steps put it where BDF of order 3-5 is not stable
-// (near the imaginary axis) and IDA, unlike CVODE, has no stability-limit detection: it
-// follows, or slowly amplifies, the ringing for seconds. At tight tolerances its steps
-// resolve the ringing at any order and a low order only costs steps. So after every
-// event the order is limited for a dwell of kEventOrderDwell * rtol of the span (at most
-// of 10 s), at most kEventOrderDwellMax of it (2e-3 at rtol 1e-4).
-constexpr double kEventOrderDwell = 20.0;
-constexpr double kEventOrderDwellMax = 2e-3;
 constexpr int kLowOrder = 2;                // BDF order in a dwell (BDF1-2 are A-stable)
 constexpr int kMaxOrder = 5;                // IDA's default and allocation
 constexpr long kPseudoMaxSteps = 1000000;  // pseudo-transient steady state: an oscillating
@@ -434,7 +425,7 @@ void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
       return;
     }
     RecordEvents(t, changed, before);
-    LimitOrder(t + std::min(kEventOrderDwell * o_.rtol, kEventOrderDwellMax) * std::min(o_.t_end - o_.t0, kZenoSpan));
+    if (o_.low_order_after_events > 0.0) LimitOrder(t + o_.low_order_after_events);
     Restart(t, t_next);
     crossed = InvalidModes(t);
   }
@@ -765,8 +756,7 @@ void InitialState(const core::Network& net, const SimulationOptions& options, st
 
 SolverStats Simulate(const core::Network& net, const SimulationOptions& options, const OutputFn& output,
                      const ProgressFn& progress) {
-  if (!(options.t_end > options.t0)) throw core::InputError("simulation.t_end: must be after t0");
-  if (!(options.output_interval > 0.0)) throw core::InputError("simulation.output_interval: must be positive");
+  Validate(options);
   TransientRun run(net, options, output, progress);
   return run.Run();
 }

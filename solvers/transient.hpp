@@ -7,24 +7,9 @@
 #include <vector>
 
 #include "core/network.hpp"
+#include "solvers/simulation_options.hpp"
 
 namespace hydromech::solvers {
-
-enum class InitMode { kSteady, kGiven };
-
-struct SimulationOptions {
-  double t0 = 0.0;
-  double t_end = 1.0;
-  double rtol = 1e-6;
-  double atol = 1e-6;  // scale: absolute tolerance of variable j = atol * nominal_j
-  double output_interval = 1e-3;
-  InitMode init = InitMode::kSteady;
-  double max_step = 0.0;  // 0: no limit
-  /// Remove constants and dangling algebraic unknowns before integrating
-  /// (core/reduction.hpp). Off by default: at tight absolute tolerances IDA's step
-  /// has been seen to collapse on the reduced brake system where the full one passes.
-  bool reduce = false;
-};
 
 struct SolverStats {
   long steps = 0;

@@ -39,18 +39,7 @@ inline Trajectory Simulate(const netlists::LoadedNetlist& net, solvers::Simulati
   return tr;
 }
 
-inline solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) {
-  solvers::SimulationOptions o;
-  o.t0 = net.simulation.t0;
-  o.t_end = net.simulation.t_end;
-  o.rtol = net.simulation.rtol;
-  o.atol = net.simulation.atol;
-  o.output_interval = net.simulation.output_interval;
-  o.init = net.simulation.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
-  o.max_step = net.simulation.max_step;
-  o.reduce = net.simulation.reduce;
-  return o;
-}
+inline solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) { return net.simulation; }
 
 struct CliResult {
   int exit_code;

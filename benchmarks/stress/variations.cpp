@@ -257,18 +257,13 @@ struct WallLimitExceeded {
   double t;
 };
 
-/// The solver options the CLI takes (solvers/cli/main.cpp, SimulationOptionsOf and
-/// its --t-end/--rtol), which live in the executable, not in a library.
-solvers::SimulationOptions OptionsOf(const netlists::SimulationSettings& s, const SolverSettings& run) {
-  solvers::SimulationOptions o;
-  o.t0 = s.t0;
-  o.t_end = run.t_end > 0.0 ? run.t_end : s.t_end;
+/// The netlist's options with the variation's, as `hydromech run --t-end --rtol --atol --reduce`
+/// would set them (the reproducer command the report prints).
+solvers::SimulationOptions OptionsOf(solvers::SimulationOptions o, const SolverSettings& run) {
+  if (run.t_end > 0.0) o.t_end = run.t_end;
   o.rtol = run.rtol;
-  o.atol = run.atol.value_or(s.atol);
-  o.output_interval = s.output_interval;
-  o.init = s.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
-  o.max_step = s.max_step;
-  o.reduce = s.reduce || run.reduce;
+  o.atol = run.atol.value_or(o.atol);
+  o.reduce = o.reduce || run.reduce;
   return o;
 }
 
@@ -354,8 +349,8 @@ std::string CommandLine(const Variation& v) {
   for (const netlists::Override& o : v.overrides) cmd += " --set " + Quoted(o.name + "=" + o.value);
   if (v.solver.t_end > 0.0) cmd += " --t-end " + Number(v.solver.t_end);
   cmd += " --rtol " + Number(v.solver.rtol);
+  if (v.solver.atol) cmd += " --atol " + Number(*v.solver.atol);
   if (v.solver.reduce) cmd += " --reduce";
-  if (v.solver.atol) cmd += "  # with simulation.atol = " + Number(*v.solver.atol) + " in the netlist (no CLI flag)";
   return cmd;
 }
 

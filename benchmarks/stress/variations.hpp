@@ -18,7 +18,7 @@ namespace hydromech::stress {
 struct SolverSettings {
   double t_end = 0.0;  // 0: the netlist's simulation.t_end
   double rtol = 1e-6;
-  /// Empty: the netlist's simulation.atol (the CLI has no --atol, so reproducers stay exact).
+  /// Empty: the netlist's simulation.atol; else the reproducer passes --atol.
   std::optional<double> atol;
   bool reduce = false;  // --reduce: remove constants and dangling unknowns before integrating
 };

@@ -1,5 +1,6 @@
 #pragma once
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -8,22 +9,35 @@
 
 namespace hydromech::cli {
 
+/// Simulation settings given on the command line (flags of solvers::SimulationOptionTable()),
+/// applied over the netlist's "simulation" block in the order given.
+using SimulationFlags = std::vector<std::pair<const solvers::SimulationOption*, std::string>>;
+
+/// If args[i] is a simulation flag, takes it (and its value) into flags, advancing i.
+bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, SimulationFlags& flags);
+/// The flags over the netlist's options, then solvers::Validate.
+solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const SimulationFlags& flags);
+
+/// A quantity argument in SI (`--t-end 250ms`, `--f-min 0.1Hz`); errors name the flag.
+double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit);
+std::vector<std::string> SplitList(const std::string& s);
+
+/// JSON text of a string (escaped) and of a number (null when not finite).
+std::string JsonString(const std::string& s);
+std::string JsonNumber(double v);
+
 struct RunArguments {
   std::string netlist;
   std::string output_file;
   std::vector<netlists::Override> overrides;
-  std::optional<double> t_end, rtol;
+  SimulationFlags settings;
   std::string outputs;
-  std::string init;
   std::string stats_json;
   bool quiet = false;
-  bool reduce = false;
+  bool help = false;
 };
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);
-
-/// The solver options a netlist's "simulation" block asks for.
-solvers::SimulationOptions SimulationOptionsOf(const netlists::SimulationSettings& s);
 
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);

@@ -35,19 +35,12 @@ struct LinearArguments {
   std::string out_file;
   std::string plot, title;
   std::vector<netlists::Override> overrides;
+  SimulationFlags settings;  // --rtol, --atol, --t0, --init, ... (the steady state / simulation to --at)
   std::optional<double> f_min, f_max;
   std::vector<double> f_list;
   int points = 400;
   int max_pole_states = 3000;
 };
-
-double Parse(const std::string& flag, const std::string& text, const char* unit) {
-  try {
-    return core::ToSi(core::ParseQuantity(text), core::ParseUnit(unit), text);
-  } catch (const core::InputError& e) {
-    throw core::InputError(flag + ": " + e.what());
-  }
-}
 
 LinearArguments ParseArguments(const std::string& command, const std::vector<std::string>& args) {
   LinearArguments a;
@@ -57,7 +50,9 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
       if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
       return args[++i];
     };
-    if (s == "--input") {
+    if (TakeSimulationFlag(args, i, a.settings)) {
+      continue;
+    } else if (s == "--input") {
       a.input = value();
     } else if (s == "--output") {
       a.output = value();
@@ -68,19 +63,19 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
     } else if (s == "--set") {
       a.overrides.push_back(netlists::ParseOverride(value()));
     } else if (command == "freqresp" && s == "--f-min") {
-      a.f_min = Parse(s, value(), "Hz");
+      a.f_min = ParseQuantityArgument(s, value(), "Hz");
     } else if (command == "freqresp" && s == "--f-max") {
-      a.f_max = Parse(s, value(), "Hz");
+      a.f_max = ParseQuantityArgument(s, value(), "Hz");
     } else if (command == "freqresp" && s == "--frequencies") {
       std::stringstream in(value());
       std::string item;
       while (std::getline(in, item, ',')) {
-        const double f = Parse(s, item, "Hz");
+        const double f = ParseQuantityArgument(s, item, "Hz");
         if (!(f > 0.0)) throw core::InputError("--frequencies: " + item + " is not a positive frequency");
         a.f_list.push_back(f);
       }
     } else if (command == "freqresp" && s == "--points") {
-      const double v = Parse(s, value(), "1");
+      const double v = ParseQuantityArgument(s, value(), "1");
       if (!(v >= 2.0) || v != std::floor(v) || v > 1e6) throw core::InputError("--points: expected a whole number >= 2");
       a.points = static_cast<int>(v);
     } else if (command == "freqresp" && s == "--plot") {
@@ -88,7 +83,7 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
     } else if (command == "freqresp" && s == "--title") {
       a.title = value();
     } else if (command == "linearize" && s == "--max-pole-states") {
-      const double v = Parse(s, value(), "1");
+      const double v = ParseQuantityArgument(s, value(), "1");
       if (!(v >= 0.0) || v != std::floor(v)) throw core::InputError("--max-pole-states: expected a whole number");
       a.max_pole_states = static_cast<int>(v);
     } else if (!s.empty() && s[0] == '-') {
@@ -113,7 +108,6 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
   return a;
 }
 
-solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) { return SimulationOptionsOf(net.simulation); }
 
 /// The linearised system with one input and one output, as the CLI names them.
 struct Model {
@@ -128,14 +122,14 @@ Model Build(const LinearArguments& a) {
   const core::Network& net = *m.net.network;
   double at = -1.0;
   if (a.at != "steady") {
-    at = Parse("--at", a.at, "s");
+    at = ParseQuantityArgument("--at", a.at, "s");
     m.operating_point = "t = " + a.at;
   } else {
     m.operating_point = "steady";
   }
   double t = 0.0;
   std::vector<double> y, yp;
-  solvers::OperatingPoint(net, OptionsOf(m.net), at, t, y, yp);
+  solvers::OperatingPoint(net, WithFlags(m.net.simulation, a.settings), at, t, y, yp);
   for (const std::string& w : net.TerminationWarnings(y.data())) std::fprintf(stderr, "warning: %s\n", w.c_str());
   m.sys = solvers::Linearize(net, t, y, yp);
 
@@ -226,22 +220,6 @@ void WriteTriplets(std::FILE* f, const char* name, int rows, int cols,
     std::fprintf(f, "%s[%d, %d, %.17g]", k ? ", " : "", std::get<0>(t[k]), std::get<1>(t[k]), std::get<2>(t[k]));
   }
   std::fprintf(f, "]},\n");
-}
-
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
-
-std::string JsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
 }
 
 }  // namespace

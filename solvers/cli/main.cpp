@@ -1,6 +1,6 @@
 // hydromech: the netlist solver.
-//   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--t-end T] [--rtol R]
-//                 [--output a,b,...] [--init steady|given] [--stats-json FILE] [--quiet]
+//   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...]
+//                 [--stats-json FILE] [--quiet] [simulation flags: solvers/simulation_options.hpp]
 //   hydromech components [--json | --markdown]
 // Exit codes: 0 success, 2 bad input, 3 solver failure, 1 internal error.
 #include <unistd.h>
@@ -26,48 +26,54 @@ namespace hydromech::cli {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--t-end T] [--rtol R]\n"
-    "                [--output a,b,...] [--init steady|given] [--stats-json FILE] [--reduce] [--quiet]\n"
-    "  hydromech components [--json | --markdown]\n"
-    "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
-    "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
-    "                [--frequencies F1,F2,...] [--plot bode.png] [--title T] [--at steady|T] [--set ...]\n"
-    "exit codes: 0 success, 2 bad input, 3 solver failure\n";
-
-double ParseTime(const std::string& flag, const std::string& text, const char* unit) {
-  const core::Quantity q = core::ParseQuantity(text);
-  try {
-    return core::ToSi(q, core::ParseUnit(unit), text);
-  } catch (const core::InputError& e) {
-    throw core::InputError(flag + ": " + e.what());
-  }
+std::string Usage() {
+  return "usage:\n"
+         "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...] [--stats-json FILE]\n"
+         "                [--quiet] [SIMULATION FLAGS]\n"
+         "  hydromech components [--json | --markdown]\n"
+         "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
+         "                [SIMULATION FLAGS]\n"
+         "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
+         "                [--frequencies F1,F2,...] [--plot bode.png] [--title T] [--at steady|T] [--set ...]\n"
+         "                [SIMULATION FLAGS]\n"
+         "simulation flags (over the netlist's \"simulation\" block; values in units, e.g. 250ms):\n" +
+         solvers::SimulationFlagsHelp() + "exit codes: 0 success, 2 bad input, 3 solver failure\n";
 }
 
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
+void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
+  const std::pair<const char*, double> fields[] = {
+      {"unknowns", s.unknowns},
+      {"nonzeros", static_cast<double>(s.nonzeros)},
+      {"steps", static_cast<double>(s.steps)},
+      {"residual_evals", static_cast<double>(s.residual_evals)},
+      {"jacobian_evals", static_cast<double>(s.jacobian_evals)},
+      {"klu_factorizations", static_cast<double>(s.factorizations)},
+      {"nonlinear_iterations", static_cast<double>(s.nonlinear_iterations)},
+      {"error_test_failures", static_cast<double>(s.error_test_failures)},
+      {"convergence_failures", static_cast<double>(s.convergence_failures)},
+      {"reinitialisations", static_cast<double>(s.reinitialisations)},
+      {"events", static_cast<double>(s.events)},
+      {"recoveries", static_cast<double>(s.recoveries)},
+      {"releases", static_cast<double>(s.releases)},
+      {"low_order_dwells", static_cast<double>(s.low_order_dwells)},
+      {"steady_iterations", static_cast<double>(s.steady_iterations)},
+      {"wall_seconds", s.wall_seconds},
+  };
+  solvers::AtomicFile js(path);
+  std::fprintf(js.get(), "{\n  \"netlist\": %s", JsonString(netlist).c_str());
+  for (const auto& [key, value] : fields) std::fprintf(js.get(), ",\n  \"%s\": %s", key, JsonNumber(value).c_str());
+  std::fprintf(js.get(), "\n}\n");
+  js.Commit();
 }
 
 int Run(const std::vector<std::string>& args) {
-  RunArguments a = ParseRunArguments(args);
+  const RunArguments a = ParseRunArguments(args);
+  if (a.help) {
+    std::fputs(Usage().c_str(), stdout);
+    return 0;
+  }
   netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
-  solvers::SimulationOptions opt;
-  opt = SimulationOptionsOf(net.simulation);
-  if (a.t_end) opt.t_end = *a.t_end;
-  if (a.rtol) opt.rtol = *a.rtol;
-  opt.reduce = opt.reduce || a.reduce;
-  const std::string init = a.init.empty() ? net.simulation.init : a.init;
-  if (init != "steady" && init != "given") throw core::InputError("--init: expected steady or given, got " + init);
-  opt.init = init == "steady" ? solvers::InitMode::kSteady : solvers::InitMode::kGiven;
-  if (!(opt.t_end > opt.t0)) throw core::InputError("--t-end: must be after t0 = " + std::to_string(opt.t0));
-  if (!(opt.rtol > 0.0)) throw core::InputError("--rtol: must be positive");
+  const solvers::SimulationOptions opt = WithFlags(net.simulation, a.settings);
 
   // Columns: the netlist's outputs, or the --output selection (aliases or variables).
   std::vector<std::string> names;
@@ -146,20 +152,7 @@ int Run(const std::vector<std::string>& args) {
                  stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
                  stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
   }
-  if (!a.stats_json.empty()) {
-    solvers::AtomicFile js(a.stats_json);
-    std::fprintf(js.get(),
-                 "{\n  \"netlist\": \"%s\",\n  \"unknowns\": %d,\n  \"nonzeros\": %ld,\n  \"steps\": %ld,\n"
-                 "  \"residual_evals\": %ld,\n  \"jacobian_evals\": %ld,\n  \"klu_factorizations\": %ld,\n"
-                 "  \"nonlinear_iterations\": %ld,\n  \"error_test_failures\": %ld,\n"
-                 "  \"convergence_failures\": %ld,\n  \"reinitialisations\": %ld,\n  \"events\": %ld,\n"
-                 "  \"recoveries\": %ld,\n  \"releases\": %ld,\n  \"low_order_dwells\": %ld,\n  \"steady_iterations\": %ld,\n  \"wall_seconds\": %.6f\n}\n",
-                 net.name.c_str(), stats.unknowns, stats.nonzeros, stats.steps, stats.residual_evals,
-                 stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations, stats.error_test_failures,
-                 stats.convergence_failures, stats.reinitialisations, stats.events, stats.recoveries, stats.releases,
-                 stats.low_order_dwells, stats.steady_iterations, stats.wall_seconds);
-    js.Commit();
-  }
+  if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
   return 0;
 }
 
@@ -188,19 +181,6 @@ int Components(const std::vector<std::string>& args) {
 
 }  // namespace
 
-solvers::SimulationOptions SimulationOptionsOf(const netlists::SimulationSettings& s) {
-  solvers::SimulationOptions o;
-  o.t0 = s.t0;
-  o.t_end = s.t_end;
-  o.rtol = s.rtol;
-  o.atol = s.atol;
-  o.output_interval = s.output_interval;
-  o.init = s.init == "given" ? solvers::InitMode::kGiven : solvers::InitMode::kSteady;
-  o.max_step = s.max_step;
-  o.reduce = s.reduce;
-  return o;
-}
-
 RunArguments ParseRunArguments(const std::vector<std::string>& args) {
   RunArguments a;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -209,22 +189,18 @@ RunArguments ParseRunArguments(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
       return args[++i];
     };
-    if (s == "-o" || s == "--out") {
+    if (TakeSimulationFlag(args, i, a.settings)) {
+      continue;
+    } else if (s == "-h" || s == "--help") {
+      a.help = true;
+    } else if (s == "-o" || s == "--out") {
       a.output_file = value();
     } else if (s == "--set") {
       a.overrides.push_back(netlists::ParseOverride(value()));
-    } else if (s == "--t-end") {
-      a.t_end = ParseTime(s, value(), "s");
-    } else if (s == "--rtol") {
-      a.rtol = ParseTime(s, value(), "1");
     } else if (s == "--output") {
       a.outputs = value();
-    } else if (s == "--init") {
-      a.init = value();
     } else if (s == "--stats-json") {
       a.stats_json = value();
-    } else if (s == "--reduce") {
-      a.reduce = true;
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -235,7 +211,7 @@ RunArguments ParseRunArguments(const std::vector<std::string>& args) {
       throw core::InputError("unexpected argument " + s + " (one netlist per run)");
     }
   }
-  if (a.netlist.empty()) throw core::InputError("run: missing NETLIST");
+  if (a.netlist.empty() && !a.help) throw core::InputError("run: missing NETLIST");
   return a;
 }
 
@@ -243,7 +219,7 @@ int Main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
-      std::fputs(kUsage, args.empty() ? stderr : stdout);
+      std::fputs(Usage().c_str(), args.empty() ? stderr : stdout);
       return args.empty() ? 2 : 0;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
@@ -251,7 +227,7 @@ int Main(int argc, char** argv) {
     if (args[0] == "components") return Components(rest);
     if (args[0] == "linearize") return Linearize(rest);
     if (args[0] == "freqresp") return FrequencyResponse(rest);
-    throw core::InputError("unknown command " + args[0] + "\n" + kUsage);
+    throw core::InputError("unknown command " + args[0] + "\n" + Usage());
   } catch (const core::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

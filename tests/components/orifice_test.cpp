@@ -87,8 +87,12 @@ TEST(Orifice, DischargeCoefficientCurveOfFigure310) {
     EXPECT_NEAR(cd_eff, 1.0 / std::sqrt(1.0 / (delta * delta * re) + 1.0 / (Cd * Cd)), 1e-9 * cd_eff) << "dp = " << dp;
     EXPECT_GT(cd_eff, previous);
     previous = cd_eff;
-    if (re < 1e-2) EXPECT_NEAR(cd_eff, delta * std::sqrt(re), 1e-3 * cd_eff);  // laminar asymptote
-    if (re > 5e3) EXPECT_NEAR(cd_eff, Cd, 2.5e-3 * Cd);                        // turbulent asymptote
+    if (re < 1e-2) {  // laminar asymptote
+      EXPECT_NEAR(cd_eff, delta * std::sqrt(re), 1e-3 * cd_eff);
+    }
+    if (re > 5e3) {  // turbulent asymptote
+      EXPECT_NEAR(cd_eff, Cd, 2.5e-3 * Cd);
+    }
   }
   // The asymptotes cross at sqrt(Re) = Cd/delta = sqrt(20), where 1/sqrt(xi) = Cd/sqrt(2).
   const double re = 20.0;

@@ -61,7 +61,9 @@ TEST(Pump, CompensatorCharacteristicAgainstALoadOrifice) {
     }
     EXPECT_NEAR(p, lo, 1.0) << area;
     EXPECT_NEAR(q, PumpFlow(p, g), 1e-9 * kQmax) << area;
-    if (p < kPset - kBand) EXPECT_NEAR(tr[2][0], 1.0, 1e-9);  // full displacement below the band
+    if (p < kPset - kBand) {  // full displacement below the band
+      EXPECT_NEAR(tr[2][0], 1.0, 1e-9);
+    }
   }
 }
 

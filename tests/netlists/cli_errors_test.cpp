@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "test_support.hpp"
 
@@ -104,6 +106,59 @@ TEST(CliErrors, BadSetOverride) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("unknown option --bogus"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+}
+
+// Every simulation flag comes from solvers::SimulationOptionTable(): each is accepted with a
+// value in units, overrides the netlist's "simulation" block, and a value outside its bound
+// is bad input naming the flag. The usage text lists them all.
+TEST(Cli, SimulationFlagsFromTheOptionsTable) {
+  testing::TempDir dir;
+  dir.Write("test.json", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])"));
+  auto r = testing::RunCli("run test.json -o a.csv --quiet --t0 10ms --t-end 50ms --rtol 1e-8 --atol 1e-9 "
+                           "--output-interval 10ms --max-step 1ms --low-order-after-events 1ms --init steady --reduce",
+                           dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream csv(dir.path() + "/a.csv");
+  std::string line, last;
+  int rows = 0;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) last = line, ++rows;
+  EXPECT_EQ(rows, 5);  // 10, 20, ..., 50 ms
+  EXPECT_EQ(last.substr(0, last.find(',')), "0.05");
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--rtol 0", "--rtol: must be positive"},
+      {"--atol -1e-6", "--atol: must be positive"},
+      {"--output-interval 0s", "--output-interval: must be positive"},
+      {"--max-step -1ms", "--max-step: must be >= 0"},
+      {"--t-end 3bar", "--t-end:"},
+      {"--t-end 0", "must be after t0"},
+      {"--init sometimes", R"(--init: expected "steady" or "given", got "sometimes")"},
+      {"--rtol", "--rtol: expects a value"},
+  };
+  for (const auto& [args, message] : bad) {
+    r = testing::RunCli("run test.json -o b.csv " + args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << ": " << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/b.csv"));
+  r = testing::RunCli("run --help", dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) {
+    EXPECT_NE(r.out.find(o.flag), std::string::npos) << o.flag << " missing from the usage:\n" << r.out;
+  }
+}
+
+// The statistics JSON escapes the netlist's name (it comes from the file).
+TEST(Cli, StatsJsonEscapesTheNetlistName) {
+  testing::TempDir dir;
+  dir.Write("test.json", std::string(R"({"name": "a \"quoted\"\tname",)") +
+                             Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])").substr(1));
+  const auto r = testing::RunCli("run test.json -o a.csv --quiet --stats-json s.json", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream js(dir.path() + "/s.json");
+  const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(R"("netlist": "a \"quoted\"\u0009name")"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"("steps": )"), std::string::npos) << text;
 }
 
 TEST(Cli, RunWritesCsvWithHeaderAndSetOverrides) {

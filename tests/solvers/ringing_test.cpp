@@ -1,9 +1,9 @@
-// The post-event low-order dwell (docs/events.md, step 8). In scenario 1 of the reduced
+// The option "low_order_after_events" (docs/events.md, step 8). In scenario 1 of the reduced
 // brake system the piston reaches the caliper's undamped rear stop (10 GN/m, 3.144) at
-// about 7.4 s and rings there at 2.4 kHz. Without the dwell, IDA at rtol 1e-4 followed
-// that ringing at BDF order 5 until about 12 s in these runs (input steps 13, 14 and 15 ms
-// later than scenario 1): 155 360, 153 295 and 159 736 steps. With it they take 4 000 to
-// 21 000. A step count is deterministic: no timing here.
+// about 7.4 s and rings there at 2.4 kHz. By default, IDA at rtol 1e-4 follows that ringing
+// at BDF order 5 until about 12 s in these runs (input steps 13, 14 and 15 ms later than
+// scenario 1): 155 360, 153 295 and 159 736 steps. With BDF order <= 2 for 20 ms after each
+// event they take 4 000 to 21 000. A step count is deterministic: no timing here.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -16,7 +16,7 @@
 namespace hydromech {
 namespace {
 
-long Steps(double delay, double rtol) {
+long Steps(double delay, double rtol, double low_order_after_events) {
   const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
       std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
       {{"u.points", reference::Scenario1PointsJson(delay)}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
@@ -24,13 +24,18 @@ long Steps(double delay, double rtol) {
   o.t_end = reference::kScenario1End;
   o.rtol = o.atol = rtol;
   o.output_interval = 0.01;
+  o.low_order_after_events = low_order_after_events;
   return solvers::Simulate(*net.network, o, [](double, const double*, const double*, const core::Discrete&) {})
       .steps;
 }
 
-TEST(Transient, RingingAfterAnImpactDoesNotHoldTheStepsAtLooseTolerance) {
+TEST(Transient, LowOrderAfterEventsDampsTheRingingOfAnUndampedStop) {
   for (const double delay : {13e-3, 14e-3, 15e-3}) {
-    EXPECT_LT(Steps(delay, 1e-4), 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
+    const long with = Steps(delay, 1e-4, 0.02);
+    EXPECT_LT(with, 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
+    if (delay == 13e-3) {
+      EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // the default follows the ringing
+    }
   }
 }
 

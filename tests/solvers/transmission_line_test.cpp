@@ -298,7 +298,9 @@ TEST(TransmissionLine, ClosedEndUnitStepThroughRun1105) {
     for (int i = 0; i < 10; ++i) {
       const auto& row = rows[static_cast<size_t>(std::lround(tt[i] * 2.0)) + 1];  // t = -T/2 + k T/2
       ASSERT_NEAR(row[0] / T, tt[i], 1e-6);
-      if (N > 4) EXPECT_NEAR(row[1], N == 8 ? modal8[i] : modal16[i], 2e-4) << "N = " << N << ", t/T = " << tt[i];
+      if (N > 4) {
+        EXPECT_NEAR(row[1], N == 8 ? modal8[i] : modal16[i], 2e-4) << "N = " << N << ", t/T = " << tt[i];
+      }
       worst_exact = std::max(worst_exact, std::abs(row[1] - exact[i]));
     }
     std::printf("N = %d: max |P2 - exact| at the sample times = %.4f\n", N, worst_exact);

@@ -1,0 +1,79 @@
+// What the CLI's commands share: the simulation flags of solvers::SimulationOptionTable(),
+// quantity arguments, JSON text.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/units.hpp"
+#include "solvers/cli/commands.hpp"
+
+namespace hydromech::cli {
+
+double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit) {
+  try {
+    return core::ToSi(core::ParseQuantity(text), core::ParseUnit(unit), text);
+  } catch (const core::InputError& e) {
+    throw core::InputError(flag + ": " + e.what());
+  }
+}
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, SimulationFlags& flags) {
+  const solvers::SimulationOption* o = solvers::FindSimulationOption(args[i]);
+  if (o == nullptr || args[i] != o->flag) return false;
+  if (o->kind == solvers::SimulationOption::Kind::kSwitch) {
+    flags.push_back({o, ""});
+    return true;
+  }
+  if (i + 1 >= args.size()) throw core::InputError(args[i] + ": expects a value");
+  flags.push_back({o, args[++i]});
+  return true;
+}
+
+solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const SimulationFlags& flags) {
+  using Kind = solvers::SimulationOption::Kind;
+  for (const auto& [o, text] : flags) {
+    if (o->kind == Kind::kReal) solvers::SetReal(options, *o, ParseQuantityArgument(o->flag, text, o->unit), o->flag);
+    if (o->kind == Kind::kInit) solvers::SetInit(options, text, o->flag);
+    if (o->kind == Kind::kSwitch) options.*o->on = true;
+  }
+  solvers::Validate(options);
+  return options;
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+}  // namespace hydromech::cli

@@ -1,0 +1,121 @@
+#pragma once
+// The simulation settings, declared once: each entry of SimulationOptionTable() is a key of a
+// netlist's "simulation" block, a flag of `hydromech run`, its unit, its bounds and its help
+// line. The loader (netlists/loader.cpp), the CLI's parser and its usage text, and Validate
+// all read the table: a new option is one field of SimulationOptions and one entry here.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+
+namespace hydromech::solvers {
+
+enum class InitMode { kSteady, kGiven };
+
+struct SimulationOptions {
+  double t0 = 0.0;
+  double t_end = 1.0;
+  double rtol = 1e-6;
+  double atol = 1e-6;  // scale: absolute tolerance of variable j = atol * nominal_j
+  double output_interval = 1e-3;
+  InitMode init = InitMode::kSteady;
+  double max_step = 0.0;  // 0: no limit
+  /// Remove constants and dangling algebraic unknowns before integrating
+  /// (core/reduction.hpp). Off by default: not faster at every tolerance (docs/performance.md).
+  bool reduce = false;
+  /// After every event, BDF order <= 2 for this long (0: off; docs/events.md, step 8).
+  double low_order_after_events = 0.0;
+};
+
+/// One setting: where it is read and what it may be.
+struct SimulationOption {
+  enum class Kind { kReal, kInit, kSwitch };
+  enum class Bound { kAny, kPositive, kNonNegative };
+  const char* key;   // netlist: "simulation": {key: ...}
+  const char* flag;  // hydromech run FLAG VALUE (a kSwitch flag takes no value)
+  const char* unit;  // SI unit of a kReal ("s", "1")
+  const char* help;
+  Kind kind = Kind::kReal;
+  Bound bound = Bound::kAny;
+  double SimulationOptions::*real = nullptr;
+  bool SimulationOptions::*on = nullptr;  // kSwitch
+};
+
+inline const std::vector<SimulationOption>& SimulationOptionTable() {
+  using K = SimulationOption::Kind;
+  using B = SimulationOption::Bound;
+  using O = SimulationOptions;
+  static const std::vector<SimulationOption> table = {
+      {"t0", "--t0", "s", "start time", K::kReal, B::kAny, &O::t0},
+      {"t_end", "--t-end", "s", "end time (after t0)", K::kReal, B::kAny, &O::t_end},
+      {"rtol", "--rtol", "1", "relative tolerance", K::kReal, B::kPositive, &O::rtol},
+      {"atol", "--atol", "1", "absolute tolerance, times each unknown's nominal value", K::kReal, B::kPositive,
+       &O::atol},
+      {"output_interval", "--output-interval", "s", "time between output rows", K::kReal, B::kPositive,
+       &O::output_interval},
+      {"max_step", "--max-step", "s", "largest solver step (0: no limit)", K::kReal, B::kNonNegative, &O::max_step},
+      {"low_order_after_events", "--low-order-after-events", "s",
+       "after each event BDF order <= 2 this long (0: off; docs/events.md)", K::kReal, B::kNonNegative, &O::low_order_after_events},
+      {"init", "--init", "", "steady (the steady state at t0) or given (the start values)", K::kInit},
+      {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
+       nullptr, &O::reduce},
+  };
+  return table;
+}
+
+/// The table's entry for a netlist key or a CLI flag; nullptr if none.
+inline const SimulationOption* FindSimulationOption(const std::string& key_or_flag) {
+  for (const SimulationOption& o : SimulationOptionTable()) {
+    if (key_or_flag == o.key || key_or_flag == o.flag) return &o;
+  }
+  return nullptr;
+}
+
+/// Checks a kReal value against the entry's bound; `where` names it ("simulation.rtol", "--rtol").
+inline void CheckReal(const SimulationOption& o, double v, const std::string& where) {
+  using B = SimulationOption::Bound;
+  if (std::isfinite(v) && (o.bound != B::kPositive || v > 0.0) && (o.bound != B::kNonNegative || v >= 0.0)) return;
+  const char* what = o.bound == B::kPositive ? "must be positive" : o.bound == B::kNonNegative ? "must be >= 0"
+                                                                                             : "must be finite";
+  throw core::InputError(where + ": " + what + " (" + o.help + ")");
+}
+
+inline void SetReal(SimulationOptions& opt, const SimulationOption& o, double v, const std::string& where) {
+  CheckReal(o, v, where);
+  opt.*o.real = v;
+}
+
+inline void SetInit(SimulationOptions& opt, const std::string& text, const std::string& where) {
+  if (text != "steady" && text != "given") {
+    throw core::InputError(where + ": expected \"steady\" or \"given\", got \"" + text + "\"");
+  }
+  opt.init = text == "steady" ? InitMode::kSteady : InitMode::kGiven;
+}
+
+/// Every entry's bound and what no single entry can check (options built in code as well).
+inline void Validate(const SimulationOptions& opt) {
+  for (const SimulationOption& o : SimulationOptionTable()) {
+    if (o.kind == SimulationOption::Kind::kReal) CheckReal(o, opt.*o.real, std::string("simulation.") + o.key);
+  }
+  if (!(opt.t_end > opt.t0)) {
+    throw core::InputError("simulation.t_end (--t-end): must be after t0 = " + std::to_string(opt.t0) + " s");
+  }
+}
+
+/// The flags of the table for a usage text, one per line:
+///   "  --t-end X [s]             end time (after t0); netlist key t_end"
+inline std::string SimulationFlagsHelp() {
+  std::string out;
+  for (const SimulationOption& o : SimulationOptionTable()) {
+    std::string left = std::string("  ") + o.flag;
+    if (o.kind == SimulationOption::Kind::kReal) left += std::string(" X") + (std::string(o.unit) == "1" ? "" : std::string(" [") + o.unit + "]");
+    if (o.kind == SimulationOption::Kind::kInit) left += " steady|given";
+    left.resize(std::max<size_t>(left.size() + 1, 34), ' ');
+    out += left + o.help + "; netlist key " + o.key + "\n";
+  }
+  return out;
+}
+
+}  // namespace hydromech::solvers
