@@ -54,7 +54,8 @@ const std::vector<netlists::LoadedNetlist>& Shifted() {
   return nets;
 }
 
-Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& net = Netlist()) {
+Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& net = Netlist(),
+               double low_order_after_events = 0.0) {
   size_t ip = 0, ix = 0;
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     if (net.outputs[k].name == "p_brake") ip = k;
@@ -66,6 +67,7 @@ Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& 
   opt.atol = rtol;
   opt.output_interval = kOutputInterval;
   opt.reduce = reduce;
+  opt.low_order_after_events = low_order_after_events;
   Run run;
   const auto sink = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
     run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp, &d));
@@ -107,15 +109,17 @@ void BM_Scenario1(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
-// Mean time and steps per run over the shifted scenarios (4 of them at 1e-8).
+// Mean time and steps per run over the shifted scenarios (4 of them at 1e-8); range(1) = 1:
+// with BDF order <= 2 for 20 ms after each event (low_order_after_events, docs/events.md).
 void BM_Shifted(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const double dwell = state.range(1) != 0 ? 0.02 : 0.0;
   const int n = state.range(0) >= 8 ? 4 : kShifts;
   double steps = 0.0, most = 0.0;
   for (auto _ : state) {
     steps = most = 0.0;
     for (int k = 0; k < n; ++k) {
-      const double s = static_cast<double>(RunNetlist(rtol, false, Shifted()[k]).steps);
+      const double s = static_cast<double>(RunNetlist(rtol, false, Shifted()[k], dwell).steps);
       steps += s / n;
       most = std::max(most, s);
     }
@@ -124,7 +128,7 @@ void BM_Shifted(benchmark::State& state) {
   state.counters["max_steps"] = most;
   state.counters["runs"] = n;
 }
-BENCHMARK(BM_Shifted)->Name("netlist_shifted")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Shifted)->Name("netlist_shifted")->ArgsProduct({{4, 6, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // The optional reduction (8 integrated unknowns instead of 17); at rtol = atol = 1e-8 its step
 // collapses at the lining lift-off (docs/performance.md), so only 1e-4 and 1e-6.
@@ -168,13 +172,16 @@ class TableReporter : public benchmark::ConsoleReporter {
     }
     }
     std::printf("\nscenario 1 with its steps shifted by 0, 1, 2, ... ms: mean per run\n");
-    std::printf("%-6s | %12s %11s %11s %5s\n", "rtol", "ms per run", "mean steps", "max steps", "runs");
+    std::printf("%-6s %-22s | %12s %11s %11s %5s\n", "rtol", "after events", "ms per run", "mean steps",
+                "max steps", "runs");
     for (int e = 4; e <= 8; e += 2) {
-      const auto n = rows_.find("netlist_shifted/" + std::to_string(e));
-      if (n == rows_.end()) continue;
-      const auto c = [&](const char* k) { return static_cast<double>(n->second.counters.at(k)); };
-      std::printf("1e-%-3d | %12.1f %11.0f %11.0f %5.0f\n", e, n->second.time / c("runs"), c("mean_steps"),
-                  c("max_steps"), c("runs"));
+      for (int dwell = 0; dwell <= 1; ++dwell) {
+        const auto n = rows_.find("netlist_shifted/" + std::to_string(e) + "/" + std::to_string(dwell));
+        if (n == rows_.end()) continue;
+        const auto c = [&](const char* k) { return static_cast<double>(n->second.counters.at(k)); };
+        std::printf("1e-%-3d %-22s | %12.1f %11.0f %11.0f %5.0f\n", e, dwell ? "order <= 2 for 20 ms" : "default",
+                    n->second.time / c("runs"), c("mean_steps"), c("max_steps"), c("runs"));
+      }
     }
   }
 
