@@ -5,6 +5,7 @@
 // Exit codes: 0 success, 2 bad input, 3 solver failure, 1 internal error.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -66,6 +67,40 @@ void WriteStatsJson(const std::string& path, const std::string& netlist, const s
   js.Commit();
 }
 
+/// The CSV's columns: the netlist's outputs, or the --output selection (aliases or variables).
+struct Columns {
+  std::vector<std::string> names;
+  std::vector<core::Network::Probe> probes;
+  std::vector<double> scales;
+  void Add(const std::string& name, const core::Network::Probe& probe, double scale) {
+    names.push_back(name);
+    probes.push_back(probe);
+    scales.push_back(scale);
+  }
+};
+
+Columns SelectColumns(const netlists::LoadedNetlist& net, const std::string& selection) {
+  Columns c;
+  if (selection.empty()) {
+    for (size_t i = 0; i < net.outputs.size(); ++i) c.Add(net.outputs[i].name, net.probes[i], net.outputs[i].scale);
+    return c;
+  }
+  for (const std::string& want : SplitList(selection)) {
+    const auto alias = std::find_if(net.outputs.begin(), net.outputs.end(), [&](const auto& o) { return o.name == want; });
+    if (alias != net.outputs.end()) {
+      const size_t i = static_cast<size_t>(alias - net.outputs.begin());
+      c.Add(want, net.probes[i], alias->scale);
+      continue;
+    }
+    try {
+      c.Add(want, net.network->FindProbe(want), 1.0);
+    } catch (const core::InputError& e) {
+      throw core::InputError(std::string("--output: ") + e.what());
+    }
+  }
+  return c;
+}
+
 int Run(const std::vector<std::string>& args) {
   const RunArguments a = ParseRunArguments(args);
   if (a.help) {
@@ -75,38 +110,10 @@ int Run(const std::vector<std::string>& args) {
   netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
   const solvers::SimulationOptions opt = WithFlags(net.simulation, a.settings);
 
-  // Columns: the netlist's outputs, or the --output selection (aliases or variables).
-  std::vector<std::string> names;
-  std::vector<core::Network::Probe> probes;
-  std::vector<double> scales;
-  if (a.outputs.empty()) {
-    for (size_t i = 0; i < net.outputs.size(); ++i) {
-      names.push_back(net.outputs[i].name);
-      probes.push_back(net.probes[i]);
-      scales.push_back(net.outputs[i].scale);
-    }
-  } else {
-    for (const std::string& want : SplitList(a.outputs)) {
-      bool found = false;
-      for (size_t i = 0; i < net.outputs.size() && !found; ++i) {
-        if (net.outputs[i].name == want) {
-          names.push_back(want);
-          probes.push_back(net.probes[i]);
-          scales.push_back(net.outputs[i].scale);
-          found = true;
-        }
-      }
-      if (!found) {
-        try {
-          probes.push_back(net.network->FindProbe(want));
-        } catch (const core::InputError& e) {
-          throw core::InputError(std::string("--output: ") + e.what());
-        }
-        names.push_back(want);
-        scales.push_back(1.0);
-      }
-    }
-  }
+  const Columns columns = SelectColumns(net, a.outputs);
+  const std::vector<std::string>& names = columns.names;
+  const std::vector<core::Network::Probe>& probes = columns.probes;
+  const std::vector<double>& scales = columns.scales;
 
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
