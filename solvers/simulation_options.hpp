@@ -23,7 +23,7 @@ struct SimulationOptions {
   InitMode init = InitMode::kSteady;
   double max_step = 0.0;  // 0: no limit
   /// Remove constants and dangling algebraic unknowns before integrating
-  /// (core/reduction.hpp). Off by default: not faster at every tolerance (docs/performance.md).
+  /// (core/reduction.hpp). Off by default until the robustness runs are repeated with it.
   bool reduce = false;
   /// After every event, BDF order <= 2 for this long (0: off; docs/events.md, step 8).
   double low_order_after_events = 0.0;
