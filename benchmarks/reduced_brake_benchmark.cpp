@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <map>
 
@@ -55,7 +56,7 @@ const std::vector<netlists::LoadedNetlist>& Shifted() {
 }
 
 Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& net = Netlist(),
-               double low_order_after_events = 0.0) {
+               std::optional<double> low_order_after_events = std::nullopt) {
   size_t ip = 0, ix = 0;
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     if (net.outputs[k].name == "p_brake") ip = k;
@@ -67,7 +68,7 @@ Run RunNetlist(double rtol, bool reduce = false, const netlists::LoadedNetlist& 
   opt.atol = rtol;
   opt.output_interval = kOutputInterval;
   opt.reduce = reduce;
-  opt.low_order_after_events = low_order_after_events;
+  if (low_order_after_events) opt.low_order_after_events = *low_order_after_events;
   Run run;
   const auto sink = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
     run.p.push_back(net.outputs[ip].scale * net.network->Evaluate(net.probes[ip], t, y, yp, &d));
@@ -110,10 +111,10 @@ void BM_Scenario1(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
 // Mean time and steps per run over the shifted scenarios (4 of them at 1e-8); range(1) = 1:
-// with BDF order <= 2 for 20 ms after each event (low_order_after_events, docs/events.md).
+// without the low-order dwell after events (low_order_after_events = 0, docs/events.md).
 void BM_Shifted(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const double dwell = state.range(1) != 0 ? 0.02 : 0.0;
+  const std::optional<double> dwell = state.range(1) != 0 ? std::optional<double>(0.0) : std::nullopt;
   const int n = state.range(0) >= 8 ? 4 : kShifts;
   double steps = 0.0, most = 0.0;
   for (auto _ : state) {
@@ -179,7 +180,7 @@ class TableReporter : public benchmark::ConsoleReporter {
         const auto n = rows_.find("netlist_shifted/" + std::to_string(e) + "/" + std::to_string(dwell));
         if (n == rows_.end()) continue;
         const auto c = [&](const char* k) { return static_cast<double>(n->second.counters.at(k)); };
-        std::printf("1e-%-3d %-22s | %12.1f %11.0f %11.0f %5.0f\n", e, dwell ? "order <= 2 for 20 ms" : "default",
+        std::printf("1e-%-3d %-22s | %12.1f %11.0f %11.0f %5.0f\n", e, dwell ? "no low-order dwell" : "default (20 ms dwell)",
                     n->second.time / c("runs"), c("mean_steps"), c("max_steps"), c("runs"));
       }
     }

@@ -26,7 +26,7 @@ struct SimulationOptions {
   /// (core/reduction.hpp). Off by default until the robustness runs are repeated with it.
   bool reduce = false;
   /// After every event, BDF order <= 2 for this long (0: off; docs/events.md, step 8).
-  double low_order_after_events = 0.0;
+  double low_order_after_events = 0.02;
 };
 
 /// One setting: where it is read and what it may be.
@@ -57,7 +57,7 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
        &O::output_interval},
       {"max_step", "--max-step", "s", "largest solver step (0: no limit)", K::kReal, B::kNonNegative, &O::max_step},
       {"low_order_after_events", "--low-order-after-events", "s",
-       "after each event BDF order <= 2 this long (0: off; docs/events.md)", K::kReal, B::kNonNegative, &O::low_order_after_events},
+       "after each event BDF order <= 2 this long (default 20 ms, 0: off; docs/events.md)", K::kReal, B::kNonNegative, &O::low_order_after_events},
       {"init", "--init", "", "steady (the steady state at t0) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
        nullptr, &O::reduce},

@@ -1,9 +1,10 @@
-// The option "low_order_after_events" (docs/events.md, step 8). In scenario 1 of the reduced
-// brake system the piston reaches the caliper's undamped rear stop (10 GN/m, 3.144) at
-// about 7.4 s and rings there at 2.4 kHz. By default, IDA at rtol 1e-4 follows that ringing
-// at BDF order 5 until about 12 s in these runs (input steps 13, 14 and 15 ms later than
-// scenario 1): 155 360, 153 295 and 159 736 steps. With BDF order <= 2 for 20 ms after each
-// event they take 4 000 to 21 000. A step count is deterministic: no timing here.
+// The low-order dwell after events ("low_order_after_events", default 20 ms; docs/events.md,
+// step 8). In scenario 1 of the reduced brake system the piston reaches the caliper's
+// undamped rear stop (10 GN/m, 3.144) at about 7.4 s and rings there at 2.4 kHz. Without
+// the dwell, IDA at rtol 1e-4 follows that ringing at BDF order 5 until about 12 s in these
+// runs (input steps 13, 14 and 15 ms later than scenario 1): 155 360, 153 295 and 159 736
+// steps. With BDF order <= 2 for 20 ms after each event they take 4 000 to 21 000. A step
+// count is deterministic: no timing here.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -30,11 +31,12 @@ long Steps(double delay, double rtol, double low_order_after_events) {
 }
 
 TEST(Transient, LowOrderAfterEventsDampsTheRingingOfAnUndampedStop) {
+  EXPECT_EQ(solvers::SimulationOptions{}.low_order_after_events, 0.02);  // the default
   for (const double delay : {13e-3, 14e-3, 15e-3}) {
     const long with = Steps(delay, 1e-4, 0.02);
     EXPECT_LT(with, 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
     if (delay == 13e-3) {
-      EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // the default follows the ringing
+      EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // without it IDA follows the ringing
     }
   }
 }
