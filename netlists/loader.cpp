@@ -98,12 +98,6 @@ double RealValue(const Json& v, const std::string& path, const Scope& scope, con
   }
 }
 
-/// Member `key` of the object `j` (at `path`), if present, as a real in `unit` into `out`.
-void ReadReal(const Json& j, const std::string& path, const char* key, const Scope& scope, const char* unit,
-              double& out) {
-  if (const Json* v = Find(j, key)) out = RealValue(*v, path + "." + key, scope, unit);
-}
-
 core::Table TableValue(const Json& v, const std::string& path, const Scope& scope) {
   ExpectArray(v, path, "an array of rows like [[0, 1], [2, 3]]");
   core::Table t;
@@ -145,7 +139,9 @@ core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string
   CheckKeys(j, path, {"rho", "nu", "lambda", "T", "T0", "beta_l", "K0", "m", "R", "gamma", "P0", "liquid", "air", "doc"});
   core::Fluid f;
   f.name = name;
-  const auto real = [&](const char* key, const char* unit, double& out) { ReadReal(j, path, key, scope, unit, out); };
+  const auto real = [&](const char* key, const char* unit, double& out) {
+    if (const Json* v = Find(j, key)) out = RealValue(*v, path + "." + key, scope, unit);
+  };
   real("rho", "kg/m^3", f.rho);
   real("nu", "m^2/s", f.nu);
   real("lambda", "1/K", f.lambda);

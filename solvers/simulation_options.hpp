@@ -57,7 +57,8 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
        &O::output_interval},
       {"max_step", "--max-step", "s", "largest solver step (0: no limit)", K::kReal, B::kNonNegative, &O::max_step},
       {"low_order_after_events", "--low-order-after-events", "s",
-       "after each event BDF order <= 2 this long (default 20 ms, 0: off; docs/events.md)", K::kReal, B::kNonNegative, &O::low_order_after_events},
+       "after each event BDF order <= 2 this long (default 20 ms, 0: off; docs/events.md)", K::kReal,
+       B::kNonNegative, &O::low_order_after_events},
       {"init", "--init", "", "steady (the steady state at t0) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
        nullptr, &O::reduce},
@@ -65,10 +66,10 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
   return table;
 }
 
-/// The table's entry for a netlist key or a CLI flag; nullptr if none.
-inline const SimulationOption* FindSimulationOption(const std::string& key_or_flag) {
+/// The table's entry for a CLI flag ("--rtol"); nullptr if none.
+inline const SimulationOption* FindSimulationFlag(const std::string& flag) {
   for (const SimulationOption& o : SimulationOptionTable()) {
-    if (key_or_flag == o.key || key_or_flag == o.flag) return &o;
+    if (flag == o.flag) return &o;
   }
   return nullptr;
 }
@@ -110,7 +111,9 @@ inline std::string SimulationFlagsHelp() {
   std::string out;
   for (const SimulationOption& o : SimulationOptionTable()) {
     std::string left = std::string("  ") + o.flag;
-    if (o.kind == SimulationOption::Kind::kReal) left += std::string(" X") + (std::string(o.unit) == "1" ? "" : std::string(" [") + o.unit + "]");
+    if (o.kind == SimulationOption::Kind::kReal) {
+      left += std::string(" X") + (std::string(o.unit) == "1" ? "" : std::string(" [") + o.unit + "]");
+    }
     if (o.kind == SimulationOption::Kind::kInit) left += " steady|given";
     left.resize(std::max<size_t>(left.size() + 1, 34), ' ');
     out += left + o.help + "; netlist key " + o.key + "\n";

@@ -29,8 +29,8 @@ std::vector<std::string> SplitList(const std::string& s) {
 }
 
 bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, SimulationFlags& flags) {
-  const solvers::SimulationOption* o = solvers::FindSimulationOption(args[i]);
-  if (o == nullptr || args[i] != o->flag) return false;
+  const solvers::SimulationOption* o = solvers::FindSimulationFlag(args[i]);
+  if (o == nullptr) return false;
   if (o->kind == solvers::SimulationOption::Kind::kSwitch) {
     flags.push_back({o, ""});
     return true;

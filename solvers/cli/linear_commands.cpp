@@ -108,7 +108,6 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
   return a;
 }
 
-
 /// The linearised system with one input and one output, as the CLI names them.
 struct Model {
   netlists::LoadedNetlist net;
