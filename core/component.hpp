@@ -145,8 +145,9 @@ template <typename T>
 class Locals {
  public:
   Locals(const T* y, const T* yp, int num_ports, double t, bool left_limit, const double* modes = nullptr,
-         double* guards = nullptr)
-      : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit), modes_(modes), guards_(guards) {}
+         double* guards = nullptr, bool guards_only = false)
+      : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit), modes_(modes), guards_(guards),
+        guards_only_(guards_only) {}
   const T& across(int port) const { return y_[port]; }
   const T& across_dot(int port) const { return yp_[port]; }
   const T& in(int port) const { return y_[port]; }  // signal value of a signal port
@@ -189,6 +190,11 @@ class Locals {
   void Guard(int k, const T& g) const {
     if (guards_ != nullptr) guards_[k] = Value(g);
   }
+  /// Only the guards are wanted (the solver's check after every step, ComponentBase::
+  /// EvalGuards): a component whose equations are costly may return once its last Switch
+  /// is done. tests/core/guards_only_test.cpp checks every component against its full
+  /// evaluation.
+  bool guards_only() const { return guards_only_; }
 
  private:
   const T* y_;
@@ -198,6 +204,7 @@ class Locals {
   bool left_limit_;
   const double* modes_;
   double* guards_;
+  bool guards_only_;
 };
 
 /// u limited to [lo, hi] with the limits as events: modes `upper` and `lower` (indices
@@ -263,6 +270,9 @@ class ComponentBase {
   /// free); `guards`: where the guards are recorded (nullptr: not needed).
   virtual void EvalResidual(double t, bool left, const double* modes, const double* y, const double* yp,
                             double* f, double* guards = nullptr) const = 0;
+  /// The guards of the held modes only (Locals::guards_only); f is scratch, not a residual.
+  virtual void EvalGuards(double t, bool left, const double* modes, const double* y, const double* yp, double* f,
+                          double* guards) const = 0;
   /// F and the directional derivatives alpha dF/dy_j + beta dF/dy'_j for the
   /// local columns j = col0 .. col0+kDualWidth-1. `work` holds 2 num_locals jets.
   virtual void EvalJets(double t, bool left, const double* modes, const double* y, const double* yp, double alpha,
@@ -345,6 +355,13 @@ class Component : public ComponentBase {
     const int n = num_locals();
     for (int i = 0; i < n; ++i) f[i] = 0.0;
     Locals<double> x(y, yp, num_ports(), t, left, modes, guards);
+    Equations<double> eq(f, num_ports());
+    static_cast<const Derived*>(this)->Residual(x, eq);
+  }
+
+  void EvalGuards(double t, bool left, const double* modes, const double* y, const double* yp, double* f,
+                  double* guards) const final {
+    Locals<double> x(y, yp, num_ports(), t, left, modes, guards, true);
     Equations<double> eq(f, num_ports());
     static_cast<const Derived*>(this)->Residual(x, eq);
   }

@@ -694,8 +694,8 @@ void Network::Guards(double t, const double* y, const double* yp, const Discrete
   std::fill(g, g + num_modes_, 1.0);  // a mode whose guard the residual skips stays valid
   for (int i : guarded_) {
     Gather(i, y, yp);
-    instances_[i].component->EvalResidual(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(),
-                                          g + mode_offset_[i]);
+    instances_[i].component->EvalGuards(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(),
+                                        g + mode_offset_[i]);
   }
 }
 

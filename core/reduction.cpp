@@ -142,6 +142,8 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
     const auto end = net.row_index().begin() + net.col_ptr()[d.var + 1];
     dangling_position_.push_back(std::lower_bound(begin, end, d.row) - net.row_index().begin());
   }
+  // Nothing removed: rows, unknowns and nonzeros in the network's own order.
+  identity_ = static_cast<int>(vars_.size()) == n;
 }
 
 void ReducedDae::Reduce(const double* y_full, double* yr) const {
@@ -156,6 +158,7 @@ void ReducedDae::Scatter(const double* yr, const double* ypr) const {
 }
 
 void ReducedDae::Residual(double t, const double* yr, const double* ypr, double* fr, const Discrete* d) const {
+  if (identity_) return net_.Residual(t, yr, ypr, fr, d);
   Scatter(yr, ypr);
   net_.Residual(t, y_.data(), yp_.data(), f_.data(), d);
   for (size_t k = 0; k < rows_.size(); ++k) fr[k] = f_[rows_[k]];
@@ -163,12 +166,14 @@ void ReducedDae::Residual(double t, const double* yr, const double* ypr, double*
 
 void ReducedDae::Jacobian(double t, const double* yr, const double* ypr, double alpha, double beta, double* values,
                           const Discrete* d) const {
+  if (identity_) return net_.Jacobian(t, yr, ypr, alpha, beta, values, d);
   Scatter(yr, ypr);
   net_.Jacobian(t, y_.data(), yp_.data(), alpha, beta, values_.data(), d);
   for (size_t k = 0; k < full_position_.size(); ++k) values[k] = values_[full_position_[k]];
 }
 
 void ReducedDae::Guards(double t, const double* yr, const double* ypr, const Discrete& d, double* g) const {
+  if (identity_) return net_.Guards(t, yr, ypr, d, g);
   Scatter(yr, ypr);
   net_.Guards(t, y_.data(), yp_.data(), d, g);
 }

@@ -61,6 +61,7 @@ class ReducedDae {
   std::vector<double> nominal_, differential_;
   std::vector<Index> col_ptr_, row_index_, full_position_;  // reduced nnz -> full nnz
   int num_constants_ = 0;
+  bool identity_ = false;  // nothing removed: evaluations go straight to the network
   mutable std::vector<double> y_, yp_, f_, values_;
 };
 

@@ -25,9 +25,17 @@ struct SimulationOptions {
   /// Remove constants and dangling algebraic unknowns before integrating
   /// (core/reduction.hpp). Off by default until the robustness runs are repeated with it.
   bool reduce = false;
-  /// After every event, BDF order <= 2 for this long (0: off; docs/events.md, step 8).
+  /// After every event, BDF order <= 2 for this long at rtol >= 1e-4, for this times
+  /// sqrt(rtol / 1e-4) at tighter tolerances (0: off; LowOrderDwell, docs/events.md step 8).
   double low_order_after_events = 0.02;
 };
+
+/// The low-order dwell after an event at the run's tolerance: the unresolved ringing it
+/// damps shrinks as the steps resolve more of it, and at tight tolerances the dwell only
+/// costs steps (docs/performance.md).
+inline double LowOrderDwell(const SimulationOptions& o) {
+  return o.low_order_after_events * std::sqrt(std::min(1.0, o.rtol / 1e-4));
+}
 
 /// One setting: where it is read and what it may be.
 struct SimulationOption {
@@ -57,8 +65,8 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
        &O::output_interval},
       {"max_step", "--max-step", "s", "largest solver step (0: no limit)", K::kReal, B::kNonNegative, &O::max_step},
       {"low_order_after_events", "--low-order-after-events", "s",
-       "after each event BDF order <= 2 this long (default 20 ms, 0: off; docs/events.md)", K::kReal,
-       B::kNonNegative, &O::low_order_after_events},
+       "after each event BDF order <= 2 this long, times sqrt(rtol/1e-4) below rtol 1e-4 (default 20 ms, 0: off)",
+       K::kReal, B::kNonNegative, &O::low_order_after_events},
       {"init", "--init", "", "steady (the steady state at t0) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
        nullptr, &O::reduce},

@@ -425,7 +425,7 @@ void TransientRun::Settle(double t, double t_next, std::vector<char> crossed) {
       return;
     }
     RecordEvents(t, changed, before);
-    if (o_.low_order_after_events > 0.0) LimitOrder(t + o_.low_order_after_events);
+    if (o_.low_order_after_events > 0.0) LimitOrder(t + LowOrderDwell(o_));
     Restart(t, t_next);
     crossed = InvalidModes(t);
   }
@@ -451,7 +451,8 @@ void TransientRun::Recover(double tb, const std::string& why) {
   recovered_at_ = t_last_;
   ++stats_.recoveries;
   // The last accepted state is consistent with its modes: IDA starts afresh from it
-  // (order 1, a new first step); modes it no longer satisfies are settled.
+  // (order 1, a new first step, then at most order 2 for a dwell, as after a stall);
+  // modes it no longer satisfies are settled.
   std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_));
   std::copy(yp_last_.begin(), yp_last_.end(), N_VGetArrayPointer(yp_));
   t_ = t_last_;
@@ -461,6 +462,7 @@ void TransientRun::Recover(double tb, const std::string& why) {
     Accumulate();
     Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
     Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
+    LimitOrder(t_ + kReleaseDwell * std::min(o_.t_end - o_.t0, kZenoSpan));
     GuardsNow(g_prev_.data());
     Settle(t_, tb, InvalidModes(t_));
   } catch (const core::SolverError& e) {

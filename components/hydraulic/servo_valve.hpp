@@ -147,6 +147,7 @@ class ServoValve final : public core::Component<ServoValve> {
       const bool open_a = x.Switch(0, xs);
       a = {ServoSupplyAreaBranch(xs, w_, x0_, k_, open_a), ServoSupplyAreaBranch(T(-xs), w_, x0_, k_, !open_a)};
     }
+    if (x.guards_only()) return;
     const T q_sa = Flow(x.across(kP) - x.across(kA), a.sa);
     const T q_at = Flow(x.across(kA) - x.across(kT), a.at);
     const T q_pb = Flow(x.across(kP) - x.across(kB), a.at);

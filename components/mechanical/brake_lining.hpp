@@ -65,7 +65,9 @@ class BrakeLining final : public core::Component<BrakeLining> {
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T eps = eps_pre_ + (x.across(kA) - x.across(kB)) / tl_;
-    const T f = x.Switch(kContact, eps) ? area_ * CompressedStress(eps) : T(0.0);
+    const bool contact = x.Switch(kContact, eps);
+    if (x.guards_only()) return;
+    const T f = contact ? area_ * CompressedStress(eps) : T(0.0);
     eq.through(kA) = f;
     eq.through(kB) = -f;
     eq.output(kF) = x.in(kF) - f;

@@ -87,7 +87,9 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T S = s_pre_ + x.across(0) - x.across(1);
-    T f = x.Switch(0, S) ? DiscForce(S / static_cast<double>(nd_)) : T(0.0);
+    const bool loaded = x.Switch(0, S);
+    if (x.guards_only()) return;
+    T f = loaded ? DiscForce(S / static_cast<double>(nd_)) : T(0.0);
     const T v = x.across_dot(0) - x.across_dot(1);
     if (hysteresis_) {
       const T& phi = x.var(0);

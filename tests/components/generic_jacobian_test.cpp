@@ -267,6 +267,17 @@ void CheckPoint(const std::string& type, const core::ComponentBase& c, const Whe
     c.EvalResidual(w.t, w.left, w.modes, y.data(), yp.data(), f.data(), guards.data());
     coverage.Guards(w.modes, guards);
     if (w.modes != nullptr) coverage.Held(w.modes, c.num_modes());
+    // The solver's guards-only evaluation (a component may return after its last Switch)
+    // records the same guards, bit for bit.
+    std::vector<double> only(c.num_modes(), kNaN);
+    c.EvalGuards(w.t, w.left, w.modes, y.data(), yp.data(), f.data(), only.data());
+    for (int k = 0; k < c.num_modes(); ++k) {
+      if (std::isnan(guards[k])) {
+        EXPECT_TRUE(std::isnan(only[k])) << type << ": guards only, mode " << k << " at " << w.what;
+      } else {
+        EXPECT_EQ(only[k], guards[k]) << type << ": guards only, mode " << k << " at " << w.what;
+      }
+    }
   }
   ExpectJacobianMatches(type, c, w, y, yp);
 }

@@ -1,4 +1,4 @@
-// The low-order dwell after events ("low_order_after_events", default 20 ms; docs/events.md,
+// The low-order dwell after events ("low_order_after_events", default 20 ms at rtol 1e-4; docs/events.md,
 // step 8). In scenario 1 of the reduced brake system the piston reaches the caliper's
 // undamped rear stop (10 GN/m, 3.144) at about 7.4 s and rings there at 2.4 kHz. Without
 // the dwell, IDA at rtol 1e-4 follows that ringing at BDF order 5 until about 12 s in these
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "benchmarks/reference/scenario1.hpp"
 #include "components/register.hpp"
@@ -39,6 +40,19 @@ TEST(Transient, LowOrderAfterEventsDampsTheRingingOfAnUndampedStop) {
       EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // without it IDA follows the ringing
     }
   }
+}
+
+// At tight tolerances the steps resolve the ringing at any order and a long dwell only
+// costs steps (6.4 % at rtol 1e-8 with 20 ms on the shifted scenario-1 runs of
+// bench_reduced_brake; 0.3 % with 0.2 ms): below rtol 1e-4 it shrinks as sqrt(rtol).
+TEST(Transient, LowOrderDwellShrinksWithTheTolerance) {
+  solvers::SimulationOptions o;
+  for (const auto& [rtol, dwell] : {std::pair{1e-3, 0.02}, {1e-4, 0.02}, {1e-6, 2e-3}, {1e-8, 2e-4}}) {
+    o.rtol = rtol;
+    EXPECT_NEAR(solvers::LowOrderDwell(o), dwell, 1e-12 * dwell) << "rtol " << rtol;
+  }
+  o.low_order_after_events = 0.0;
+  EXPECT_EQ(solvers::LowOrderDwell(o), 0.0);
 }
 
 }  // namespace
