@@ -110,17 +110,20 @@ void BM_Scenario1(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_Scenario1, true)->Name("netlist")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
-// Mean time and steps per run over the shifted scenarios (4 of them at 1e-8); range(1) = 1:
-// without the low-order dwell after events (low_order_after_events = 0, docs/events.md).
+// Mean time and steps per run over the shifted scenarios (4 of them at 1e-8); range(1): the
+// variant, kShiftedVariants[range(1)].
+const char* const kShiftedVariants[] = {"defaults", "no low-order dwell", "reduced"};
 void BM_Shifted(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
-  const std::optional<double> dwell = state.range(1) != 0 ? std::optional<double>(0.0) : std::nullopt;
+  // 1: low_order_after_events = 0 (docs/events.md step 8); 2: "reduce": true.
+  const std::optional<double> dwell = state.range(1) == 1 ? std::optional<double>(0.0) : std::nullopt;
+  const bool reduce = state.range(1) == 2;
   const int n = state.range(0) >= 8 ? 4 : kShifts;
   double steps = 0.0, most = 0.0;
   for (auto _ : state) {
     steps = most = 0.0;
     for (int k = 0; k < n; ++k) {
-      const double s = static_cast<double>(RunNetlist(rtol, false, Shifted()[k], dwell).steps);
+      const double s = static_cast<double>(RunNetlist(rtol, reduce, Shifted()[k], dwell).steps);
       steps += s / n;
       most = std::max(most, s);
     }
@@ -129,10 +132,9 @@ void BM_Shifted(benchmark::State& state) {
   state.counters["max_steps"] = most;
   state.counters["runs"] = n;
 }
-BENCHMARK(BM_Shifted)->Name("netlist_shifted")->ArgsProduct({{4, 6, 8}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Shifted)->Name("netlist_shifted")->ArgsProduct({{4, 6, 8}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
-// The optional reduction (8 integrated unknowns instead of 17); at rtol = atol = 1e-8 its step
-// collapses at the lining lift-off (docs/performance.md), so only 1e-4 and 1e-6.
+// The optional reduction (8 integrated unknowns instead of 17).
 void BM_Scenario1Reduced(benchmark::State& state) {
   const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
   Run run;
@@ -142,7 +144,7 @@ void BM_Scenario1Reduced(benchmark::State& state) {
   state.counters["err_p_bar"] = MaxError(run.p, Tight().p) * 1e-5;
   state.counters["err_x_um"] = MaxError(run.x, Tight().x) * 1e6;
 }
-BENCHMARK(BM_Scenario1Reduced)->Name("netlist_reduced")->DenseRange(4, 6, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scenario1Reduced)->Name("netlist_reduced")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_Scenario1, false)->Name("reference")->DenseRange(4, 8, 2)->Unit(benchmark::kMillisecond);
 
 /// Keeps each run's time and counters to print the work-precision table at the end.
@@ -173,14 +175,14 @@ class TableReporter : public benchmark::ConsoleReporter {
     }
     }
     std::printf("\nscenario 1 with its steps shifted by 0, 1, 2, ... ms: mean per run\n");
-    std::printf("%-6s %-22s | %12s %11s %11s %5s\n", "rtol", "after events", "ms per run", "mean steps",
+    std::printf("%-6s %-22s | %12s %11s %11s %5s\n", "rtol", "variant", "ms per run", "mean steps",
                 "max steps", "runs");
     for (int e = 4; e <= 8; e += 2) {
-      for (int dwell = 0; dwell <= 1; ++dwell) {
-        const auto n = rows_.find("netlist_shifted/" + std::to_string(e) + "/" + std::to_string(dwell));
+      for (int variant = 0; variant < 3; ++variant) {
+        const auto n = rows_.find("netlist_shifted/" + std::to_string(e) + "/" + std::to_string(variant));
         if (n == rows_.end()) continue;
         const auto c = [&](const char* k) { return static_cast<double>(n->second.counters.at(k)); };
-        std::printf("1e-%-3d %-22s | %12.1f %11.0f %11.0f %5.0f\n", e, dwell ? "no low-order dwell" : "default (20 ms dwell)",
+        std::printf("1e-%-3d %-22s | %12.1f %11.0f %11.0f %5.0f\n", e, kShiftedVariants[variant],
                     n->second.time / c("runs"), c("mean_steps"), c("max_steps"), c("runs"));
       }
     }

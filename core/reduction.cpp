@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace hydromech::core {
+
+namespace {
+constexpr int kDanglingSweeps = 8;  // SolveDangling: sweeps at most
+}  // namespace
 
 ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>& y_start, bool enabled)
     : net_(net), constant_value_(net.size(), std::nan("")) {
@@ -114,10 +116,9 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
     if (var_on[j]) vars_.push_back(j);
     if (row_on[j]) rows_.push_back(j);
   }
-  if (std::getenv("HYDROMECH_DEBUG_REDUCTION") != nullptr) {
-    for (int j = 0; j < n; ++j) {
-      const char* what = var_on[j] ? "integrated" : !std::isnan(constant_value_[j]) ? "constant" : "dangling";
-      std::fprintf(stderr, "reduction: %-40s %s\n", net.variable_names()[j].c_str(), what);
+  for (int j = 0; j < n; ++j) {
+    if (!var_on[j]) {
+      settled_.push_back(net.variable_names()[j] + (std::isnan(constant_value_[j]) ? " (dangling)" : " (constant)"));
     }
   }
   // Square by construction: each step removes one unknown and one row.
@@ -179,22 +180,25 @@ void ReducedDae::Guards(double t, const double* yr, const double* ypr, const Dis
 }
 
 void ReducedDae::SolveDangling(double t, double* y, const double* yp, const Discrete* disc) const {
-  // Each dangling unknown from its row by Newton with the exact dF_row/dy_var; the
-  // rows are linear in it for sources, reactions and signal outputs (one step). Later
-  // removals may feed earlier rows: sweep twice.
-  for (int sweep = 0; sweep < 2; ++sweep) {
-    for (size_t d = dangling_.size(); d-- > 0;) {
+  // Each dangling unknown from its row: y_var -= F_row / (dF_row/dy_var), all of them from
+  // one residual evaluation per sweep, the slopes from one Jacobian (exact for the rows of
+  // sources, reactions and signal outputs, which are linear in their unknown; a chord step
+  // otherwise). A dangling unknown may feed another one's row: sweep until no step is
+  // above round-off (a chain of k such unknowns takes k + 1 sweeps).
+  if (dangling_.empty()) return;
+  net_.Jacobian(t, y, yp, 1.0, 0.0, values_.data(), disc);
+  for (int sweep = 0; sweep < kDanglingSweeps; ++sweep) {
+    net_.Residual(t, y, yp, f_.data(), disc);
+    bool moved = false;
+    for (size_t d = 0; d < dangling_.size(); ++d) {
       const Dangling& dg = dangling_[d];
-      for (int iter = 0; iter < 4; ++iter) {
-        net_.Residual(t, y, yp, f_.data(), disc);
-        net_.Jacobian(t, y, yp, 1.0, 0.0, values_.data(), disc);
-        const double slope = values_[dangling_position_[d]];
-        if (slope == 0.0 || !std::isfinite(slope)) break;
-        const double step = f_[dg.row] / slope;
-        y[dg.var] -= step;
-        if (std::abs(step) <= 1e-14 * std::max(std::abs(y[dg.var]), net_.nominal()[dg.var])) break;
-      }
+      const double slope = values_[dangling_position_[d]];
+      if (slope == 0.0 || !std::isfinite(slope)) continue;
+      const double step = f_[dg.row] / slope;
+      y[dg.var] -= step;
+      moved |= std::abs(step) > 1e-14 * std::max(std::abs(y[dg.var]), net_.nominal()[dg.var]);
     }
+    if (!moved) return;
   }
 }
 

@@ -9,6 +9,7 @@
 // The integrator's vector shrinks (17 -> 8 unknowns for the reduced brake system)
 // while the components and the network stay as they are: residual and Jacobian are
 // evaluated on the full vectors and the remaining rows and columns gathered.
+#include <string>
 #include <vector>
 
 #include "core/network.hpp"
@@ -34,6 +35,8 @@ class ReducedDae {
   Index nnz() const { return static_cast<Index>(row_index_.size()); }
   int num_constants() const { return num_constants_; }
   int num_dangling() const { return static_cast<int>(dangling_.size()); }
+  /// The unknowns the reduction settled, "name (constant)" or "name (dangling)".
+  const std::vector<std::string>& settled() const { return settled_; }
 
   void Reduce(const double* y_full, double* yr) const;
   /// Full vectors from reduced ones: constants filled in, dangling unknowns computed.
@@ -60,6 +63,7 @@ class ReducedDae {
   std::vector<Index> dangling_position_;  // full CSC position of (row, var)
   std::vector<double> nominal_, differential_;
   std::vector<Index> col_ptr_, row_index_, full_position_;  // reduced nnz -> full nnz
+  std::vector<std::string> settled_;
   int num_constants_ = 0;
   bool identity_ = false;  // nothing removed: evaluations go straight to the network
   mutable std::vector<double> y_, yp_, f_, values_;

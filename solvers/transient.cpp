@@ -197,6 +197,7 @@ void TransientRun::Setup() {
   stats_.unknowns = n_;
   stats_.nonzeros = dae_->nnz();
   stats_.eliminated = net_.size() - n_;
+  stats_.settled = dae_->settled();
   y_full_.assign(net_.size(), 0.0);
   yp_full_.assign(net_.size(), 0.0);
   g_.assign(net_.num_modes(), 0.0);

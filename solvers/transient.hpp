@@ -30,6 +30,7 @@ struct SolverStats {
   int unknowns = 0;    // integrated
   long nonzeros = 0;
   int eliminated = 0;  // unknowns settled by the reduction
+  std::vector<std::string> settled;  // which: "name (constant)" or "name (dangling)"
 };
 
 /// Called at every output time with the interpolated y and y' and the held modes (for

@@ -159,6 +159,11 @@ int Run(const std::vector<std::string>& args) {
                  stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
                  stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
   }
+  if (!a.quiet && !stats.settled.empty()) {
+    std::string list;
+    for (const std::string& s : stats.settled) list += (list.empty() ? "" : ", ") + s;
+    std::fprintf(stderr, "settled by the reduction: %s\n", list.c_str());
+  }
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
   return 0;
 }

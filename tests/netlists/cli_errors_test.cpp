@@ -125,6 +125,10 @@ TEST(Cli, SimulationFlagsFromTheOptionsTable) {
   while (std::getline(csv, line)) last = line, ++rows;
   EXPECT_EQ(rows, 5);  // 10, 20, ..., 50 ms
   EXPECT_EQ(last.substr(0, last.find(',')), "0.05");
+  r = testing::RunCli("run test.json -o c.csv --t-end 50ms --reduce", dir.path());  // says what it removed
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("settled by the reduction: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" (constant)"), std::string::npos) << r.out;
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--rtol 0", "--rtol: must be positive"},
       {"--atol -1e-6", "--atol: must be positive"},

@@ -3,6 +3,7 @@
 // including the through values and reactions that were removed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_support.hpp"
@@ -28,6 +29,11 @@ TEST(Reduction, ReducedBrakeSystemSameTrajectoryWithFewerUnknowns) {
   EXPECT_EQ(full_stats.unknowns, 17);
   EXPECT_EQ(reduced_stats.unknowns, 8);
   EXPECT_EQ(reduced_stats.eliminated, 9);
+  ASSERT_EQ(reduced_stats.settled.size(), 9u);  // what `hydromech run --reduce` lists
+  EXPECT_NE(std::find(reduced_stats.settled.begin(), reduced_stats.settled.end(), "supply.q (dangling)"),
+            reduced_stats.settled.end());
+  EXPECT_NE(std::find(reduced_stats.settled.begin(), reduced_stats.settled.end(), "tank.a.p (constant)"),
+            reduced_stats.settled.end());
   ASSERT_EQ(full.t.size(), reduced.t.size());
   const size_t cols = net.outputs.size();
   for (size_t i = 0; i < full.t.size(); ++i) {
