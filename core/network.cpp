@@ -599,13 +599,8 @@ int Network::FindInstance(const std::string& name) const {
   return -1;
 }
 
-Network::Probe Network::FindProbe(const std::string& name_in) const {
-  std::string name = name_in;
-  bool derivative = false;
-  if (name.rfind("der(", 0) == 0 && name.back() == ')') {
-    derivative = true;
-    name = name.substr(4, name.size() - 5);
-  }
+Network::Probe Network::FindProbe(const std::string& name, bool derivative) const {
+  const std::string& name_in = name;
   // The longest prefix that names an instance (subcircuit instances have dotted names).
   int i = -1;
   size_t dot = std::string::npos;

@@ -80,9 +80,11 @@ class Network {
     int index;  // variable, or instance for kThrough
     int port;
   };
-  /// "inst.port", "inst.port.p" (across), "inst.port.q" (through x count),
-  /// "inst.var", "der(inst.var)". Throws InputError naming the unknown part.
-  Probe FindProbe(const std::string& name) const;
+  /// "inst.port", "inst.port.p" (across), "inst.port.q" (through x count), "inst.var";
+  /// `derivative`: the time derivative of the across value or variable (an output's
+  /// "der(...)" syntax is the netlist's: netlists::FindOutputProbe). Throws InputError
+  /// naming the unknown part.
+  Probe FindProbe(const std::string& name, bool derivative = false) const;
   double Evaluate(const Probe& probe, double t, const double* y, const double* yp,
                   const Discrete* d = nullptr) const;
 

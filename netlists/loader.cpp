@@ -735,21 +735,23 @@ std::vector<OutputSpec> LoadOutputs(const Json& root, const Scope& top, const co
   return outputs;
 }
 
+/// "der(NAME)" -> (NAME, true); anything else as it is.
+std::pair<std::string, bool> SplitDerivative(const std::string& name) {
+  const bool der = name.size() > 5 && name.rfind("der(", 0) == 0 && name.back() == ')';
+  return der ? std::pair{name.substr(4, name.size() - 5), true} : std::pair{name, false};
+}
+
 /// Probes resolve against the flattened names; an exposed subcircuit port
 /// ("stand.p") is translated to its inner port when the name does not resolve as is.
 core::Network::Probe ProbeOf(const std::string& var, const core::Network& network, const Builder& b, size_t i) {
+  const auto [body, der] = SplitDerivative(var);
   try {
-    return network.FindProbe(var);
+    return network.FindProbe(body, der);
   } catch (const InputError& direct) {
-    const bool der = var.rfind("der(", 0) == 0;
-    const std::string body = der ? var.substr(4) : var;
     for (const auto& [outer, inner] : b.exposed) {
-      if (body.rfind(outer, 0) != 0 ||
-          !(body.size() == outer.size() || body[outer.size()] == '.' || body[outer.size()] == ')')) {
-        continue;
-      }
+      if (body.rfind(outer, 0) != 0 || !(body.size() == outer.size() || body[outer.size()] == '.')) continue;
       try {
-        return network.FindProbe((der ? "der(" : "") + b.ResolveExposed(outer) + body.substr(outer.size()));
+        return network.FindProbe(b.ResolveExposed(outer) + body.substr(outer.size()), der);
       } catch (const InputError&) {
       }
     }
@@ -758,6 +760,11 @@ core::Network::Probe ProbeOf(const std::string& var, const core::Network& networ
 }
 
 }  // namespace
+
+core::Network::Probe FindOutputProbe(const core::Network& network, const std::string& name) {
+  const auto [body, der] = SplitDerivative(name);
+  return network.FindProbe(body, der);
+}
 
 Override ParseOverride(const std::string& arg) {
   const size_t eq = arg.find('=');

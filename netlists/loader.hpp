@@ -40,6 +40,10 @@ LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Overrid
 LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                               const core::Registry& registry, const std::string& base_dir = ".");
 
+/// An output name as netlists and the CLI write it: a probe name (core::Network::FindProbe)
+/// or "der(NAME)", its time derivative. Throws core::InputError naming the unknown part.
+core::Network::Probe FindOutputProbe(const core::Network& network, const std::string& name);
+
 /// Parses "NAME=VALUE" of the CLI.
 Override ParseOverride(const std::string& arg);
 

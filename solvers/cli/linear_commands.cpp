@@ -145,7 +145,7 @@ Model Build(const LinearArguments& a) {
   }
   if (!found) {
     try {
-      probe = net.FindProbe(a.output);
+      probe = netlists::FindOutputProbe(net, a.output);
     } catch (const core::InputError& e) {
       throw core::InputError(std::string("--output: ") + e.what());
     }
@@ -188,7 +188,7 @@ Model Build(const LinearArguments& a) {
       other.network->Residual(t, y.data(), yp.data(), f.data());
       F.push_back(f);
       core::Network::Probe pr = probe;
-      if (!found) pr = other.network->FindProbe(a.output);
+      if (!found) pr = netlists::FindOutputProbe(*other.network, a.output);
       out.push_back(scale * other.network->Evaluate(pr, t, y.data(), yp.data()));
     }
     b.assign(net.size(), 0.0);

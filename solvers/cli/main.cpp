@@ -93,7 +93,7 @@ Columns SelectColumns(const netlists::LoadedNetlist& net, const std::string& sel
       continue;
     }
     try {
-      c.Add(want, net.network->FindProbe(want), 1.0);
+      c.Add(want, netlists::FindOutputProbe(*net.network, want), 1.0);
     } catch (const core::InputError& e) {
       throw core::InputError(std::string("--output: ") + e.what());
     }

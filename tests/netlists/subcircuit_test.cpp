@@ -85,3 +85,22 @@ TEST(Expressions, ParametersWithDimensions) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// "der(NAME)" is the netlists' output syntax: core resolves plain probe names only.
+TEST(Outputs, DerivativeSyntaxBelongsToTheNetlist) {
+  const auto net = netlists::LoadNetlistFile(std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
+                                             {}, DefaultRegistry());
+  const core::Network& n = *net.network;
+  const auto p = netlists::FindOutputProbe(n, "der(V0.a.p)");
+  EXPECT_EQ(p.kind, core::Network::Probe::kDerivative);
+  EXPECT_EQ(p.index, n.FindProbe("V0.a.p").index);
+  EXPECT_EQ(netlists::FindOutputProbe(n, "V0.a.p").kind, core::Network::Probe::kVariable);
+  EXPECT_THROW(n.FindProbe("der(V0.a.p)"), core::InputError);
+  EXPECT_THROW(netlists::FindOutputProbe(n, "der()"), core::InputError);
+}
+
+}  // namespace
+}  // namespace hydromech

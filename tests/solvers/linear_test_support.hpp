@@ -42,7 +42,7 @@ inline Linearised LinearizeLoaded(netlists::LoadedNetlist loaded, const std::vec
       scale = l.net.outputs[i].scale;
       alias = true;
     }
-    solvers::OutputRow(net, alias ? probe : net.FindProbe(out), l.sys, scale, c, cd);
+    solvers::OutputRow(net, alias ? probe : netlists::FindOutputProbe(net, out), l.sys, scale, c, cd);
     l.sys.C.push_back(c);
     l.sys.C_dot.push_back(cd);
     l.sys.output_names.push_back(out);
