@@ -1,23 +1,8 @@
 #pragma once
+#include "components/hydraulic/valve_laws.hpp"  // OrificeFlow
 #include "core/component.hpp"
 
 namespace hydromech::hydraulic {
-
-/// Laminar-turbulent orifice (3.93-3.99): dp = xi rho q^2 / (2 A^2), xi = k1/Re + k2,
-/// k1 = 1/delta^2, k2 = 1/Cd^2, Re = rho q Dh / (mu A), Dh = sqrt(4 A / pi). Solved for q (3.99)
-/// in the cancellation-free form
-///   q = pi Dh^3 dp / ( sqrt(mu^2 k1^2 + 8 k2 rho Dh^2 |dp|) + k1 mu ),
-/// smooth through dp = 0 with slope pi delta^2 Dh^3 / (2 mu) (3.100), turbulent
-/// limit q = Cd A sqrt(2 |dp| / rho) (3.89).
-template <typename T>
-T OrificeFlow(const T& dp, const T& area, double rho, double mu, double Cd, double delta) {
-  const double k1 = 1.0 / (delta * delta);
-  const double k2 = 1.0 / (Cd * Cd);
-  const T a = area < 0.0 ? T(0.0) : area;
-  const T dh = sqrt(4.0 / 3.14159265358979323846 * a);
-  return 3.14159265358979323846 * dh * dh * dh * dp /
-         (sqrt(mu * mu * k1 * k1 + 8.0 * k2 * rho * dh * dh * abs(dp)) + k1 * mu);
-}
 
 /// hydraulic.Orifice: q = OrificeFlow(p_a - p_b, A) from a to b. The opening is the
 /// area A, or pi d^2/4 for a diameter d, or the signal input `area` [m^2] when it is

@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "components/hydraulic/orifice.hpp"
+#include "components/hydraulic/valve_laws.hpp"
 #include "core/component.hpp"
 
 namespace hydromech::hydraulic {

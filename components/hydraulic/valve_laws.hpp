@@ -1,13 +1,28 @@
 #pragma once
-// Smoothing primitives shared by the valves, the accumulator and the pump
-// (spec valves-accumulator.md, 3.2 and 2.2). All are C1 (value and slope
-// continuous) and written once for double and core::Jet.
+// Laws shared by the orifice, the valves, the accumulator and the pump: the
+// laminar-turbulent orifice flow (3.99) and the smoothing primitives (C1: value and
+// slope continuous), each written once for double and core::Jet.
 #include <cmath>
 
-#include "components/hydraulic/orifice.hpp"
 #include "core/component.hpp"
 
 namespace hydromech::hydraulic {
+
+/// Laminar-turbulent orifice (3.93-3.99): dp = xi rho q^2 / (2 A^2), xi = k1/Re + k2,
+/// k1 = 1/delta^2, k2 = 1/Cd^2, Re = rho q Dh / (mu A), Dh = sqrt(4 A / pi). Solved for q (3.99)
+/// in the cancellation-free form
+///   q = pi Dh^3 dp / ( sqrt(mu^2 k1^2 + 8 k2 rho Dh^2 |dp|) + k1 mu ),
+/// smooth through dp = 0 with slope pi delta^2 Dh^3 / (2 mu) (3.100), turbulent
+/// limit q = Cd A sqrt(2 |dp| / rho) (3.89).
+template <typename T>
+T OrificeFlow(const T& dp, const T& area, double rho, double mu, double Cd, double delta) {
+  const double k1 = 1.0 / (delta * delta);
+  const double k2 = 1.0 / (Cd * Cd);
+  const T a = area < 0.0 ? T(0.0) : area;
+  const T dh = sqrt(4.0 / 3.14159265358979323846 * a);
+  return 3.14159265358979323846 * dh * dh * dh * dp /
+         (sqrt(mu * mu * k1 * k1 + 8.0 * k2 * rho * dh * dh * abs(dp)) + k1 * mu);
+}
 
 /// Simscape R2023a "Numerical Smoothing" of a normalised opening X (spec 3.2a):
 /// the unique C1 quadratic-linear-quadratic blend of the clamp to [0, 1] with
