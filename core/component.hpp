@@ -192,8 +192,8 @@ class Locals {
   }
   /// Only the guards are wanted (the solver's check after every step, ComponentBase::
   /// EvalGuards): a component whose equations are costly may return once its last Switch
-  /// is done. tests/core/guards_only_test.cpp checks every component against its full
-  /// evaluation.
+  /// is done. The generic component test (tests/components/generic_jacobian_test.cpp)
+  /// checks every component's guards against its full evaluation.
   bool guards_only() const { return guards_only_; }
 
  private:
