@@ -600,7 +600,6 @@ int Network::FindInstance(const std::string& name) const {
 }
 
 Network::Probe Network::FindProbe(const std::string& name, bool derivative) const {
-  const std::string& name_in = name;
   // The longest prefix that names an instance (subcircuit instances have dotted names).
   int i = -1;
   size_t dot = std::string::npos;
@@ -613,9 +612,9 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
   if (i < 0) {
     const size_t first = name.find('.');
     if (first == std::string::npos) {
-      throw InputError("output '" + name_in + "': expected instance.port, instance.port.<p|q|s|f|...> or instance.variable");
+      throw InputError("output '" + name + "': expected instance.port, instance.port.<p|q|s|f|...> or instance.variable");
     }
-    throw InputError("output '" + name_in + "': no component instance named '" + name.substr(0, first) + "'");
+    throw InputError("output '" + name + "': no component instance named '" + name.substr(0, first) + "'");
   }
   const std::string inst_name = name.substr(0, dot);
   std::string rest = name.substr(dot + 1);
@@ -630,13 +629,13 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
     if (pd.name != rest) continue;
     if (sub.empty() || sub == AcrossName(pd.domain)) {
       const int j = maps_[i].var[p];
-      if (j < 0) throw InputError("output '" + name_in + "': input port is not connected");
+      if (j < 0) throw InputError("output '" + name + "': input port is not connected");
       return Probe{derivative ? Probe::kDerivative : Probe::kVariable, j, p};
     }
     if (IsPhysical(pd.domain) && sub == ThroughName(pd.domain) && !derivative) {
       return Probe{Probe::kThrough, i, p};
     }
-    throw InputError("output '" + name_in + "': port " + pd.name + " has '" + AcrossName(pd.domain) + "'" +
+    throw InputError("output '" + name + "': port " + pd.name + " has '" + AcrossName(pd.domain) + "'" +
                      (IsPhysical(pd.domain) ? std::string(" and '") + ThroughName(pd.domain) + "'" : std::string()) +
                      ", not '" + sub + "'");
   }
@@ -648,7 +647,7 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
   std::string known;
   for (const PortDecl& pd : c.declaration().ports) known += " " + pd.name;
   for (const VarDecl& v : c.vars()) known += " " + v.name;
-  throw InputError("output '" + name_in + "': " + c.declaration().type + " '" + inst_name + "' has no port or variable '" +
+  throw InputError("output '" + name + "': " + c.declaration().type + " '" + inst_name + "' has no port or variable '" +
                    rest + "' (it has:" + known + ")");
 }
 

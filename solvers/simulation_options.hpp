@@ -23,7 +23,7 @@ struct SimulationOptions {
   InitMode init = InitMode::kSteady;
   double max_step = 0.0;  // 0: no limit
   /// Remove constants and dangling algebraic unknowns before integrating
-  /// (core/reduction.hpp). Off by default until the robustness runs are repeated with it.
+  /// (core/reduction.hpp). Off by default: not faster at every tolerance (docs/performance.md).
   bool reduce = false;
   /// After every event, BDF order <= 2 for this long at rtol >= 1e-4, for this times
   /// sqrt(rtol / 1e-4) at tighter tolerances (0: off; LowOrderDwell, docs/events.md step 8).

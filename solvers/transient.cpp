@@ -134,6 +134,8 @@ class TransientRun {
   void Recover(double tb, const std::string& why);
   void WatchForStall(double tb);
   void LimitOrder(double until);  // BDF order <= kLowOrder until then (WatchForStall restores it)
+  /// The span the dwell and Zeno fractions refer to: the run's, at most kZenoSpan.
+  double Span() const { return std::min(o_.t_end - o_.t0, kZenoSpan); }
   void Accumulate();
   const double* Full(double t, const double* yr, const double* ypr);
   std::string Describe(const std::string& headline) const;
@@ -366,7 +368,7 @@ void TransientRun::RecordEvents(double t, const std::vector<int>& changed, const
     if (events_.size() > kHistory) events_.pop_front();
     ++stats_.events;
   }
-  if (burst_start_ < 0.0 || t - burst_start_ > kZenoWindow * std::min(o_.t_end - o_.t0, kZenoSpan)) {
+  if (burst_start_ < 0.0 || t - burst_start_ > kZenoWindow * Span()) {
     burst_start_ = t;
     burst_events_ = 0;
     std::fill(burst_by_instance_.begin(), burst_by_instance_.end(), 0);
@@ -385,7 +387,7 @@ void TransientRun::Release(double t) {
                                      std::to_string(t - burst_start_) + " s, " + std::to_string(kMaxReleases) +
                                      " times"));
   }
-  const double until = t + kReleaseDwell * std::min(o_.t_end - o_.t0, kZenoSpan);
+  const double until = t + kReleaseDwell * Span();
   for (int k = 0; k < net_.num_modes(); ++k) {
     const int i = net_.mode_instance(k);
     if (10 * burst_by_instance_[i] < burst_events_) continue;  // a bystander
@@ -463,7 +465,7 @@ void TransientRun::Recover(double tb, const std::string& why) {
     Accumulate();
     Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
     Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
-    LimitOrder(t_ + kReleaseDwell * std::min(o_.t_end - o_.t0, kZenoSpan));
+    LimitOrder(t_ + kReleaseDwell * Span());
     GuardsNow(g_prev_.data());
     Settle(t_, tb, InvalidModes(t_));
   } catch (const core::SolverError& e) {
@@ -532,13 +534,12 @@ void TransientRun::WatchForStall(double tb) {
     window_t0_ = t_;
   }
   if (++window_steps_ < kStallWindow) return;
-  const double span = std::min(o_.t_end - o_.t0, kZenoSpan);
   const bool stalled = failures - window_failures0_ > kStallFailureShare * kStallWindow &&
-                       t_ - window_t0_ < kStallAdvance * span;
+                       t_ - window_t0_ < kStallAdvance * Span();
   window_steps_ = 0;
   if (!stalled || low_order_until_ >= 0.0) return;
   ++stats_.low_order_dwells;
-  LimitOrder(t_ + kReleaseDwell * span);
+  LimitOrder(t_ + kReleaseDwell * Span());
   Restart(t_, tb);  // order 1 from the current state, its history forgotten
 }
 
