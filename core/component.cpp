@@ -1,6 +1,8 @@
 #include "core/component.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <sstream>
 
@@ -65,8 +67,170 @@ double AcrossNominal(Domain d) {
   }
 }
 
+namespace {
+
+int PortIndex(const Declaration& decl, const std::string& name) {
+  for (size_t k = 0; k < decl.ports.size(); ++k) {
+    if (decl.ports[k].name == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// "Q_rated, I_rated and I_lin"; an input as "the connected input 'area'" (or, as advice,
+// "connect the input 'area'").
+std::string Describe(const Declaration& decl, const std::vector<std::string>& set, bool advice = false) {
+  std::string s;
+  for (size_t k = 0; k < set.size(); ++k) {
+    s += k == 0 ? "" : (k + 1 == set.size() ? " and " : ", ");
+    if (PortIndex(decl, set[k]) < 0) {
+      s += set[k];
+    } else {
+      s += (advice ? "connect the input '" : "the connected input '") + set[k] + "'";
+    }
+  }
+  return s;
+}
+
+std::string DescribeAll(const Declaration& decl, const Alternatives& g) {
+  std::string s;
+  for (size_t k = 0; k < g.sets.size(); ++k) s += (k == 0 ? "" : ", or ") + Describe(decl, g.sets[k], true);
+  return s;
+}
+
+// The sets of group g that are given (`given(member)`: a parameter set in the netlist, an
+// input connected). A set given in part, or two sets, is an InputError naming the path.
+template <typename Given>
+std::vector<int> ChosenSets(const Declaration& decl, const Alternatives& g, const Given& given,
+                            const std::string& path) {
+  std::vector<int> chosen;
+  std::vector<std::string> missing;  // of the first set given in part
+  for (size_t k = 0; k < g.sets.size(); ++k) {
+    std::vector<std::string> absent;
+    bool any = false;
+    for (const std::string& m : g.sets[k]) {
+      const std::optional<bool> v = given(m);  // nullopt: not known yet (a connection)
+      any |= v.value_or(false);
+      if (v.has_value() && !*v) absent.push_back(m);
+    }
+    if (!any) continue;
+    chosen.push_back(static_cast<int>(k));
+    if (chosen.size() == 1) missing = absent;
+  }
+  if (chosen.size() > 1) {
+    throw InputError(path + ".params." + g.sets[chosen[0]][0] + ": give " + DescribeAll(decl, g) + ", not both " +
+                     Describe(decl, g.sets[chosen[0]]) + " and " + Describe(decl, g.sets[chosen[1]]));
+  }
+  if (!missing.empty()) {
+    throw InputError(path + ".params." + missing[0] + ": needed together with " + Describe(decl, g.sets[chosen[0]]) +
+                     " (give " + DescribeAll(decl, g) + ")");
+  }
+  return chosen;
+}
+
+bool NamesAPort(const Declaration& decl, const Alternatives& g) {
+  for (const auto& set : g.sets) {
+    for (const std::string& m : set) {
+      if (PortIndex(decl, m) >= 0) return true;
+    }
+  }
+  return false;
+}
+
+void CheckNone(const Declaration& decl, const Alternatives& g, const std::string& path) {
+  if (g.required) throw InputError(path + ".params." + g.sets[0][0] + ": give " + DescribeAll(decl, g));
+}
+
+}  // namespace
+
 ComponentBase::ComponentBase(const Declaration& decl, const Parameters& params)
-    : decl_(&decl), name_(params.instance()), vars_(decl.vars), connected_(decl.ports.size(), false) {}
+    : decl_(&decl), name_(params.instance()), vars_(decl.vars), connected_(decl.ports.size(), false),
+      path_(params.path()) {
+  const auto given = [&](const std::string& m) -> std::optional<bool> {
+    if (PortIndex(decl, m) >= 0) return std::nullopt;
+    if (params.Given(m)) given_alternatives_.push_back(m);
+    return params.Given(m);
+  };
+  for (const Alternatives& g : decl.alternatives) {
+    if (ChosenSets(decl, g, given, path_).empty() && !NamesAPort(decl, g)) CheckNone(decl, g, path_);
+  }
+}
+
+void ComponentBase::CheckAlternatives() const {
+  const auto given = [&](const std::string& m) -> std::optional<bool> {
+    const int port = PortIndex(*decl_, m);
+    if (port >= 0) return connected_[port];
+    return std::find(given_alternatives_.begin(), given_alternatives_.end(), m) != given_alternatives_.end();
+  };
+  for (const Alternatives& g : decl_->alternatives) {
+    if (ChosenSets(*decl_, g, given, path_).empty()) CheckNone(*decl_, g, path_);
+  }
+}
+
+Pattern ComponentBase::LocalPattern() const {
+  Pattern p(num_ports(), num_locals());
+  DeclarePattern(p);
+  for (int r = 0; r < num_locals(); ++r) {  // transitional: the predicate forms
+    for (int c = 0; c < num_locals(); ++c) {
+      if (!MayDepend(r, c)) p.Remove(r, c);
+      if (WeakDependence(r, c)) p.MarkWeak(r, c);
+    }
+  }
+  return p;
+}
+
+bool ParamDecl::required() const {
+  if (optional) return false;
+  if (kind == ParamKind::kText) return false;  // a text always has its default (possibly "")
+  if (kind == ParamKind::kTable) return default_text.empty();
+  return std::isnan(default_value);
+}
+
+bool ParamDecl::Admits(double v) const {
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+std::string ParamDecl::RangeText() const {
+  if (!std::isfinite(lo) && !std::isfinite(hi)) return "";
+  std::ostringstream s;
+  s << (lo_open || !std::isfinite(lo) ? "(" : "[");
+  if (std::isfinite(lo)) s << lo; else s << "-inf";
+  s << ", ";
+  if (std::isfinite(hi)) s << hi; else s << "inf";
+  s << (hi_open || !std::isfinite(hi) ? ")" : "]");
+  return s.str();
+}
+
+void CheckDeclaration(const Declaration& decl) {
+  const auto fail = [&](const std::string& what) { throw InternalError(decl.type + ": " + what); };
+  for (size_t k = 0; k < decl.ports.size(); ++k) {
+    if (decl.ports[k].index >= 0 && decl.ports[k].index != static_cast<int>(k)) {
+      fail("port handle '" + decl.ports[k].name + "' has index " + std::to_string(decl.ports[k].index) +
+           " but is declared at place " + std::to_string(k));
+    }
+  }
+  for (size_t k = 0; k < decl.vars.size(); ++k) {
+    if (decl.vars[k].index >= 0 && decl.vars[k].index != static_cast<int>(k)) {
+      fail("variable handle '" + decl.vars[k].name + "' is out of place");
+    }
+  }
+  for (size_t k = 0; k < decl.modes.size(); ++k) {
+    if (decl.modes[k].index >= 0 && decl.modes[k].index != static_cast<int>(k)) {
+      fail("mode handle '" + decl.modes[k].name + "' is out of place");
+    }
+  }
+  for (const Alternatives& g : decl.alternatives) {
+    for (const auto& set : g.sets) {
+      if (set.empty()) fail("an alternative with no parameter");
+      for (const std::string& m : set) {
+        bool found = PortIndex(decl, m) >= 0 && decl.ports[PortIndex(decl, m)].optional;
+        for (const ParamDecl& d : decl.params) found |= d.name == m && (d.optional || d.kind == ParamKind::kTable);
+        if (!found) fail("alternative '" + m + "' is neither an optional parameter nor an optional input");
+      }
+    }
+  }
+}
 
 namespace {
 template <typename M>
@@ -110,6 +274,7 @@ void Parameters::Fail(const std::string& name, const std::string& message) const
 }
 
 void Registry::Insert(const Declaration& decl, Factory create) {
+  CheckDeclaration(decl);
   entries_[decl.type] = Entry{&decl, std::move(create)};
 }
 
@@ -128,6 +293,15 @@ std::string FormatNumber(double v) {
   s << v;
   return s.str();
 }
+
+// "must be positive, got -2 m^3", "must lie in (0.8, 1), got 0.75".
+std::string OutOfRange(const ParamDecl& d, double v) {
+  const std::string unit = d.unit == "1" || d.unit.empty() ? "" : " " + d.unit;
+  const std::string got = ", got " + FormatNumber(v) + unit;
+  if (d.lo == 0.0 && !std::isfinite(d.hi)) return (d.lo_open ? "must be positive" : "must not be negative") + got;
+  return "must lie in " + d.RangeText() + unit + got;
+}
+
 }  // namespace
 
 Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
@@ -153,24 +327,23 @@ Parameters BuildParameters(const Declaration& decl, const std::string& instance,
   for (const ParamDecl& d : decl.params) {
     const std::string where = path + ".params." + d.name;
     switch (d.kind) {
-      case ParamKind::kReal: {
+      case ParamKind::kReal:
+      case ParamKind::kInteger: {
         auto it = given.reals.find(d.name);
         if (it == given.reals.end()) {
           if (given.texts.count(d.name) || given.tables.count(d.name)) {
             throw InputError(where + ": expected a number or quantity in " + d.unit);
           }
-          if (std::isnan(d.default_value) && !d.optional) {
-            throw InputError(where + ": missing required parameter (" + d.doc + ", " + d.unit + ")");
-          }
+          if (d.required()) throw InputError(where + ": missing required parameter (" + d.doc + ", " + d.unit + ")");
           p.SetReal(d.name, d.default_value, false);
           break;
         }
         const double v = it->second;
         if (!std::isfinite(v)) throw InputError(where + ": expected a finite value");
-        if (v < d.lo || v > d.hi) {
-          throw InputError(where + ": " + FormatNumber(v) + " " + d.unit + " is outside the admissible range [" +
-                           FormatNumber(d.lo) + ", " + FormatNumber(d.hi) + "] " + d.unit);
+        if (d.kind == ParamKind::kInteger && std::floor(v) != v) {
+          throw InputError(where + ": expected a whole number, got " + FormatNumber(v));
         }
+        if (!d.Admits(v)) throw InputError(where + ": " + OutOfRange(d, v));
         p.SetReal(d.name, v, true);
         break;
       }
@@ -180,6 +353,11 @@ Parameters BuildParameters(const Declaration& decl, const std::string& instance,
           if (given.reals.count(d.name) || given.tables.count(d.name)) throw InputError(where + ": expected a string");
           p.SetText(d.name, d.default_text, false);
         } else {
+          if (!d.allowed.empty() && std::find(d.allowed.begin(), d.allowed.end(), it->second) == d.allowed.end()) {
+            std::string list;
+            for (const std::string& a : d.allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+            throw InputError(where + ": expected one of " + list + ", got \"" + it->second + "\"");
+          }
           p.SetText(d.name, it->second, true);
         }
         break;

@@ -11,20 +11,11 @@
 #include <vector>
 
 #include "core/ad.hpp"
+#include "core/declaration.hpp"
 #include "core/errors.hpp"
 #include "core/fluid.hpp"
 
 namespace hydromech::core {
-
-/// A port's domain. Physical ports carry an across variable (a node unknown)
-/// and a through variable (summed to zero at the node); signal ports a real value.
-enum class Domain {
-  kHydraulic,      // pressure p [Pa] / volume flow q [m^3/s], positive into the component
-  kTranslational,  // position s [m] / force f [N], positive into the component (Modelica flange)
-  kRotational,     // angle phi [rad] / torque tau [N m]
-  kSignalIn,       // causal input, reads the value of the connected output
-  kSignalOut       // causal output, the component supplies its equation
-};
 
 bool IsPhysical(Domain d);
 const char* DomainName(Domain d);
@@ -33,64 +24,6 @@ const char* ThroughName(Domain d);  // "q", "f", "tau", ""
 const char* AcrossUnit(Domain d);
 const char* ThroughUnit(Domain d);
 double AcrossNominal(Domain d);     // magnitude used to scale absolute tolerances
-
-struct PortDecl {
-  std::string name;
-  Domain domain;
-  std::string doc = "";
-  bool optional = false;  // a signal input that may stay unconnected
-};
-
-inline constexpr double kRequired = std::numeric_limits<double>::quiet_NaN();
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-
-enum class ParamKind { kReal, kText, kTable };
-
-struct ParamDecl {
-  std::string name;
-  std::string unit;  // SI unit of the value; "1" for dimensionless
-  std::string doc;
-  double default_value = kRequired;  // NaN: required (or optional, see below)
-  double lo = -kInf;                 // admissible range, checked at load time
-  double hi = kInf;
-  ParamKind kind = ParamKind::kReal;
-  std::string default_text = "";     // for kText; for kTable a JSON array
-  bool optional = false;             // may stay unset without a default (Parameters::Given)
-};
-
-/// A real parameter that may stay unset (no default; Parameters::Given says whether
-/// the netlist gave it): one of alternative parameterisations, or a start value.
-inline ParamDecl OptionalReal(std::string name, std::string unit, std::string doc, double lo = -kInf,
-                              double hi = kInf) {
-  return {std::move(name), std::move(unit), std::move(doc), kRequired, lo, hi, ParamKind::kReal, "", true};
-}
-
-struct VarDecl {
-  std::string name;
-  std::string unit;
-  std::string doc;
-  double nominal = 1.0;  // magnitude: absolute tolerance = atol * nominal
-};
-
-/// A discrete mode of a component (docs/events.md): the branch of its residual that
-/// is held through an integration step (contact open/closed, stick/slip, at a limit).
-/// Each mode has one guard, a zero-crossing function that stays positive while the
-/// held mode is valid; the solver stops where it falls through zero and asks the
-/// component for the new mode (ComponentBase::OnEvent).
-struct ModeDecl {
-  std::string name;
-  std::string doc;
-};
-
-struct Declaration {
-  std::string type;  // "hydraulic.Volume"
-  std::string doc;   // equations, with thesis equation numbers
-  std::vector<PortDecl> ports;
-  std::vector<ParamDecl> params;
-  std::vector<VarDecl> vars;  // internal unknowns, each with one internal equation
-  bool uses_fluid = false;
-  std::vector<ModeDecl> modes = {};
-};
 
 /// The discrete part of an evaluation, owned by the caller (the transient solver):
 /// whether t sits on a breakpoint approached from the left, and the modes of all
@@ -115,8 +48,18 @@ class Parameters {
   const std::string& Text(const std::string& name) const;
   const core::Table& TableValue(const std::string& name) const;
   bool Given(const std::string& name) const;  // set in the netlist (not a default)
+
+  double Get(const RealParam& d) const { return Real(d.name); }
+  int Get(const IntParam& d) const { return Integer(d.name); }
+  const std::string& Get(const TextParam& d) const { return Text(d.name); }
+  const core::Table& Get(const TableParam& d) const { return TableValue(d.name); }
+  /// The value, or `fallback` when the netlist left an optional parameter unset.
+  double GetOr(const RealParam& d, double fallback) const { return Given(d.name) ? Real(d.name) : fallback; }
+  bool Given(const ParamDecl& d) const { return Given(d.name); }
+  [[noreturn]] void Fail(const ParamDecl& d, const std::string& message) const { Fail(d.name, message); }
   const Fluid& fluid() const { return fluid_; }
   const std::string& instance() const { return instance_; }
+  const std::string& path() const { return path_; }
 
   /// An InputError naming the parameter: "components.valve.params.x0: <message>".
   [[noreturn]] void Fail(const std::string& name, const std::string& message) const;
@@ -153,6 +96,28 @@ class Locals {
   const T& in(int port) const { return y_[port]; }  // signal value of a signal port
   const T& var(int k) const { return y_[num_ports_ + k]; }
   const T& var_dot(int k) const { return yp_[num_ports_ + k]; }
+
+  // Named access (the handles of core/declaration.hpp).
+  const T& p(HydraulicPort a) const { return y_[a.index]; }
+  const T& p_dot(HydraulicPort a) const { return yp_[a.index]; }
+  const T& s(TranslationalPort a) const { return y_[a.index]; }
+  const T& s_dot(TranslationalPort a) const { return yp_[a.index]; }
+  const T& phi(RotationalPort a) const { return y_[a.index]; }
+  const T& phi_dot(RotationalPort a) const { return yp_[a.index]; }
+  const T& in(SignalIn a) const { return y_[a.index]; }
+  const T& in_dot(SignalIn a) const { return yp_[a.index]; }
+  /// The value of the component's own signal output (its output equation may read it).
+  const T& out(SignalOut a) const { return y_[a.index]; }
+  const T& out_dot(SignalOut a) const { return yp_[a.index]; }
+  const T& var(VarId v) const { return y_[num_ports_ + v.index]; }
+  const T& var_dot(VarId v) const { return yp_[num_ports_ + v.index]; }
+  bool Switch(ModeId m, const T& g, double hysteresis = 0.0) const { return Switch(m.index, g, hysteresis); }
+  bool Switch(ModeId m, bool free_on, const T& stay_on, const T& stay_off) const {
+    return Switch(m.index, free_on, stay_on, stay_off);
+  }
+  double Mode(ModeId m, double free_value) const { return Mode(m.index, free_value); }
+  bool mode_free(ModeId m) const { return mode_free(m.index); }
+  void Guard(ModeId m, const T& g) const { Guard(m.index, g); }
   double time() const { return t_; }
   /// True when t sits exactly on a breakpoint that the solver approaches from
   /// the left: inputs then return their value before the discontinuity.
@@ -215,6 +180,10 @@ T Limit(const Locals<T>& x, const T& u, double lo, double hi, int upper, int low
   if (std::isfinite(lo) && x.Switch(lower, lo - u)) return T(lo);
   return u;
 }
+template <typename T>
+T Limit(const Locals<T>& x, const T& u, double lo, double hi, ModeId upper, ModeId lower) {
+  return Limit(x, u, lo, hi, upper.index, lower.index);
+}
 
 /// Where a residual writes: one slot per port (the through variable into the
 /// component for a physical port, the output equation for a signal output,
@@ -227,9 +196,87 @@ class Equations {
   T& output(int port) { return f_[port]; }
   T& internal(int k) { return f_[num_ports_ + k]; }
 
+  // Named slots: the through variable into the component at a physical port, the
+  // equation of a signal output, the equation of an internal variable.
+  T& flow(HydraulicPort a) { return f_[a.index]; }
+  T& force(TranslationalPort a) { return f_[a.index]; }
+  T& torque(RotationalPort a) { return f_[a.index]; }
+  T& output(SignalOut a) { return f_[a.index]; }
+  T& internal(VarId v) { return f_[num_ports_ + v.index]; }
+
  private:
   T* f_;
   int num_ports_;
+};
+
+/// Where a component writes its start values (NaN: no opinion): the across value of a
+/// port, a signal output, an internal variable, and their time derivatives.
+class StartValues {
+ public:
+  StartValues(double* y, double* yp, int num_ports) : y_(y), yp_(yp), num_ports_(num_ports) {}
+  double& p(HydraulicPort a) { return y_[a.index]; }
+  double& s(TranslationalPort a) { return y_[a.index]; }
+  double& s_dot(TranslationalPort a) { return yp_[a.index]; }
+  double& phi(RotationalPort a) { return y_[a.index]; }
+  double& phi_dot(RotationalPort a) { return yp_[a.index]; }
+  double& out(SignalOut a) { return y_[a.index]; }
+  double& var(VarId v) { return y_[num_ports_ + v.index]; }
+  double& var_dot(VarId v) { return yp_[num_ports_ + v.index]; }
+
+ private:
+  double* y_;
+  double* yp_;
+  int num_ports_;
+};
+
+/// A local slot named by its handle: a port (its across value as a column, its through
+/// or output equation as a row) or an internal variable (its value, its equation).
+class Slot {
+ public:
+  template <Domain D>
+  Slot(Port<D> p) : index_(p.index), var_(false) {}  // NOLINT: a handle names its slot
+  Slot(VarId v) : index_(v.index), var_(true) {}     // NOLINT
+  Slot(Var v) : index_(v.index), var_(true) {}       // NOLINT
+  int Local(int num_ports) const { return var_ ? num_ports + index_ : index_; }
+
+ private:
+  int index_;
+  bool var_;
+};
+
+/// A component's local Jacobian pattern: which equation slot may depend on which local
+/// (value or derivative). Dense unless the component narrows it (ComponentBase::Pattern).
+/// Too narrow a pattern cannot drop entries silently: the network evaluates the exact
+/// Jacobian at sampled points when it is built and rejects an entry outside the pattern
+/// (an InternalError naming the component, the equation and the local).
+class Pattern {
+ public:
+  Pattern(int num_ports, int num_locals)
+      : np_(num_ports), n_(num_locals), allowed_(static_cast<size_t>(n_) * n_, 1), weak_(allowed_.size(), 0) {}
+  /// Equation `row` depends on the listed locals only.
+  void Only(Slot row, std::initializer_list<Slot> cols) {
+    const int r = row.Local(np_);
+    for (int c = 0; c < n_; ++c) At(r, c) = 0;
+    for (Slot c : cols) At(r, c.Local(np_)) = 1;
+  }
+  /// Equation `row` depends on nothing (a through slot that stays zero).
+  void None(Slot row) { Only(row, {}); }
+  /// Adds one dependence to a row narrowed by Only (a run-time list).
+  void Add(Slot row, Slot col) { At(row.Local(np_), col.Local(np_)) = 1; }
+  /// An entry that exists but is too weak to make the DAE solvable (a static
+  /// correction's small feedthrough): the network's index-1 check ignores it.
+  void Weak(Slot row, Slot col) { weak_[static_cast<size_t>(row.Local(np_)) * n_ + col.Local(np_)] = 1; }
+
+  void Remove(int r, int c) { At(r, c) = 0; }  // transitional (the predicate forms)
+  void MarkWeak(int r, int c) { weak_[static_cast<size_t>(r) * n_ + c] = 1; }
+  bool May(int r, int c) const { return allowed_[static_cast<size_t>(r) * n_ + c] != 0; }
+  bool IsWeak(int r, int c) const { return weak_[static_cast<size_t>(r) * n_ + c] != 0; }
+  int num_locals() const { return n_; }
+
+ private:
+  char& At(int r, int c) { return allowed_[static_cast<size_t>(r) * n_ + c]; }
+  int np_, n_;
+  std::vector<char> allowed_, weak_;
 };
 
 /// What the network found at a physical port's node, from the other ports there,
@@ -259,6 +306,10 @@ class ComponentBase {
   int num_locals() const { return num_ports() + num_vars(); }
   const std::vector<VarDecl>& vars() const { return vars_; }
   bool Connected(int port) const { return connected_[port]; }
+  template <Domain D>
+  bool Connected(Port<D> port) const {
+    return connected_[port.index];
+  }
   void SetConnected(int port, bool c) { connected_[port] = c; }
 
   int num_modes() const { return static_cast<int>(decl_->modes.size()); }
@@ -295,10 +346,14 @@ class ComponentBase {
   }
 
   /// Start values for the locals (NaN = no opinion); y' start values likewise.
+  void StartInto(double* y, double* yp) const { Start(y, yp); }
+  /// Transitional pointer form (removed once every component writes StartValues).
   virtual void Start(double* y, double* yp) const {
-    (void)y;
-    (void)yp;
+    StartValues s(y, yp, num_ports());
+    Start(s);
   }
+  /// The component's start values, by handle (NaN, the default, is no opinion).
+  virtual void Start(StartValues& s) const { (void)s; }
   /// Times in [t0, t1] where an input is discontinuous.
   virtual void Breakpoints(double t0, double t1, std::vector<double>& out) const {
     (void)t0;
@@ -311,19 +366,24 @@ class ComponentBase {
     (void)port;
     return std::numeric_limits<double>::quiet_NaN();
   }
-  /// Local pattern: true where equation slot r may depend on local r, c. Dense by default.
+  /// Narrows the local Jacobian pattern (core::Pattern, by handles); dense by default.
+  virtual void DeclarePattern(Pattern& p) const { (void)p; }
+  /// Transitional predicate forms (removed once every component declares its Pattern).
   virtual bool MayDepend(int r, int c) const {
     (void)r;
     (void)c;
     return true;
   }
-  /// Entries that exist but are too weak to make the DAE solvable (a static
-  /// correction's small feedthrough): the network's index-1 check ignores them.
   virtual bool WeakDependence(int r, int c) const {
     (void)r;
     (void)c;
     return false;
   }
+  /// The declared pattern (DeclarePattern and the transitional predicates together).
+  Pattern LocalPattern() const;
+  /// After the connections are known: the alternatives of the declaration that name a
+  /// signal input (Declaration::alternatives) hold. Throws an InputError naming the path.
+  void CheckAlternatives() const;
   /// Judges a physical port's termination (what the network found at its node):
   /// set `error` to reject the netlist (InputError) or `warning` to print one.
   /// Default: any termination is fine.
@@ -336,13 +396,18 @@ class ComponentBase {
 
  protected:
   /// Internal variables whose number depends on parameters (modal lines).
-  void AddVariable(VarDecl v) { vars_.push_back(std::move(v)); }
+  VarId AddVariable(VarDecl v) {
+    vars_.push_back(std::move(v));
+    return {static_cast<int>(vars_.size()) - 1};
+  }
 
  private:
   const Declaration* decl_;
   std::string name_;
   std::vector<VarDecl> vars_;
   std::vector<bool> connected_;
+  std::string path_;                             // JSON path of the instance (CheckAlternatives)
+  std::vector<std::string> given_alternatives_;  // the alternatives' parameters the netlist gave
 };
 
 template <typename Derived>

@@ -18,4 +18,10 @@ class SolverError : public std::runtime_error {
   explicit SolverError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A bug of ours, found by a check (a component's declaration or pattern). CLI exit code 1.
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& what) : std::logic_error(what) {}
+};
+
 }  // namespace hydromech::core

@@ -20,6 +20,10 @@ namespace {
 std::string PortName(const ComponentBase& c, int port) {
   return c.name() + "." + c.declaration().ports[port].name;
 }
+
+std::string LocalName(const ComponentBase& c, int k) {
+  return k < c.num_ports() ? "port " + c.declaration().ports[k].name : "variable " + c.vars()[k - c.num_ports()].name;
+}
 }  // namespace
 
 Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections)
@@ -90,6 +94,7 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
       port_node_[i][p] = static_cast<int>(node_ports_.size());
       node_ports_.push_back({PortRef{i, p}});
     }
+    c.CheckAlternatives();  // an alternative that is a signal input: now known
   }
   num_nodes_ = static_cast<int>(node_ports_.size());
 
@@ -169,11 +174,21 @@ void Network::BuildPattern() {
   std::vector<std::set<int>> cols(n);  // column -> rows
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
-    const LocalMap& m = maps_[i];
-    for (int r = 0; r < c.num_locals(); ++r) {
-      if (m.row[r] < 0) continue;
-      for (int k = 0; k < c.num_locals(); ++k) {
-        if (m.var[k] >= 0 && c.MayDepend(r, k)) cols[m.var[k]].insert(m.row[r]);
+    LocalMap& m = maps_[i];
+    const Pattern pattern = c.LocalPattern();
+    const int nl = c.num_locals();
+    m.weak.clear();
+    m.pos.assign(static_cast<size_t>(nl) * nl, kNoEntry);
+    for (int r = 0; r < nl; ++r) {
+      for (int k = 0; k < nl; ++k) {
+        if (pattern.IsWeak(r, k)) m.weak.push_back(r * nl + k);
+        if (m.row[r] < 0 || m.var[k] < 0) continue;
+        if (!pattern.May(r, k)) {
+          m.pos[r * nl + k] = kOutsidePattern;
+          continue;
+        }
+        cols[m.var[k]].insert(m.row[r]);
+        m.pos[r * nl + k] = kInPattern;
       }
     }
   }
@@ -184,18 +199,54 @@ void Network::BuildPattern() {
     col_ptr_[j + 1] = static_cast<Index>(row_index_.size());
   }
   for (int i = 0; i < num_instances(); ++i) {
-    const ComponentBase& c = *instances_[i].component;
     LocalMap& m = maps_[i];
-    const int nl = c.num_locals();
-    m.pos.assign(static_cast<size_t>(nl) * nl, -1);
+    const int nl = static_cast<int>(m.var.size());
     for (int r = 0; r < nl; ++r) {
-      if (m.row[r] < 0 || m.weight[r] == 0.0) continue;
       for (int k = 0; k < nl; ++k) {
+        Index& pos = m.pos[r * nl + k];
+        if (pos != kInPattern) continue;
+        if (m.weight[r] == 0.0) {
+          pos = kNoEntry;
+          continue;
+        }
         const int j = m.var[k];
-        if (j < 0 || !c.MayDepend(r, k)) continue;
         const auto begin = row_index_.begin() + col_ptr_[j];
         const auto end = row_index_.begin() + col_ptr_[j + 1];
-        m.pos[r * nl + k] = std::lower_bound(begin, end, m.row[r]) - row_index_.begin();
+        pos = std::lower_bound(begin, end, m.row[r]) - row_index_.begin();
+      }
+    }
+  }
+}
+
+bool Network::Weak(int i, int r, int k) const {
+  const LocalMap& m = maps_[i];
+  const int code = r * static_cast<int>(m.var.size()) + k;
+  return std::find(m.weak.begin(), m.weak.end(), code) != m.weak.end();
+}
+
+// An exact derivative outside a component's declared pattern would be dropped from the
+// Jacobian without a word: reject the component at the sampled points (an InternalError,
+// the component's bug).
+void Network::CheckDeclaredPatterns(const double* y, const double* yp) const {
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    const LocalMap& m = maps_[i];
+    const int nl = c.num_locals();
+    if (std::find(m.pos.begin(), m.pos.end(), kOutsidePattern) == m.pos.end()) continue;
+    Gather(i, y, yp);
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
+        c.EvalJets(0.0, false, nullptr, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
+                   jwork_.data(), jf_.data());
+        for (int r = 0; r < nl; ++r) {
+          for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
+            const double v = jf_[r].d[k - col0];
+            if (m.pos[r * nl + k] != kOutsidePattern || v == 0.0 || !std::isfinite(v)) continue;
+            throw InternalError(c.declaration().type + " (" + instances_[i].path + "): equation slot " +
+                                LocalName(c, r) + " depends on " + LocalName(c, k) + (pass == 0 ? "" : "'") +
+                                " outside its declared pattern (DeclarePattern)");
+          }
+        }
       }
     }
   }
@@ -276,6 +327,7 @@ void Network::ProbeStructure() {
       y[j] = base[j] + nominal_[j] * u(rng);
       yp[j] = nominal_[j] * u(rng);
     }
+    CheckDeclaredPatterns(y.data(), yp.data());
     for (int pass = 0; pass < 2; ++pass) {
       Jacobian(0.0, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, vals.data());
       for (int j = 0; j < n; ++j) {
@@ -350,7 +402,7 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
         const Index pos = m.pos[r * nl + k];
-        if (pos >= 0 && !c.WeakDependence(r, k)) strong[pos] = 1;
+        if (pos >= 0 && !Weak(i, r, k)) strong[pos] = 1;
       }
     }
   }
@@ -512,7 +564,7 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
             for (int r = np; r < nl && k < np; ++r) reads_across |= jcol[other.instance][static_cast<size_t>(r) * np + k] != 0.0;
           }
           // An algebraic internal variable in the through slot (a source's flow), not a state.
-          if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !o.WeakDependence(other.port, k)) {
+          if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !Weak(other.instance, other.port, k)) {
             through_from_internal |= jy[other.instance][row + k] != 0.0;
           }
         }

@@ -111,8 +111,14 @@ class Network {
     std::vector<int> var;        // local slot -> global variable (-1: none)
     std::vector<int> row;        // local equation slot -> global row (-1: none)
     std::vector<double> weight;  // count for physical through slots
-    std::vector<Index> pos;      // row-major local (r, c) -> CSC value index (-1: none)
+    std::vector<Index> pos;      // row-major local (r, c) -> CSC value index (or one of the codes below)
+    std::vector<int> weak;       // row-major codes r nl + c of the weak entries (Pattern::Weak)
   };
+  static constexpr Index kNoEntry = -1;         // no global row or column, or a zero weight
+  static constexpr Index kOutsidePattern = -2;  // the component declares no dependence
+  static constexpr Index kInPattern = -3;       // (while building) in the pattern, position not yet known
+  bool Weak(int i, int r, int k) const;
+  void CheckDeclaredPatterns(const double* y, const double* yp) const;
   void Gather(int i, const double* y, const double* yp) const;
   const double* ModesOf(int i, const Discrete* d) const {
     return d != nullptr && !d->modes.empty() ? d->modes.data() + mode_offset_[i] : nullptr;

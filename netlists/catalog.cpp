@@ -23,6 +23,34 @@ std::string Default(const core::ParamDecl& p) {
   return s.str();
 }
 
+// What values a parameter admits: its range, its allowed texts; "" when anything goes.
+std::string Admissible(const core::ParamDecl& p) {
+  std::string a = p.RangeText();
+  if (p.kind == core::ParamKind::kInteger) a = "whole" + (a.empty() ? std::string() : ", " + a);
+  for (size_t k = 0; k < p.allowed.size(); ++k) a += (k == 0 ? "" : " | ") + ("\"" + p.allowed[k] + "\"");
+  return a;
+}
+
+std::string KindName(core::ParamKind k) {
+  switch (k) {
+    case core::ParamKind::kReal: return "real";
+    case core::ParamKind::kInteger: return "integer";
+    case core::ParamKind::kText: return "text";
+    case core::ParamKind::kTable: return "table";
+  }
+  return "?";
+}
+
+std::string AlternativesText(const core::Declaration& d, const core::Alternatives& g) {
+  std::string s = g.required ? "give one of: " : "give at most one of: ";
+  for (size_t k = 0; k < g.sets.size(); ++k) {
+    s += k == 0 ? "" : "; ";
+    for (size_t m = 0; m < g.sets[k].size(); ++m) s += (m == 0 ? "" : " + ") + g.sets[k][m];
+  }
+  (void)d;
+  return s;
+}
+
 std::string PortKind(const core::PortDecl& p) {
   std::string k = core::DomainName(p.domain);
   if (core::IsPhysical(p.domain)) {
@@ -83,8 +111,11 @@ std::string CatalogText(const core::Registry& registry, const std::string& libra
     for (const core::PortDecl& p : d.ports) s << "    " << p.name << "  " << PortKind(p) << "  " << p.doc << "\n";
     if (!d.params.empty()) s << "  parameters:\n";
     for (const core::ParamDecl& p : d.params) {
-      s << "    " << p.name << " [" << (p.unit.empty() ? "-" : p.unit) << "] = " << Default(p) << "  " << p.doc << "\n";
+      const std::string a = Admissible(p);
+      s << "    " << p.name << " [" << (p.unit.empty() ? "-" : p.unit) << "] = " << Default(p)
+        << (a.empty() ? "" : " in " + a) << "  " << p.doc << "\n";
     }
+    for (const core::Alternatives& g : d.alternatives) s << "    (" << AlternativesText(d, g) << ")\n";
     if (!d.vars.empty()) s << "  variables:\n";
     for (const core::VarDecl& v : d.vars) s << "    " << v.name << " [" << v.unit << "]  " << v.doc << "\n";
     if (d.uses_fluid) s << "  uses the netlist's fluid (\"fluid\": name)\n";
@@ -121,14 +152,18 @@ std::string CatalogJson(const core::Registry& registry, const std::string& libra
     c["parameters"] = nlohmann::ordered_json::array();
     for (const core::ParamDecl& p : d.params) {
       nlohmann::ordered_json j{{"name", p.name}, {"unit", p.unit}, {"doc", p.doc}};
-      j["kind"] = p.kind == core::ParamKind::kReal ? "real" : p.kind == core::ParamKind::kText ? "text" : "table";
-      if (p.kind == core::ParamKind::kReal && !std::isnan(p.default_value)) j["default"] = p.default_value;
+      j["kind"] = KindName(p.kind);
+      const bool number = p.kind == core::ParamKind::kReal || p.kind == core::ParamKind::kInteger;
+      if (number && !std::isnan(p.default_value)) j["default"] = p.default_value;
       if (p.kind == core::ParamKind::kText && !p.default_text.empty()) j["default"] = p.default_text;
       j["required"] = Default(p) == "required";
-      if (std::isfinite(p.lo)) j["min"] = p.lo;
-      if (std::isfinite(p.hi)) j["max"] = p.hi;
+      if (std::isfinite(p.lo)) j[p.lo_open ? "above" : "min"] = p.lo;
+      if (std::isfinite(p.hi)) j[p.hi_open ? "below" : "max"] = p.hi;
+      if (!p.allowed.empty()) j["allowed"] = p.allowed;
       c["parameters"].push_back(j);
     }
+    c["alternatives"] = nlohmann::ordered_json::array();
+    for (const core::Alternatives& g : d.alternatives) c["alternatives"].push_back({{"sets", g.sets}, {"required", g.required}});
     c["variables"] = nlohmann::ordered_json::array();
     for (const core::VarDecl& v : d.vars) {
       c["variables"].push_back({{"name", v.name}, {"unit", v.unit}, {"doc", v.doc}, {"nominal", v.nominal}});
@@ -165,11 +200,12 @@ std::string CatalogMarkdown(const core::Registry& registry, const std::string& l
     s << "| port | domain | description |\n|---|---|---|\n";
     for (const core::PortDecl& p : d.ports) s << "| `" << p.name << "` | " << PortKind(p) << " | " << p.doc << " |\n";
     if (!d.params.empty()) {
-      s << "\n| parameter | unit | default | description |\n|---|---|---|---|\n";
+      s << "\n| parameter | unit | default | admissible | description |\n|---|---|---|---|---|\n";
       for (const core::ParamDecl& p : d.params) {
-        s << "| `" << p.name << "` | " << (p.unit.empty() ? "-" : p.unit) << " | " << Default(p) << " | " << p.doc
-          << " |\n";
+        s << "| `" << p.name << "` | " << (p.unit.empty() ? "-" : p.unit) << " | " << Default(p) << " | "
+          << Admissible(p) << " | " << p.doc << " |\n";
       }
+      for (const core::Alternatives& g : d.alternatives) s << "\nParameters: " << AlternativesText(d, g) << ".\n";
     }
     if (!d.vars.empty()) {
       s << "\n| variable | unit | description |\n|---|---|---|\n";

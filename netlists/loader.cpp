@@ -268,7 +268,8 @@ struct Builder {
         continue;
       }
       switch (d->kind) {
-        case core::ParamKind::kReal: given.reals[pname] = RealValue(pval, ppath, scope, d->unit); break;
+        case core::ParamKind::kReal:
+        case core::ParamKind::kInteger: given.reals[pname] = RealValue(pval, ppath, scope, d->unit); break;
         case core::ParamKind::kText: given.texts[pname] = ExpectString(pval, ppath); break;
         case core::ParamKind::kTable: given.tables[pname] = TableValue(pval, ppath, scope); break;
       }

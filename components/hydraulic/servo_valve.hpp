@@ -54,14 +54,6 @@ SpoolAreas<T> ServoSpoolAreas(const T& x, double w, double x0, double k, double 
 /// measured at x = x0 (4.10, 4.11): k = sqrt(r/(1-r))/2 - 1; positive only for r > 0.8 (4.12).
 double ServoLeakageCoefficient(double r);
 
-namespace detail {
-// Non-negative unless said otherwise.
-inline core::ParamDecl OptionalReal(const char* name, const char* unit, const char* doc, double lo = 0.0,
-                                    double hi = core::kInf) {
-  return core::OptionalReal(name, unit, doc, lo, hi);
-}
-}  // namespace detail
-
 /// hydraulic.ServoValve: 4-way critical-centre servo valve (thesis section 3.3.1,
 /// spec section 5).
 ///
@@ -76,7 +68,7 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 /// normalised input current I/I_rated; internal states x_spool, v_spool; the output x
 /// is the spool position.
 ///
-/// Parameterisation (each pair: give exactly one):
+/// Parameterisation (each pair: give exactly one; the core checks the alternatives):
 ///   w directly, or from the rating (4.2-4.7): w = sqrt(2) Q_rated (I_rated/I_lin) /
 ///     (Cd sqrt(2/rho) sqrt(dp_rated)), Q_rated measured with the actuator ports
 ///     short-circuited at dp_rated across the valve (70 bar by convention), I_lin the
@@ -97,42 +89,65 @@ inline core::ParamDecl OptionalReal(const char* name, const char* unit, const ch
 /// = 0.8178 instead of 0.82 for table 4.6): see tests/components/servo_valve_test.cpp.
 class ServoValve final : public core::Component<ServoValve> {
  public:
-  enum { kP, kT, kA, kB, kU, kX };
-  enum { kSpool, kSpoolVelocity };  // internal variables
+  static constexpr core::HydraulicPort kP{0, "P", "supply"};
+  static constexpr core::HydraulicPort kT{1, "T", "tank (return)"};
+  static constexpr core::HydraulicPort kA{2, "A", "actuator port A (opened from P for x > 0)"};
+  static constexpr core::HydraulicPort kB{3, "B", "actuator port B (opened from P for x < 0)"};
+  static constexpr core::SignalIn kU{4, "u", "normalised input current I/I_rated"};
+  static constexpr core::SignalOut kX{5, "x", "spool position (normalised)"};
+  static constexpr core::Var kSpool{0, "x_spool", "1", "spool position", 0.1};
+  static constexpr core::Var kSpoolVelocity{1, "v_spool", "1/s", "spool velocity", 10.0};
+  static constexpr core::ModeId kOpenA{0, "open_A", "1 while x > 0 (P -> A, B -> T on the x >= 0 branch of 3.119)"};
+
+  static inline const core::RealParam kW =
+      core::Real("w", "m^2", "area gradient: area per unit normalised spool position").Positive().Optional();
+  static inline const core::RealParam kQRated =
+      core::Real("Q_rated", "m^3/s", "rated flow, ports A-B short-circuited (4.3)").Positive().Optional();
+  static inline const core::RealParam kIRated = core::Real("I_rated", "A", "rated current (table 4.5)").Positive().Optional();
+  static inline const core::RealParam kILin =
+      core::Real("I_lin", "A", "linearised rated current I*_rated (4.2)").Positive().Optional();
+  static inline const core::RealParam kDpRated =
+      core::Real("dp_rated", "Pa", "valve pressure drop at which Q_rated is measured").Default(70e5).Positive();
+  static inline const core::RealParam kX0 =
+      core::Real("x0", "1", "minimum spool opening (leakage)").Positive().Optional();
+  static inline const core::RealParam kQS0 =
+      core::Real("QS0", "m^3/s", "null (x = 0) leakage flow with blocked ports (4.8)").Positive().Optional();
+  static inline const core::RealParam kDpQS0 =
+      core::Real("dp_QS0", "Pa", "supply-return pressure at which QS0 is given").Positive().Optional();
+  static inline const core::RealParam kK = core::Real("k", "1", "leakage coefficient of (3.119)").NonNegative().Optional();
+  // k = sqrt(r/(1-r))/2 - 1 is positive only for r > 0.8 (4.12).
+  static inline const core::RealParam kPAx0 =
+      core::Real("PA_x0", "1", "blocked-port pressure ratio at x = x0 (4.11)").Above(0.8).Below(1.0).Optional();
+  static inline const core::RealParam kCd =
+      core::Real("Cd", "1", "discharge coefficient (table 4.6)").Default(0.63).Positive().AtMost(1.0);
+  static inline const core::RealParam kDelta =
+      core::Real("delta", "1", "laminar flow coefficient (table 4.6)").Default(0.10).Positive();
+  static inline const core::RealParam kW0 = core::Real("w0", "rad/s", "spool natural frequency").Positive();
+  static inline const core::RealParam kZeta = core::Real("zeta", "1", "spool damping ratio").NonNegative();
+  static inline const core::RealParam kU0 = core::Real("u0", "1", "input offset (mechanical + electrical)").Default(0.0);
+  static inline const core::RealParam kXSmooth =
+      core::Real("x_smooth", "1", "half width of a C1 blend of the area branches at x = 0 (0: exact, an event)")
+          .Default(0.0)
+          .NonNegative();
+  static inline const core::RealParam kVBlocked =
+      core::Real("V_blocked", "m^3", "dead volume of an actuator port left unconnected (blocked by a plug)")
+          .Default(1e-6)
+          .NonNegative();
+
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.ServoValve",
       .doc = "4-way critical-centre servo valve (3.119/3.120 with leakage, erratum 1), each path the "
              "laminar-turbulent orifice (3.99); port flows (3.114); spool x'' = -w0^2 x - 2 zeta w0 x' + "
              "w0^2 (u + u0) (3.129, 3.167b), output x = spool position. Give w or the rating "
              "(Q_rated, I_rated, I_lin, dp_rated; 4.2-4.7), x0 or (QS0, dp_QS0) (4.8), k or PA_x0 (4.11).",
-      .ports = {{"P", core::Domain::kHydraulic, "supply"},
-                {"T", core::Domain::kHydraulic, "tank (return)"},
-                {"A", core::Domain::kHydraulic, "actuator port A (opened from P for x > 0)"},
-                {"B", core::Domain::kHydraulic, "actuator port B (opened from P for x < 0)"},
-                {"u", core::Domain::kSignalIn, "normalised input current I/I_rated"},
-                {"x", core::Domain::kSignalOut, "spool position (normalised)"}},
-      .params = {detail::OptionalReal("w", "m^2", "area gradient: area per unit normalised spool position"),
-                 detail::OptionalReal("Q_rated", "m^3/s", "rated flow, ports A-B short-circuited (4.3)"),
-                 detail::OptionalReal("I_rated", "A", "rated current (table 4.5)"),
-                 detail::OptionalReal("I_lin", "A", "linearised rated current I*_rated (4.2)"),
-                 {"dp_rated", "Pa", "valve pressure drop at which Q_rated is measured", 70e5, 0.0},
-                 detail::OptionalReal("x0", "1", "minimum spool opening (leakage), > 0"),
-                 detail::OptionalReal("QS0", "m^3/s", "null (x = 0) leakage flow with blocked ports (4.8)"),
-                 detail::OptionalReal("dp_QS0", "Pa", "supply-return pressure at which QS0 is given"),
-                 detail::OptionalReal("k", "1", "leakage coefficient of (3.119)"),
-                 detail::OptionalReal("PA_x0", "1", "blocked-port pressure ratio at x = x0 (4.11), in (0.8, 1)"),
-                 {"Cd", "1", "discharge coefficient (table 4.6)", 0.63, 0.0, 1.0},
-                 {"delta", "1", "laminar flow coefficient (table 4.6)", 0.10, 0.0, core::kInf},
-                 {"w0", "rad/s", "spool natural frequency", core::kRequired, 0.0},
-                 {"zeta", "1", "spool damping ratio", core::kRequired, 0.0},
-                 {"u0", "1", "input offset (mechanical + electrical)", 0.0},
-                 {"x_smooth", "1", "half width of a C1 blend of the area branches at x = 0 (0: exact, an event)",
-                  0.0, 0.0},
-                 {"V_blocked", "m^3", "dead volume of an actuator port left unconnected (blocked by a plug)", 1e-6,
-                  0.0}},
-      .vars = {{"x_spool", "1", "spool position", 0.1}, {"v_spool", "1/s", "spool velocity", 10.0}},
+      .ports = {kP, kT, kA, kB, kU, kX},
+      .params = {kW, kQRated, kIRated, kILin, kDpRated, kX0, kQS0, kDpQS0, kK, kPAx0, kCd, kDelta, kW0, kZeta, kU0,
+                 kXSmooth, kVBlocked},
+      .vars = {kSpool, kSpoolVelocity},
       .uses_fluid = true,
-      .modes = {{"open_A", "1 while x > 0 (P -> A, B -> T on the x >= 0 branch of 3.119)"}}};
+      .modes = {kOpenA},
+      .alternatives = {core::OneOf({{"w"}, {"Q_rated", "I_rated", "I_lin"}}), core::OneOf({{"x0"}, {"QS0", "dp_QS0"}}),
+                       core::OneOf({{"k"}, {"PA_x0"}})}};
 
   explicit ServoValve(const core::Parameters& p);
 
@@ -144,31 +159,31 @@ class ServoValve final : public core::Component<ServoValve> {
     if (x_smooth_ > 0.0) {
       a = ServoSpoolAreas(xs, w_, x0_, k_, x_smooth_);
     } else {
-      const bool open_a = x.Switch(0, xs);
+      const bool open_a = x.Switch(kOpenA, xs);
       a = {ServoSupplyAreaBranch(xs, w_, x0_, k_, open_a), ServoSupplyAreaBranch(T(-xs), w_, x0_, k_, !open_a)};
     }
     if (x.guards_only()) return;
-    const T q_sa = Flow(x.across(kP) - x.across(kA), a.sa);
-    const T q_at = Flow(x.across(kA) - x.across(kT), a.at);
-    const T q_pb = Flow(x.across(kP) - x.across(kB), a.at);
-    const T q_bt = Flow(x.across(kB) - x.across(kT), a.sa);
-    eq.through(kP) = q_sa + q_pb;
-    eq.through(kT) = -(q_at + q_bt);
-    eq.through(kA) = q_at - q_sa;
-    eq.through(kB) = q_bt - q_pb;
+    const T q_sa = Flow(x.p(kP) - x.p(kA), a.sa);
+    const T q_at = Flow(x.p(kA) - x.p(kT), a.at);
+    const T q_pb = Flow(x.p(kP) - x.p(kB), a.at);
+    const T q_bt = Flow(x.p(kB) - x.p(kT), a.sa);
+    eq.flow(kP) = q_sa + q_pb;
+    eq.flow(kT) = -(q_at + q_bt);
+    eq.flow(kA) = q_at - q_sa;
+    eq.flow(kB) = q_bt - q_pb;
     // A plugged port is a small cavity: without it its pressure is algebraic, balanced
     // between a wide and a nearly closed orifice, and IDA's Newton fails on it.
-    if (!Connected(kA)) eq.through(kA) += BlockedCapacitance(x.across(kA)) * x.across_dot(kA);
-    if (!Connected(kB)) eq.through(kB) += BlockedCapacitance(x.across(kB)) * x.across_dot(kB);
-    eq.output(kX) = x.in(kX) - xs;
+    if (!Connected(kA)) eq.flow(kA) += BlockedCapacitance(x.p(kA)) * x.p_dot(kA);
+    if (!Connected(kB)) eq.flow(kB) += BlockedCapacitance(x.p(kB)) * x.p_dot(kB);
+    eq.output(kX) = x.out(kX) - xs;
     // Scaled by 1/w0 and 1/w0^2: entries times the nominals (0.1, 10 1/s) of order 0.1-1.
     eq.internal(kSpool) = (x.var_dot(kSpool) - vs) / w0_;
     eq.internal(kSpoolVelocity) =
         (x.var_dot(kSpoolVelocity) + 2.0 * zeta_ * w0_ * vs) / (w0_ * w0_) + xs - (x.in(kU) + u0_);
   }
-  bool MayDepend(int r, int c) const override;
+  void DeclarePattern(core::Pattern& p) const override;
   bool UsesModes() const override { return x_smooth_ == 0.0; }
-  double OutputNominal(int) const override { return kDeclaration.vars[kSpool].nominal; }
+  double OutputNominal(int) const override { return kSpool.nominal; }
 
   double w() const { return w_; }
   double x0() const { return x0_; }

@@ -9,21 +9,23 @@ namespace hydromech::hydraulic {
 /// Port: a (pressure p [Pa], flow q [m^3/s], positive into the volume).
 class Volume final : public core::Component<Volume> {
  public:
+  static constexpr core::HydraulicPort kA{0, "a", "connection"};
+  static inline const core::RealParam kV = core::Real("V", "m^3", "fluid volume").Positive();
+  static inline const core::RealParam kP0 = core::Real("p0", "Pa", "start pressure (init given)").Optional();
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Volume",
       .doc = "Lumped volume: (V / beta_e(p)) dp/dt = q (3.107), beta_e of the fluid (3.49).",
-      .ports = {{"a", core::Domain::kHydraulic, "connection"}},
-      .params = {{"V", "m^3", "fluid volume", core::kRequired, 0.0},
-                 core::OptionalReal("p0", "Pa", "start pressure (init given)")},
+      .ports = {kA},
+      .params = {kV, kP0},
       .uses_fluid = true};
 
   explicit Volume(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.through(0) = V_ / fluid_.EffectiveBulkModulus(x.across(0)) * x.across_dot(0);
+    eq.flow(kA) = V_ / fluid_.EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
   }
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override { s.p(kA) = p0_; }  // NaN when not given: no opinion
 
  private:
   double V_;

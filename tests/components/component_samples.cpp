@@ -1,152 +1,20 @@
 #include "component_samples.hpp"
 
-#include <limits>
+#include <stdexcept>
 
 namespace hydromech::testing {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}  // namespace
-
-const std::map<std::string, std::vector<ComponentSample>>& ComponentSamples() {
-  static const std::map<std::string, std::vector<ComponentSample>> kSamples = {
-      {"hydraulic.PressureSource", {{{{{"p", 1e6}}, {}, {}}}}},
-      {"hydraulic.Tank", {{{{{"p", 1e5}}, {}, {}}}}},
-      {"hydraulic.Volume", {{{{{"V", 1e-3}}, {}, {}}}}},
-      {"hydraulic.LaminarRestriction", {{{{{"G", 1e-11}}, {}, {}}}, {{{{"L", 2.0}, {"d", 0.01}}, {}, {}}}}},
-      {"hydraulic.FlowSource", {{{{{"q", 1e-4}}, {}, {}}}}},
-      {"hydraulic.ModalLine",
-       {{{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}}, {}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}, {"end_compliance", 1.0}}, {{"form", "QP"}, {"friction", "linear"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}, {"end_compliance", 1.0}}, {{"form", "PP"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QQ"}, {"friction", "lossless"}}, {}}},
-        {{{{"L", 5.0}, {"r", 0.004}, {"N", 3.0}, {"beta", 1.2e9}}, {{"form", "QQ"}}, {}}}}},
-      {"hydraulic.LumpedLine",
-       {{{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}}, {}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}, {"nu", 1e-7}}, {{"form", "PP"}, {"friction", "turbulent"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QQ"}, {"unsteady", "trikha"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QP"}}, {}}}}},
-      {"hydraulic.Orifice", {{{{{"d", 1e-3}}, {}, {}}}, {{{{"A", 1e-6}, {"Cd", 0.7}, {"delta", 0.2}}, {}, {}}}}},
-      {"hydraulic.Accumulator",
-       {{{{{"V0", 1e-3}, {"p_pre", 50e5}}, {}, {}}, {{1, {-0.01, 0.97}}}},
-        {{{{"V0", 1e-3}, {"p_pre", 50e5}, {"G_in", 1e-9}, {"tau_th", 1.0}}, {}, {}}, {{1, {-0.01, 0.9}}, {2, {0.5, 1.5}}}},
-        {{{{"V0", 4e-3}, {"p_pre", 90e5}, {"n", 1.0}, {"V_dead", 1e-3}, {"K_s", 1e13}}, {}, {}}, {{1, {-0.5, 3.2}}}},
-        // Exact stops (events): V_L on both sides of the empty (0) and full (V_C) stops.
-        {{{{"V0", 1e-3}, {"p_pre", 50e5}, {"stop_width", 0.0}}, {}, {}}, {{1, {-0.2, 1.2}}}},
-        {{{{"V0", 1e-3}, {"p_pre", 50e5}, {"stop_width", 0.0}, {"G_in", 1e-9}, {"tau_th", 1.0}}, {}, {}},
-         {{1, {-0.2, 1.2}}, {2, {0.5, 1.5}}}},
-        // Wide C1 stops (stop_width 0.1 of V_C): random V_L lands inside the smoothing.
-        {{{{"V0", 1e-3}, {"p_pre", 50e5}, {"stop_width", 0.1}}, {}, {}}, {{1, {-0.15, 1.1}}}}}},
-      {"hydraulic.ReliefValve",
-       {{{{{"p_crack", 100e5}, {"q_nom", 6.67e-4}}, {}, {}}, {{0, {0.0, 300.0}}, {1, {0.0, 5.0}}, {2, {90e5, 110e5}}}},
-        {{{{"p_crack", 60e5}, {"p_full", 66e5}, {"A_max", 1e-5}}, {{"control", "gauge"}}, {}},
-         {{0, {0.0, 100.0}}, {1, {0.0, 5.0}}, {2, {50e5, 70e5}}}},
-        {{{{"p_crack", 100e5}, {"q_nom", 6.67e-4}, {"f", 0.0}}, {}, {}},
-         {{0, {90.0, 115.0}}, {1, {0.0, 5.0}}, {2, {95e5, 105e5}}}},
-        {{{{"p_crack", 100e5}, {"q_nom", 6.67e-4}, {"f", 0.5}}, {}, {}},
-         {{0, {95.0, 110.0}}, {1, {0.0, 2.0}}, {2, {99e5, 101e5}}}}}},
-      {"hydraulic.ReliefValveDynamic",
-       {{{{{"d_s", 8e-3}, {"p_crack", 100e5}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}, {"K_ff", 0.4}}, {}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {90e5, 110e5}}, {3, {-0.1, 1.2}}}},
-        {{{{"d_s", 8e-3}, {"p_crack", 100e5}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}, {"alpha", 0.5}, {"b", 20.0}},
-          {},
-          {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {90e5, 110e5}}, {3, {-0.1, 1.2}}}},
-        {{{{"d_s", 8e-3}, {"p_crack", 100e5}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}, {"stop_width", 0.0}}, {}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {90e5, 110e5}}, {3, {-0.3, 1.3}}}},
-        {{{{"d_s", 8e-3}, {"p_crack", 100e5}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}, {"stop_width", 0.1}}, {}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {90e5, 110e5}}, {3, {-0.1, 1.1}}}}}},
-      {"hydraulic.CheckValve",
-       {{{{{"d", 5e-3}}, {}, {}}, {{0, {-5.0, 5.0}}, {1, {-5.0, 5.0}}}},
-        {{{{"d", 5e-3}, {"f", 0.0}}, {}, {}}, {{0, {-1.0, 3.0}}, {1, {0.0, 1.0}}}},
-        // Wide smoothing (f = 0.5): the quadratic blends cover half of the opening range.
-        {{{{"d", 5e-3}, {"f", 0.5}}, {}, {}}, {{0, {0.3, 2.0}}, {1, {0.0, 0.2}}}}}},
-      {"hydraulic.DirectionalValve22",
-       {{{{{"q_nom", 6.67e-4}}, {}, {}}, {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.0, 1.0}}, {3, {-0.1, 1.1}}}},
-        {{{{"A_max", 1e-5}, {"overlap", 0.2}}, {{"normally", "open"}, {"actuator", "ramp"}}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.0, 1.0}}, {3, {-0.1, 1.1}}}},
-        {{{{"q_nom", 6.67e-4}, {"f", 0.0}}, {}, {}}, {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.0, 1.0}}, {3, {-0.2, 1.2}}}},
-        {{{{"A_max", 1e-5}, {"overlap", 0.2}, {"f", 0.0}}, {{"normally", "open"}, {"actuator", "ramp"}}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.0, 1.0}}, {3, {-0.2, 1.2}}}}}},
-      {"hydraulic.FlowControlValve",
-       {{{{{"q_set", 1.67e-4}, {"A_c_max", 0.1}}, {}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.02, 0.05}}, {3, {-10.0, 20.0}}}},
-        {{{{"A_o", 5e-6}, {"A_c_max", 0.1}, {"dp_set", 3e5}}, {}, {}},
-         {{0, {50.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.02, 0.05}}, {3, {0.0, 20.0}}}},
-        // The C1 clamp (f > 0) with the metering drop across the regulation range.
-        {{{{"A_o", 5e-6}, {"A_c_max", 0.1}, {"dp_set", 3e5}, {"f", 0.5}}, {}, {}},
-         {{0, {50.0, 200.0}}, {1, {0.0, 5.0}}, {2, {0.02, 0.05}}, {3, {2.8, 3.8}}}}}},
-      {"hydraulic.Pump",
-       {{{{{"q_max", 6.67e-4}, {"p_set", 150e5}}, {}, {}},
-         {{0, {0.0, 200.0}}, {1, {0.0, 2.0}}, {2, {0.0, 1.0}}, {3, {0.0, 1.0}}}},
-        {{{{"q_max", 6.67e-4}, {"p_set", 150e5}, {"tau", 0.05}, {"G_leak", 1e-12}}, {}, {}},
-         {{0, {130.0, 160.0}}, {1, {0.0, 2.0}}, {2, {0.0, 1.0}}, {3, {0.0, 1.0}}}},
-        {{{{"q_max", 6.67e-4}, {"p_set", 150e5}, {"tau", 0.05}, {"f", 0.0}}, {}, {}},
-         {{0, {140.0, 155.0}}, {1, {0.0, 2.0}}, {2, {0.0, 1.0}}, {3, {0.0, 1.0}}}},
-        {{{{"q_max", 6.67e-4}, {"p_set", 150e5}, {"f", 0.5}}, {}, {}},
-         {{0, {143.0, 152.0}}, {1, {0.0, 1.0}}, {2, {0.0, 1.0}}, {3, {0.0, 1.0}}}}}},
-      {"mechanical.Fixed", {{{{{"s0", 0.01}}, {}, {}}}}},
-      {"mechanical.Mass", {{{{{"m", 43.0}}, {}, {}}}}},
-      {"mechanical.Spring", {{{{{"c", 5e6}, {"s_rel0", 1e-3}}, {}, {}}}}},
-      {"mechanical.Damper", {{{{{"d", 1e3}}, {}, {}}}}},
-      {"mechanical.ForceSource", {{{{{"F", 100.0}}, {}, {}}}}},
-      {"mechanical.TorqueSource", {{{{{"tau", 100.0}}, {}, {}}}}},
-      {"mechanical.DiscSpringStack",
-       {{{{{"Do", 0.125}, {"Di", 0.064}, {"h0", 2.6e-3}, {"t", 8e-3}, {"Nd", 9.0}, {"F_pre", 75.6e3}}, {}, {}}},
-        {{{{"Do", 0.125}, {"Di", 0.064}, {"h0", 2.6e-3}, {"t", 8e-3}, {"Nd", 9.0}, {"s_pre", 1e-3}, {"wR", 0.04},
-           {"v_eps", 1e-3}},
-          {{"friction_model", "tanh"}},
-          {}}},
-        {{{{"Do", 0.125}, {"Di", 0.064}, {"h0", 2.6e-3}, {"t", 8e-3}, {"Nd", 9.0}, {"s_pre", 1e-3}, {"wR", 0.04},
-           {"v_eps", 1e-3}},
-          {},
-          {}}}}},
-      {"mechanical.BrakeLining", {{{{{"F_pre", 75.6e3}}, {}, {}}}, {{{{"eps_pre", 0.0}}, {}, {}}}}},
-      {"mechanical.HardStop", {{{{{"K", 1e10}, {"s_stop", -1e-3}, {"d", 1e5}}, {}, {}}},
-                               {{{{"K", 1e8}, {"side", 1.0}}, {}, {}}}}},
-      {"mechanical.Gap", {{{{{"play", 2e-3}, {"K", 1e9}, {"d", 1e4}}, {}, {}}}}},
-      {"mechanical.Friction",
-       {{{{{"Fc", 500.0}, {"v_eps", 1e-3}}, {}, {}}, {}, {{0, {-1.0, 0.0, 1.0, kNaN}}, {1, {-2e-3, 0.0, 2e-3}}}, {1}},
-        {{{{"Fc", 500.0}, {"Fs", 600.0}, {"k_stick", 2e5}, {"d_stick", 1e4}}, {}, {}},
-         {},
-         {{0, {-1.0, 0.0, 1.0, kNaN}}, {1, {-2e-3, 0.0, 2e-3}}},
-         {1}}}},
-      {"mechanical.Inertia", {{{{{"J", 10.0}}, {}, {}}}}},
-      {"hydraulic.Piston", {{{{{"A", 74.6e-4}, {"direction", -1.0}}, {}, {}}}}},
-      {"hydraulic.Chamber", {{{{{"A", 74.6e-4}, {"direction", -1.0}, {"V_dead", 1e-5}}, {}, {}}},
-                             {{{{"A", 74.6e-4}, {"V_dead", 0.0}}, {}, {}}}}},
-      {"brake.Disc",
-       {{{{{"mu", 0.4}, {"DB", 3.0}}, {}, {}}, {}, {{0, {-1.0, 0.0, 1.0, kNaN}}, {1, {-1.0, 0.0, 1.0}}}, {1}},
-        // Clamping forces up to 20 kN against a soft stick: the torque on both sides of the capacity.
-        {{{{"mu", 0.4}, {"mu_s", 0.5}, {"DB", 3.0}, {"k_stick", 1e4}, {"d_stick", 1e3}}, {}, {}},
-         {{1, {-0.1e4, 2e4}}},
-         {{0, {-1.0, 0.0, 1.0, kNaN}}, {1, {-1.0, 0.0, 1.0}}},
-         {1}}}},
-      {"signal.Constant", {{{{{"k", 2.0}}, {}, {}}}}},
-      {"signal.Step", {{{{{"t_step", 0.5}}, {}, {}}}}},
-      {"signal.Table", {{{{}, {{"interpolation", "linear"}}, {{"points", {{0.0, 1.0}, {1.0, 2.0}}}}}, {}}}},
-      {"hydraulic.ServoValve",
-       {{{{{"w", 14.3e-6}, {"x0", 0.0165}, {"PA_x0", 0.82}, {"w0", 160.0}, {"zeta", 0.6}, {"u0", -0.02}}, {}, {}}},
-        {{{{"Q_rated", 40.0 / 60000.0}, {"I_rated", 0.3}, {"I_lin", 0.249}, {"QS0", 1.0 / 60000.0}, {"dp_QS0", 210e5},
-           {"k", 0.5}, {"w0", 100.0}, {"zeta", 0.7}, {"Cd", 0.611}, {"delta", 0.137}},
-          {},
-          {}}},
-        {{{{"w", 14.3e-6}, {"x0", 0.0165}, {"PA_x0", 0.82}, {"w0", 160.0}, {"zeta", 0.6}, {"x_smooth", 0.005}}, {}, {}},
-         {{6, {-0.1, 0.1}}}}}},
-      {"signal.Sine", {{{{{"frequency", 2.0}, {"amplitude", 3.0}, {"phase", 0.3}, {"offset", 1.0}}, {}, {}}}}},
-      {"signal.Square", {{{{{"frequency", 1.0}, {"duty", 0.3}}, {}, {}}}}},
-      {"signal.Triangle", {{{{{"frequency", 1.5}, {"t_start", 0.2}}, {}, {}}}}},
-      {"signal.Ramp", {{{{{"duration", 1.0}, {"height", 2.0}}, {}, {}}}}},
-      {"signal.Gain", {{{{{"k", 2.5}}, {}, {}}}}},
-      {"signal.Sum", {{{{}, {{"signs", "+-"}}, {}}}, {{{}, {{"signs", "+-+-"}}, {}}}}},
-      {"signal.Saturation", {{{{{"lower", -1.0}, {"upper", 1.0}}, {}, {}}}}},
-      {"signal.PID",
-       {{{{{"kp", 2.0}, {"ki", 1.0}, {"kd", 0.1}, {"Tf", 0.01}, {"y_min", -1.0}, {"y_max", 1.0}}, {}, {}}},
-        {{{{"kp", 1.0}, {"I0", 0.5}}, {}, {}}}}},
-      {"sensor.Pressure", {{{{}, {}, {}}}}},
-      {"sensor.Position", {{{{}, {}, {}}}}},
-      {"sensor.Force", {{{{}, {}, {}}}}},
-  };
+const SampleMap& ComponentSamples() {
+  static const SampleMap kSamples = [] {
+    SampleMap all;
+    for (SampleMap part : {HydraulicSamples(), LineSamples(), MechanicalSamples(), SignalSamples(),
+                           SensorAndBrakeSamples()}) {
+      for (auto& [type, samples] : part) {
+        if (!all.emplace(type, std::move(samples)).second) throw std::logic_error("two sample lists for " + type);
+      }
+    }
+    return all;
+  }();
   return kSamples;
 }
 

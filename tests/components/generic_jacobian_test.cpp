@@ -1,7 +1,7 @@
 // The generic tests every registered component type gets: the AD Jacobian
 // equals central finite differences at random admissible points (relative
 // 1e-6; where the step 1e-6 falls short inside a narrow C1 smoothing zone, their
-// Richardson extrapolation), and the declared local sparsity (MayDepend) contains
+// Richardson extrapolation), and the declared local sparsity (DeclarePattern) contains
 // every nonzero.
 // Each sample is evaluated
 //  - in every connection of its ports that the component accepts (Start): all
@@ -51,7 +51,7 @@ bool Unread(const core::ComponentBase& c, int k) { return k < c.num_ports() && I
 
 TEST(GenericComponentTest, EveryTypeHasASample) {
   for (const auto& [type, entry] : DefaultRegistry().entries()) {
-    EXPECT_TRUE(testing::ComponentSamples().count(type)) << type << ": add a sample to component_samples.cpp";
+    EXPECT_TRUE(testing::ComponentSamples().count(type)) << type << ": add a sample to tests/components/samples_*.cpp";
   }
 }
 
@@ -78,12 +78,13 @@ std::vector<std::vector<bool>> Connections(const core::ComponentBase& c) {
 }
 
 /// Connects as given; false when the component rejects it where the network would
-/// (Start: "connect the signal input 'area'", a Sum's inputs must match its signs).
+/// (an alternative "A, or d, or the input area" left open; a Sum's inputs must match its signs).
 bool Connect(core::ComponentBase& c, const std::vector<bool>& connected) {
   for (int p = 0; p < c.num_ports(); ++p) c.SetConnected(p, connected[p]);
   std::vector<double> y(c.num_locals()), yp(c.num_locals());
   try {
-    c.Start(y.data(), yp.data());
+    c.CheckAlternatives();
+    c.StartInto(y.data(), yp.data());
   } catch (const core::InputError&) {
     return false;
   }
@@ -200,6 +201,7 @@ std::vector<double> Differences(const core::ComponentBase& c, const Where& w, st
 void ExpectJacobianMatches(const std::string& type, const core::ComponentBase& c, const Where& w,
                            const std::vector<double>& y, const std::vector<double>& yp) {
   const int n = c.num_locals();
+  const core::Pattern pattern = c.LocalPattern();
   std::vector<double> f(n), size;
   std::vector<core::Jet> work(2 * n), jf(n);
   c.EvalResidual(w.t, w.left, w.modes, y.data(), yp.data(), f.data());
@@ -224,7 +226,7 @@ void ExpectJacobianMatches(const std::string& type, const core::ComponentBase& c
         EXPECT_NEAR(ad, fd, 1e-6 * std::abs(fd) + floor)
             << type << (pass == 0 ? " dF/dy" : " dF/dy'") << " row " << r << " col " << col << ", " << w.what;
         if (ad != 0.0) {
-          EXPECT_TRUE(c.MayDepend(r, col)) << type << ": nonzero outside the declared pattern at (" << r << ", " << col
+          EXPECT_TRUE(pattern.May(r, col)) << type << ": nonzero outside the declared pattern at (" << r << ", " << col
                                            << "), " << w.what;
         }
         if (Unread(c, col)) {
@@ -239,8 +241,7 @@ void ExpectJacobianMatches(const std::string& type, const core::ComponentBase& c
 void DrawState(std::mt19937& rng, const core::ComponentBase& c, const testing::ComponentSample& sample,
                std::vector<double>& y, std::vector<double>& yp) {
   for (int k = 0; k < c.num_locals(); ++k) {
-    auto range = std::pair<double, double>(-2.0, 2.0);
-    if (auto it = sample.ranges.find(k); it != sample.ranges.end()) range = it->second;
+    const auto range = sample.RangeOf(k, c.num_ports());
     std::uniform_real_distribution<double> u(range.first, range.second);
     y[k] = Nominal(c, k) * u(rng);
     yp[k] = Nominal(c, k) * u(rng);
@@ -353,7 +354,7 @@ TEST_P(JacobianTest, MatchesCentralDifferencesAndDeclaredPattern) {
     CheckSample(type, *last, sample, rng, coverage);
   }
   for (const std::string& missing : coverage.Missing(*last, unguarded)) {
-    ADD_FAILURE() << type << ": " << missing << " (add a sample to component_samples.cpp that reaches it)";
+    ADD_FAILURE() << type << ": " << missing << " (add a sample to tests/components/samples_*.cpp that reaches it)";
   }
 }
 

@@ -123,8 +123,7 @@ TEST(Orifice, AreaDiameterOrSignalInput) {
   for (const auto& [params, input] : std::vector<std::pair<std::string, bool>>{
            {R"({"A": "0.5 mm^2", "Cd": 0.63, "delta": 0.1})", false},
            {R"({"d": ")" + std::string(d) + R"( mm", "Cd": 0.63, "delta": 0.1})", false},
-           {R"({"Cd": 0.63, "delta": 0.1})", true},
-           {R"({"A": "7 mm^2", "Cd": 0.63, "delta": 0.1})", true}}) {  // the input overrides A
+           {R"({"Cd": 0.63, "delta": 0.1})", true}}) {
     const auto net = testing::Load(OrificeNetlist(params, input));
     const auto tr = testing::Simulate(net, testing::OptionsOf(net));
     EXPECT_NEAR(tr[0].back(), want, 1e-6 * want) << params;
@@ -136,11 +135,21 @@ TEST(Orifice, OpeningIsRequired) {
     testing::Load(OrificeNetlist(R"({"Cd": 0.63})", false));
     FAIL() << "expected an error";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("components.o.params.A: give A or d, or connect the signal input 'area'"),
+    EXPECT_NE(std::string(e.what()).find("components.o.params.A: give A, or d, or connect the input 'area'"),
               std::string::npos)
         << e.what();
   }
   EXPECT_THROW(testing::Load(OrificeNetlist(R"({"A": 1e-6, "d": 1e-3})", false)), core::InputError);
+  // The input is one of the alternatives, not an override of a parameter given beside it.
+  try {
+    testing::Load(OrificeNetlist(R"({"A": "7 mm^2"})", true));
+    FAIL() << "expected an error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.o.params.A: give A, or d, or connect the input 'area', not "
+                                         "both A and the connected input 'area'"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(testing::Load(OrificeNetlist(R"({"A": 1e-6, "delta": 0})", false)), core::InputError);
 }
 

@@ -132,13 +132,13 @@ TEST(ServoValve, ParameterAlternativesAreExclusive) {
     return std::string("no error");
   };
   const std::string dyn = R"("w0": 160, "zeta": 0.6)";
-  EXPECT_NE(error(R"({"x0": 0.01, "k": 0.1, )" + dyn + "}").find("params.w: give w or Q_rated, I_rated, I_lin"),
+  EXPECT_NE(error(R"({"x0": 0.01, "k": 0.1, )" + dyn + "}").find("params.w: give w, or Q_rated, I_rated and I_lin"),
             std::string::npos);
   EXPECT_NE(error(R"({"w": 1e-5, "Q_rated": 6e-4, "x0": 0.01, "k": 0.1, )" + dyn + "}").find("not both"),
             std::string::npos);
   EXPECT_NE(error(R"({"Q_rated": 6e-4, "I_rated": 0.3, "x0": 0.01, "k": 0.1, )" + dyn + "}").find("params.I_lin"),
             std::string::npos);
-  EXPECT_NE(error(R"({"w": 1e-5, "k": 0.1, )" + dyn + "}").find("params.x0: give x0 or QS0, dp_QS0"),
+  EXPECT_NE(error(R"({"w": 1e-5, "k": 0.1, )" + dyn + "}").find("params.x0: give x0, or QS0 and dp_QS0"),
             std::string::npos);
   EXPECT_NE(error(R"({"w": 1e-5, "x0": 0.01, "k": 0.1, "PA_x0": 0.82, )" + dyn + "}").find("params.k"),
             std::string::npos);

@@ -68,7 +68,7 @@ std::vector<BadNetlist> Cases() {
       {"malformed_json", R"({"components": {"a": {"type": "hydraulic.Tank",}})", "test.json:1:"},
       {"out_of_range", Circuit(kSrc + "," + kRes + R"(, "vol": {"type": "hydraulic.Volume", "params": {"V": "-1 L"}})",
                                R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
-       "components.vol.params.V: -0.001 m^3 is outside the admissible range"},
+       "components.vol.params.V: must be positive, got -0.001 m^3"},
       {"unknown_top_level_key", R"({"component": {}})", "component: unknown key"},
       {"bad_output", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])").insert(1, R"("outputs": ["vol.b"], )"),
        "outputs[0]: output 'vol.b': hydraulic.Volume 'vol' has no port or variable 'b'"},
