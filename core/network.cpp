@@ -24,6 +24,65 @@ std::string PortName(const ComponentBase& c, int port) {
 std::string LocalName(const ComponentBase& c, int k) {
   return k < c.num_ports() ? "port " + c.declaration().ports[k].name : "variable " + c.vars()[k - c.num_ports()].name;
 }
+
+// The structurally singular part of a matching (Dulmage-Mendelsohn): everything reachable
+// by alternating paths from an unmatched equation or an unmatched variable. Per index
+// (rows and columns share them): 1 when the row or the column is in that part.
+std::vector<char> SingularPart(int n, const std::vector<Network::Index>& ap, const std::vector<Network::Index>& ai,
+                               const std::vector<Network::Index>& match) {
+  std::vector<Network::Index> row_match_col(n, -1), col_match_row(n, -1);
+  for (int r = 0; r < n; ++r) {
+    if (match[r] >= 0 && match[r] < n) {
+      row_match_col[r] = match[r];
+      col_match_row[match[r]] = r;
+    }
+  }
+  std::vector<std::vector<int>> row_cols(n);
+  for (int j = 0; j < n; ++j) {
+    for (Network::Index k = ap[j]; k < ap[j + 1]; ++k) row_cols[ai[k]].push_back(j);
+  }
+  std::vector<char> row_seen(n, 0), col_seen(n, 0);
+  std::vector<int> stack;
+  for (int r = 0; r < n; ++r) {  // over-determined part: row -> its columns -> their matched rows
+    if (row_match_col[r] >= 0 || row_seen[r]) continue;
+    stack.assign(1, r);
+    row_seen[r] = 1;
+    while (!stack.empty()) {
+      const int rr = stack.back();
+      stack.pop_back();
+      for (int j : row_cols[rr]) {
+        col_seen[j] = 1;
+        const Network::Index r2 = col_match_row[j];
+        if (r2 >= 0 && !row_seen[r2]) {
+          row_seen[r2] = 1;
+          stack.push_back(static_cast<int>(r2));
+        }
+      }
+    }
+  }
+  for (int j = 0; j < n; ++j) {  // under-determined part: column -> its rows -> their matched columns
+    if (col_match_row[j] >= 0 || col_seen[j] == 2) continue;
+    stack.assign(1, j);
+    col_seen[j] = 2;
+    while (!stack.empty()) {
+      const int jj = stack.back();
+      stack.pop_back();
+      for (Network::Index k = ap[jj]; k < ap[jj + 1]; ++k) {
+        const Network::Index r = ai[k];
+        row_seen[r] = 1;
+        const Network::Index j2 = row_match_col[r];
+        if (j2 >= 0 && col_seen[j2] != 2) {
+          col_seen[j2] = 2;
+          stack.push_back(static_cast<int>(j2));
+        }
+      }
+    }
+  }
+  std::vector<char> out(n, 0);
+  for (int j = 0; j < n; ++j) out[j] = row_seen[j] || col_seen[j];
+  return out;
+}
+
 }  // namespace
 
 Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections)
@@ -42,6 +101,15 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
 }
 
 void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
+  ConnectPorts(connections);
+  num_nodes_ = static_cast<int>(node_ports_.size());
+  NameNodes();
+  MapLocals();
+}
+
+// One node per connection; ports left unconnected get a node of their own (a blocked
+// hydraulic port, a free flange, an unused signal output).
+void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
   const int n_inst = num_instances();
   port_node_.resize(n_inst);
   std::vector<std::vector<std::string>> connected_at(n_inst);
@@ -50,8 +118,6 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
     connected_at[i].resize(instances_[i].component->num_ports());
   }
 
-  // One node per connection; ports left unconnected get a node of their own
-  // (a blocked hydraulic port, a free flange, an unused signal output).
   for (const ConnectionSpec& conn : connections) {
     const int node = static_cast<int>(node_ports_.size());
     node_ports_.emplace_back();
@@ -96,9 +162,11 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
     }
     c.CheckAlternatives();  // an alternative that is a signal input: now known
   }
-  num_nodes_ = static_cast<int>(node_ports_.size());
+}
 
-  // Node unknowns and rows. A signal node needs exactly one producer.
+// The node unknowns, their names, nominal values and rows. A signal node needs exactly
+// one producer.
+void Network::NameNodes() {
   std::vector<int> signal_producer(num_nodes_, -1);
   for (int node = 0; node < num_nodes_; ++node) {
     const PortRef& first = node_ports_[node][0];
@@ -130,6 +198,11 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
                                        : "output equation of " + PortName(cn, named.port));
   }
 
+}
+
+// Each instance's locals to global unknowns and rows; its internal variables appended.
+void Network::MapLocals() {
+  const int n_inst = num_instances();
   maps_.resize(n_inst);
   for (int i = 0; i < n_inst; ++i) {
     ComponentBase& c = *instances_[i].component;
@@ -168,6 +241,7 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
   jwork_.resize(2 * max_locals_);
   jf_.resize(max_locals_);
 }
+
 
 void Network::BuildPattern() {
   const int n = size();
@@ -352,6 +426,14 @@ void Network::ProbeStructure() {
     }
   }
 
+  CheckStructuralRank(pattern);
+  CheckIndexAndTerminations(nz_y, nz_yp);
+}
+
+// Every node determined by some equation, and the sampled pattern structurally
+// nonsingular; else an InputError naming the variables and equations left over.
+void Network::CheckStructuralRank(const std::vector<std::set<int>>& pattern) const {
+  const int n = size();
   for (int j = 0; j < num_nodes_; ++j) {
     if (pattern[j].empty()) {
       throw InputError("floating " + var_owners_[j] + ": no equation determines " + var_names_[j] +
@@ -385,7 +467,6 @@ void Network::ProbeStructure() {
                      std::to_string(rank) + ".\n  variables no equation determines:" + cols.str() +
                      "\n  equations left over:" + rows.str());
   }
-  CheckIndexAndTerminations(nz_y, nz_yp);
 }
 
 void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp) {
@@ -396,9 +477,8 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
   const int n = size();
   std::vector<char> strong(nnz(), 0);
   for (int i = 0; i < num_instances(); ++i) {
-    const ComponentBase& c = *instances_[i].component;
     const LocalMap& m = maps_[i];
-    const int nl = c.num_locals();
+    const int nl = static_cast<int>(m.var.size());
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
         const Index pos = m.pos[r * nl + k];
@@ -417,80 +497,35 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
   std::vector<Index> match(n), work(5 * static_cast<size_t>(n) + 1);
   double done = 0.0;
   const Index rank = n == 0 ? 0 : btf_l_maxtrans(n, n, ap.data(), ai.data(), 0.0, &done, match.data(), work.data());
-  // Nodes next to an unmatched equation or variable (a node's, or a component's internal one).
-  std::vector<char> suspect(num_nodes_, 0);
-  if (rank < n) {
-    // The structurally singular part (Dulmage-Mendelsohn): everything reachable by
-    // alternating paths from an unmatched equation or an unmatched variable.
-    std::vector<Index> row_match_col(n, -1), col_match_row(n, -1);
-    for (int r = 0; r < n; ++r) {
-      if (match[r] >= 0 && match[r] < n) {
-        row_match_col[r] = match[r];
-        col_match_row[match[r]] = r;
-      }
+  suspect_.assign(num_nodes_, 0);
+  if (rank < n) MarkSuspectNodes(SingularPart(n, ap, ai, match));
+  CheckTerminations();
+}
+
+// The nodes next to the singular part: a node itself, or the nodes of a component whose
+// internal variable or equation is in it.
+void Network::MarkSuspectNodes(const std::vector<char>& singular) {
+  const int n = size();
+  std::vector<int> internal_owner(n, -1);
+  for (int i = 0; i < num_instances(); ++i) {
+    const LocalMap& m = maps_[i];
+    for (size_t k = instances_[i].component->num_ports(); k < m.var.size(); ++k) internal_owner[m.var[k]] = i;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!singular[j]) continue;
+    if (j < num_nodes_) {
+      suspect_[j] = 1;
+      continue;
     }
-    std::vector<std::vector<int>> row_cols(n);
-    for (int j = 0; j < n; ++j) {
-      for (Index k = ap[j]; k < ap[j + 1]; ++k) row_cols[ai[k]].push_back(j);
-    }
-    std::vector<char> row_seen(n, 0), col_seen(n, 0);
-    std::vector<int> stack;
-    for (int r = 0; r < n; ++r) {  // over-determined part: row -> its columns -> their matched rows
-      if (row_match_col[r] >= 0 || row_seen[r]) continue;
-      stack.assign(1, r);
-      row_seen[r] = 1;
-      while (!stack.empty()) {
-        const int rr = stack.back();
-        stack.pop_back();
-        for (int j : row_cols[rr]) {
-          col_seen[j] = 1;
-          const Index r2 = col_match_row[j];
-          if (r2 >= 0 && !row_seen[r2]) {
-            row_seen[r2] = 1;
-            stack.push_back(static_cast<int>(r2));
-          }
-        }
-      }
-    }
-    for (int j = 0; j < n; ++j) {  // under-determined part: column -> its rows -> their matched columns
-      if (col_match_row[j] >= 0 || col_seen[j] == 2) continue;
-      stack.assign(1, j);
-      col_seen[j] = 2;
-      while (!stack.empty()) {
-        const int jj = stack.back();
-        stack.pop_back();
-        for (Index k = ap[jj]; k < ap[jj + 1]; ++k) {
-          const Index r = ai[k];
-          row_seen[r] = 1;
-          const Index j2 = row_match_col[r];
-          if (j2 >= 0 && col_seen[j2] != 2) {
-            col_seen[j2] = 2;
-            stack.push_back(static_cast<int>(j2));
-          }
-        }
-      }
-    }
-    std::vector<int> internal_owner(n, -1);
-    for (int i = 0; i < num_instances(); ++i) {
-      const LocalMap& m = maps_[i];
-      for (size_t k = instances_[i].component->num_ports(); k < m.var.size(); ++k) internal_owner[m.var[k]] = i;
-    }
-    const auto mark = [&](int index) {
-      if (index < num_nodes_) {
-        suspect[index] = 1;
-        return;
-      }
-      const int i = internal_owner[index];
-      for (int p = 0; i >= 0 && p < instances_[i].component->num_ports(); ++p) {
-        if (port_node_[i][p] >= 0) suspect[port_node_[i][p]] = 1;
-      }
-    };
-    for (int j = 0; j < n; ++j) {
-      if (row_seen[j] || col_seen[j]) mark(j);  // rows and variables share indices: node j, internal variable j
+    const int i = internal_owner[j];
+    for (int p = 0; i >= 0 && p < instances_[i].component->num_ports(); ++p) {
+      if (port_node_[i][p] >= 0) suspect_[port_node_[i][p]] = 1;
     }
   }
+}
 
-  suspect_ = suspect;
+void Network::CheckTerminations() {
+  const int n = size();
   // Terminations at the start values: errors (index 2 at a line end). The warnings about
   // slow modal convergence depend on the operating point: TerminationWarnings.
   std::vector<double> y(n), yp(n);
@@ -503,7 +538,7 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
     if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
   });
   for (int node = 0; node < num_nodes_ && errors.empty(); ++node) {
-    if (suspect[node] && driven[node]) errors = IndexTwoAdvice(suspect, driven);
+    if (suspect_[node] && driven[node]) errors = IndexTwoAdvice(suspect_, driven);
   }
   if (!errors.empty()) throw InputError(errors);
 }

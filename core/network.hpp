@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -124,9 +125,15 @@ class Network {
     return d != nullptr && !d->modes.empty() ? d->modes.data() + mode_offset_[i] : nullptr;
   }
   void BuildNodes(const std::vector<ConnectionSpec>& connections);
+  void ConnectPorts(const std::vector<ConnectionSpec>& connections);
+  void NameNodes();
+  void MapLocals();
   void BuildPattern();
   void ProbeStructure();
   void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
+  void MarkSuspectNodes(const std::vector<char>& singular);
+  void CheckStructuralRank(const std::vector<std::set<int>>& pattern) const;
+  void CheckTerminations();
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
   void ForEachTermination(const double* y, std::vector<char>* driven,
                           const std::function<void(int, int, const Termination&)>& visit) const;
