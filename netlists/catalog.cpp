@@ -27,7 +27,7 @@ std::string Default(const core::ParamDecl& p) {
 std::string Admissible(const core::ParamDecl& p) {
   std::string a = p.RangeText();
   if (p.kind == core::ParamKind::kInteger) a = "whole" + (a.empty() ? std::string() : ", " + a);
-  for (size_t k = 0; k < p.allowed.size(); ++k) a += (k == 0 ? "" : " | ") + ("\"" + p.allowed[k] + "\"");
+  for (size_t k = 0; k < p.allowed.size(); ++k) a += (k == 0 ? "" : " or ") + ("\"" + p.allowed[k] + "\"");
   return a;
 }
 

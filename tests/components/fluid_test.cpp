@@ -178,9 +178,13 @@ TEST(FluidNetlist, ModelsReachTheComponents) {
   expected.R = 0.005;
   expected.air = AirModel::kChoExp;
   const auto& r = dynamic_cast<const hydraulic::LaminarRestriction&>(net.network->component(net.network->FindInstance("r")));
-  const double G = 3.14159265358979323846 * 1e-8 / (128.0 * expected.Mu() * 2.0);
+  // (3.63) by hand: mu = rho nu0 exp(-lambda (T - T0)), 60 K above T0; then the pipe's
+  // Hagen-Poiseuille conductance pi d^4 / (128 mu L) with d = 1 cm, L = 2 m.
+  const double mu = 870.0 * 46e-6 * std::exp(-0.0319 * 60.0);
+  const double G = 3.14159265358979323846 * 1e-8 / (128.0 * mu * 2.0);
   EXPECT_NEAR(r.conductance(), G, 1e-12 * G);
-  // Volume residual: through = V / beta_e(p) * p'.
+  // Volume residual: through = V / beta_e(p) * p'. EffectiveBulkModulus itself is checked
+  // against (3.47)-(3.49) above; here the oracle is that the netlist's keys reach the volume.
   const core::ComponentBase& vol = net.network->component(net.network->FindInstance("vol"));
   for (double p : {0.0, 2e5, 3e6}) {
     const double y[1] = {p}, yp[1] = {1e5};

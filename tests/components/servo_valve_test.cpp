@@ -101,8 +101,7 @@ netlists::LoadedNetlist LoadValve(const std::string& valve) {
 // (4.10)-(4.12): k from PA(x0)/PS; the closed form at x = x0 returns the ratio exactly.
 TEST(ServoValve, LeakageCoefficientFromPressureRatio411) {
   const double k = hydraulic::ServoLeakageCoefficient(0.82);
-  EXPECT_NEAR(k, 0.5 * std::sqrt(0.82 / 0.18) - 1.0, 1e-15);
-  EXPECT_NEAR(k, 0.067187, 1e-6);
+  EXPECT_NEAR(k, 0.067187, 1e-6);  // by hand from (4.11): sqrt(0.82/0.18)/2 - 1
   const ClosedForm cf{14.3e-6, 0.0165, k};
   EXPECT_NEAR(cf.f(0.0165), 4.0 * (1.0 + k) * (1.0 + k), 1e-12);  // (4.10)
   EXPECT_NEAR(cf.PA(0.0165, 145e5, 0.0) / 145e5, 0.82, 1e-14);
