@@ -15,8 +15,22 @@ namespace hydromech::mechanical {
 /// -> E0) falls on an event, not inside a step.
 class BrakeLining final : public core::Component<BrakeLining> {
  public:
-  enum { kA, kB, kF };
-  enum { kContact };
+  static constexpr core::TranslationalPort kA{0, "a", "shoe side (-s), pushed towards -s"};
+  static constexpr core::TranslationalPort kB{1, "b", "disc side (+s), pushed towards +s"};
+  static constexpr core::SignalOut kF{2, "F", "lining (clamping) force [N]"};
+  static constexpr core::ModeId kContact{0, "contact", "1 while the lining is compressed (eps > 0)"};
+  static inline const core::RealParam kE0 = core::Real("E0", "Pa", "initial modulus").Default(0.01e9).NonNegative();
+  static inline const core::RealParam kEmax =
+      core::Real("Emax", "Pa", "modulus at large strain").Default(0.15e9).Positive();
+  static inline const core::RealParam kTau =
+      core::Real("tau", "1", "strain scale of the progressive region").Default(0.08).Positive();
+  static inline const core::RealParam kWl = core::Real("wl", "m", "lining width").Default(0.300).Positive();
+  static inline const core::RealParam kHl = core::Real("hl", "m", "lining height").Default(0.2025).Positive();
+  static inline const core::RealParam kTl = core::Real("tl", "m", "lining thickness").Default(0.025).Positive();
+  static inline const core::RealParam kEpsPre =
+      core::Real("eps_pre", "1", "strain at zero flange displacement (default 0)").Optional();
+  static inline const core::RealParam kFPre =
+      core::Real("F_pre", "N", "force at zero flange displacement (instead of eps_pre)").NonNegative().Optional();
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.BrakeLining",
       .doc = "Brake lining (3.142): F = wl hl sigma(eps), sigma = 0 for eps <= 0 (the gap opens, no tension), else "
@@ -25,20 +39,10 @@ class BrakeLining final : public core::Component<BrakeLining> {
              "-s side (shoe), b on the +s side (disc); through(a) = F, through(b) = -F; output F = the clamping force. "
              "Preload: eps_pre (negative: an initial gap of -eps_pre tl), or F_pre solved for wl hl sigma(eps_pre) = "
              "F_pre.",
-      .ports = {{"a", core::Domain::kTranslational, "shoe side (-s), pushed towards -s"},
-                {"b", core::Domain::kTranslational, "disc side (+s), pushed towards +s"},
-                {"F", core::Domain::kSignalOut, "lining (clamping) force [N]"}},
-      .params = {{"E0", "Pa", "initial modulus", 0.01e9, 0.0},
-                 {"Emax", "Pa", "modulus at large strain", 0.15e9, 0.0},
-                 {"tau", "1", "strain scale of the progressive region", 0.08, 0.0},
-                 {"wl", "m", "lining width", 0.300, 0.0},
-                 {"hl", "m", "lining height", 0.2025, 0.0},
-                 {"tl", "m", "lining thickness", 0.025, 0.0},
-                 {"eps_pre", "1", "strain at zero flange displacement (default 0)", core::kRequired, -core::kInf,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"F_pre", "N", "force at zero flange displacement (instead of eps_pre)", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true}},
-      .modes = {{"contact", "1 while the lining is compressed (eps > 0)"}}};
+      .ports = {kA, kB, kF},
+      .params = {kE0, kEmax, kTau, kWl, kHl, kTl, kEpsPre, kFPre},
+      .modes = {kContact},
+      .alternatives = {core::OneOf({{"eps_pre"}, {"F_pre"}}).Optional()}};
 
   explicit BrakeLining(const core::Parameters& p);
 
@@ -60,17 +64,17 @@ class BrakeLining final : public core::Component<BrakeLining> {
   }
   double preload() const { return eps_pre_; }  // eps_pre [1]
   /// The output starts at the preload force: a steady-state Newton start that knows the force scale.
-  void Start(double* y, double*) const override { y[kF] = Force(0.0); }
+  void Start(core::StartValues& s) const override { s.out(kF) = Force(0.0); }
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T eps = eps_pre_ + (x.across(kA) - x.across(kB)) / tl_;
+    const T eps = eps_pre_ + (x.s(kA) - x.s(kB)) / tl_;
     const bool contact = x.Switch(kContact, eps);
     if (x.guards_only()) return;
     const T f = contact ? area_ * CompressedStress(eps) : T(0.0);
-    eq.through(kA) = f;
-    eq.through(kB) = -f;
-    eq.output(kF) = x.in(kF) - f;
+    eq.force(kA) = f;
+    eq.force(kB) = -f;
+    eq.output(kF) = x.out(kF) - f;
   }
 
  private:

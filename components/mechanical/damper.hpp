@@ -6,19 +6,22 @@ namespace hydromech::mechanical {
 /// Linear damper f = d (v_b - v_a).
 class Damper final : public core::Component<Damper> {
  public:
+  static constexpr core::TranslationalPort kA{0, "a", "flange a"};
+  static constexpr core::TranslationalPort kB{1, "b", "flange b"};
+  static inline const core::RealParam kD = core::Real("d", "N s/m", "damping coefficient").NonNegative();
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.Damper",
       .doc = "Linear damper f = d (ds_b/dt - ds_a/dt).",
-      .ports = {{"a", core::Domain::kTranslational, "flange a"}, {"b", core::Domain::kTranslational, "flange b"}},
-      .params = {{"d", "N s/m", "damping coefficient", core::kRequired, 0.0}}};
+      .ports = {kA, kB},
+      .params = {kD}};
 
-  explicit Damper(const core::Parameters& p) : Component(p), d_(p.Real("d")) {}
+  explicit Damper(const core::Parameters& p) : Component(p), d_(p.Get(kD)) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T f = d_ * (x.across_dot(1) - x.across_dot(0));
-    eq.through(0) = -f;
-    eq.through(1) = f;
+    const T f = d_ * (x.s_dot(kB) - x.s_dot(kA));
+    eq.force(kA) = -f;
+    eq.force(kB) = f;
   }
 
  private:

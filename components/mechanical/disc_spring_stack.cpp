@@ -8,24 +8,17 @@ namespace hydromech::mechanical {
 
 DiscSpringStack::DiscSpringStack(const core::Parameters& p)
     : Component(p),
-      t_(p.Real("t")),
-      h0_(p.Real("h0")),
+      t_(p.Get(kT)),
+      h0_(p.Get(kH0)),
       h_(h0_ / t_),
-      nd_(p.Integer("Nd")),
-      wR_(p.Real("wR")),
-      v_eps_(p.Real("v_eps")) {
-  const double E = p.Real("E"), nu = p.Real("nu"), Do = p.Real("Do"), Di = p.Real("Di");
-  if (!(Di > 0.0 && Di < Do)) p.Fail("Di", "must be positive and smaller than Do");
-  if (!(t_ > 0.0)) p.Fail("t", "must be positive");
-  if (!(v_eps_ > 0.0)) p.Fail("v_eps", "must be positive");
-  const std::string& model = p.Text("friction_model");
-  if (model != "hysteresis" && model != "tanh") p.Fail("friction_model", "expected hysteresis or tanh, got " + model);
-  hysteresis_ = wR_ > 0.0 && model == "hysteresis";
-  s_eps_ = p.Real("s_eps");
-  if (hysteresis_) {
-    if (!(s_eps_ > 0.0)) p.Fail("s_eps", "must be positive");
-    AddVariable({"phi", "1", "friction direction state (+1 compressing, -1 extending)", 1.0});
-  }
+      nd_(p.Get(kNd)),
+      wR_(p.Get(kWR)),
+      v_eps_(p.Get(kVEps)),
+      hysteresis_(wR_ > 0.0 && p.Get(kFrictionModel) == "hysteresis"),
+      s_eps_(p.Get(kSEps)) {
+  const double E = p.Get(kE), nu = p.Get(kNu), Do = p.Get(kDo), Di = p.Get(kDi);
+  if (!(Di < Do)) p.Fail(kDi, "must be smaller than Do");
+  if (hysteresis_) phi_ = AddVariable({"phi", "1", "friction direction state (+1 compressing, -1 extending)", 1.0});
   const double d = Do / Di;
   alpha_ = (1.0 / std::numbers::pi) * std::pow((d - 1.0) / d, 2) / ((d + 1.0) / (d - 1.0) - 2.0 / std::log(d));
   coefficient_ = 4.0 * E * std::pow(t_, 4) / ((1.0 - nu * nu) * alpha_ * Do * Do);
@@ -40,8 +33,8 @@ DiscSpringStack::DiscSpringStack(const core::Parameters& p)
   }
   const double S_max = nd_ * s_max;
   limit += " at S = " + std::to_string(S_max * 1e3) + " mm";
-  s_pre_ = PreloadDeflection(p, "s_pre", "F_pre", [this](const auto& S) { return StackForce(S); }, 0.0, S_max, limit);
-  if (s_pre_ > nd_ * h0_) p.Fail("s_pre", "the stack is flat at S = Nd h0 = " + std::to_string(nd_ * h0_) + " m");
+  s_pre_ = PreloadDeflection(p, kSPre, kFPre, [this](const auto& S) { return StackForce(S); }, 0.0, S_max, limit);
+  if (s_pre_ > nd_ * h0_) p.Fail(kSPre, "the stack is flat at S = Nd h0 = " + std::to_string(nd_ * h0_) + " m");
 }
 
 }  // namespace hydromech::mechanical

@@ -28,6 +28,36 @@ namespace hydromech::mechanical {
 /// change of a quasi-static v's round-off (65 000 events on the static characteristic).
 class DiscSpringStack final : public core::Component<DiscSpringStack> {
  public:
+  static constexpr core::TranslationalPort kA{0, "a", "end on the -s side (pushed towards -s)"};
+  static constexpr core::TranslationalPort kB{1, "b", "end on the +s side (pushed towards +s)"};
+  static constexpr core::ModeId kLoaded{0, "loaded", "1 while the stack is compressed (S > 0)"};
+  static inline const core::RealParam kE = core::Real("E", "Pa", "Young's modulus").Default(206e9).NonNegative();
+  static inline const core::RealParam kNu =
+      core::Real("nu", "1", "Poisson's ratio").Default(0.3).AtLeast(0.0).AtMost(0.5);
+  static inline const core::RealParam kDo = core::Real("Do", "m", "outer diameter").Positive();
+  static inline const core::RealParam kDi = core::Real("Di", "m", "inner diameter").Positive();  // < Do
+  static inline const core::RealParam kH0 =
+      core::Real("h0", "m", "free cone height of one disc (inner height minus t)").NonNegative();
+  static inline const core::RealParam kT = core::Real("t", "m", "disc thickness").Positive();
+  static inline const core::IntParam kNd =
+      core::Integer("Nd", "number of discs in series").Default(1).AtLeast(1).AtMost(10000);
+  static inline const core::RealParam kSPre =
+      core::Real("s_pre", "m", "stack deflection at zero flange displacement (default 0)").Optional();
+  static inline const core::RealParam kFPre =
+      core::Real("F_pre", "N", "stack force at zero flange displacement (instead of s_pre)").NonNegative().Optional();
+  static inline const core::RealParam kWR =
+      core::Real("wR", "1", "DIN 2092 edge friction coefficient (0.03-0.05 for series C discs)")
+          .Default(0.0)
+          .AtLeast(0.0)
+          .AtMost(0.5);
+  static inline const core::RealParam kVEps =
+      core::Real("v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)").Default(1e-4).Positive();
+  static inline const core::TextParam kFrictionModel =
+      core::Text("friction_model", "hysteresis (rate-independent state) or tanh")
+          .Default("hysteresis")
+          .OneOf({"hysteresis", "tanh"});
+  static inline const core::RealParam kSEps =
+      core::Real("s_eps", "m", "travel over which the hysteresis direction state settles").Default(1e-5).Positive();
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.DiscSpringStack",
       .doc = "Nd disc springs in series (Almen-Laszlo 3.130-3.134): F(s) = C (s/t)((h0/t - s/t)(h0/t - s/(2t)) + 1), "
@@ -40,25 +70,10 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
              "i.e. F/(1 - wR) while compressing and F/(1 + wR) while extending; off for wR = 0. friction_model "
              "\"hysteresis\" (default): rate-independent direction state s_eps phi' = v - |v| phi - 1e-9 phi, "
              "force F/(1 - wR phi); \"tanh\": phi = tanh(v/v_eps).",
-      .ports = {{"a", core::Domain::kTranslational, "end on the -s side (pushed towards -s)"},
-                {"b", core::Domain::kTranslational, "end on the +s side (pushed towards +s)"}},
-      .params = {{"E", "Pa", "Young's modulus", 206e9, 0.0},
-                 {"nu", "1", "Poisson's ratio", 0.3, 0.0, 0.5},
-                 {"Do", "m", "outer diameter", core::kRequired, 0.0},
-                 {"Di", "m", "inner diameter", core::kRequired, 0.0},
-                 {"h0", "m", "free cone height of one disc (inner height minus t)", core::kRequired, 0.0},
-                 {"t", "m", "disc thickness", core::kRequired, 0.0},
-                 {"Nd", "1", "number of discs in series", 1.0, 1.0},
-                 {"s_pre", "m", "stack deflection at zero flange displacement (default 0)", core::kRequired,
-                  -core::kInf, core::kInf, core::ParamKind::kReal, "", true},
-                 {"F_pre", "N", "stack force at zero flange displacement (instead of s_pre)", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"wR", "1", "DIN 2092 edge friction coefficient (0.03-0.05 for series C discs)", 0.0, 0.0, 0.5},
-                 {"v_eps", "m/s", "velocity scale of the friction direction tanh(v/v_eps)", 1e-4, 0.0},
-                 {"friction_model", "", "hysteresis (rate-independent state) or tanh", core::kRequired, -core::kInf,
-                  core::kInf, core::ParamKind::kText, "hysteresis"},
-                 {"s_eps", "m", "travel over which the hysteresis direction state settles", 1e-5, 0.0}},
-      .modes = {{"loaded", "1 while the stack is compressed (S > 0)"}}};
+      .ports = {kA, kB},
+      .params = {kE, kNu, kDo, kDi, kH0, kT, kNd, kSPre, kFPre, kWR, kVEps, kFrictionModel, kSEps},
+      .modes = {kLoaded},
+      .alternatives = {core::OneOf({{"s_pre"}, {"F_pre"}}).Optional()}};
 
   explicit DiscSpringStack(const core::Parameters& p);
 
@@ -86,20 +101,20 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T S = s_pre_ + x.across(0) - x.across(1);
-    const bool loaded = x.Switch(0, S);
+    const T S = s_pre_ + x.s(kA) - x.s(kB);
+    const bool loaded = x.Switch(kLoaded, S);
     if (x.guards_only()) return;
     T f = loaded ? DiscForce(S / static_cast<double>(nd_)) : T(0.0);
-    const T v = x.across_dot(0) - x.across_dot(1);
+    const T v = x.s_dot(kA) - x.s_dot(kB);
     if (hysteresis_) {
-      const T& phi = x.var(0);
-      eq.internal(0) = (s_eps_ * x.var_dot(0) - (v - abs(v) * phi - kRelax * phi)) / 1e-3;
+      const T& phi = x.var(phi_);
+      eq.internal(phi_) = (s_eps_ * x.var_dot(phi_) - (v - abs(v) * phi - kRelax * phi)) / 1e-3;
       f = f / (1.0 - wR_ * phi);
     } else if (wR_ > 0.0) {
       f = f / (1.0 - wR_ * tanh(v / v_eps_));
     }
-    eq.through(0) = f;
-    eq.through(1) = -f;
+    eq.force(kA) = f;
+    eq.force(kB) = -f;
   }
 
  private:
@@ -111,6 +126,7 @@ class DiscSpringStack final : public core::Component<DiscSpringStack> {
   double s_pre_;
   bool hysteresis_ = false;
   double s_eps_ = 0.0;
+  core::VarId phi_{-1};  // the direction state, added when hysteresis_
 };
 
 }  // namespace hydromech::mechanical

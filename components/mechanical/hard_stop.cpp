@@ -3,8 +3,8 @@
 namespace hydromech::mechanical {
 
 HardStop::HardStop(const core::Parameters& p)
-    : Component(p), K_(p.Real("K")), s_stop_(p.Real("s_stop")), side_(p.Real("side")), d_(p.Real("d")) {
-  if (side_ != -1.0 && side_ != 1.0) p.Fail("side", "must be -1 or +1");
+    : Component(p), K_(p.Get(kK)), s_stop_(p.Get(kSStop)), side_(p.Get(kSide)), d_(p.Get(kD)) {
+  if (side_ != -1.0 && side_ != 1.0) p.Fail(kSide, "must be -1 or +1");
 }
 
 }  // namespace hydromech::mechanical

@@ -2,14 +2,12 @@
 
 namespace hydromech::mechanical {
 
-Inertia::Inertia(const core::Parameters& p) : Component(p), J_(p.Real("J")), phi0_(p.Real("phi0")), w0_(p.Real("w0")) {
-  if (!(J_ > 0.0)) p.Fail("J", "must be positive");
-}
+Inertia::Inertia(const core::Parameters& p) : Component(p), J_(p.Get(kJ)), phi0_(p.Get(kPhi0)), w0_(p.Get(kW0)) {}
 
-void Inertia::Start(double* y, double* yp) const {
-  y[0] = phi0_;
-  y[1] = w0_;
-  yp[0] = w0_;
+void Inertia::Start(core::StartValues& s) const {
+  s.phi(kFlange) = phi0_;
+  s.var(kW) = w0_;
+  s.phi_dot(kFlange) = w0_;
 }
 
 }  // namespace hydromech::mechanical

@@ -2,14 +2,12 @@
 
 namespace hydromech::mechanical {
 
-Mass::Mass(const core::Parameters& p) : Component(p), m_(p.Real("m")), s0_(p.Real("s0")), v0_(p.Real("v0")) {
-  if (m_ <= 0.0) p.Fail("m", "must be positive");
-}
+Mass::Mass(const core::Parameters& p) : Component(p), m_(p.Get(kM)), s0_(p.Get(kS0)), v0_(p.Get(kV0)) {}
 
-void Mass::Start(double* y, double* yp) const {
-  y[0] = s0_;
-  y[1] = v0_;
-  yp[0] = v0_;
+void Mass::Start(core::StartValues& s) const {
+  s.s(kFlange) = s0_;  // NaN when not given: no opinion
+  s.var(kV) = v0_;
+  s.s_dot(kFlange) = v0_;
 }
 
 }  // namespace hydromech::mechanical

@@ -6,23 +6,26 @@ namespace hydromech::mechanical {
 /// Sliding mass: v = ds/dt, m dv/dt = sum of forces on the flange (through = m dv/dt).
 class Mass final : public core::Component<Mass> {
  public:
+  static constexpr core::TranslationalPort kFlange{0, "flange", "the mass's position"};
+  static constexpr core::Var kV{0, "v", "m/s", "velocity", 1e-2};
+  static inline const core::RealParam kM = core::Real("m", "kg", "mass").Positive();
+  static inline const core::RealParam kS0 = core::Real("s0", "m", "start position (init given)").Optional();
+  static inline const core::RealParam kV0 = core::Real("v0", "m/s", "start velocity (init given)").Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.Mass",
       .doc = "Sliding mass m: v = ds/dt, m dv/dt = sum of the forces acting on its flange.",
-      .ports = {{"flange", core::Domain::kTranslational, "the mass's position"}},
-      .params = {{"m", "kg", "mass", core::kRequired, 0.0},
-                 core::OptionalReal("s0", "m", "start position (init given)"),
-                 {"v0", "m/s", "start velocity (init given)", 0.0}},
-      .vars = {{"v", "m/s", "velocity", 1e-2}}};
+      .ports = {kFlange},
+      .params = {kM, kS0, kV0},
+      .vars = {kV}};
 
   explicit Mass(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.internal(0) = x.var(0) - x.across_dot(0);
-    eq.through(0) = m_ * x.var_dot(0);
+    eq.internal(kV) = x.var(kV) - x.s_dot(kFlange);
+    eq.force(kFlange) = m_ * x.var_dot(kV);
   }
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override;
 
  private:
   double m_, s0_, v0_;

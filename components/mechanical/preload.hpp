@@ -29,22 +29,21 @@ double SolveIncreasing(const Force& force, double target, double lo, double hi) 
   return x;
 }
 
-/// The preload deflection from the parameters `deflection` (given directly) or
-/// `force` (solved on [lo, hi] by SolveIncreasing); 0 when neither is given.
-/// Fails when both are given or the force is not reachable in [lo, hi].
+/// The preload deflection from the parameter `deflection` (given directly) or `force`
+/// (solved on [lo, hi] by SolveIncreasing); 0 when neither is given. The declaration
+/// says "at most one of the two" (core::OneOf({{deflection}, {force}}).Optional()); this
+/// only computes, and fails when the force is not reachable in [lo, hi] (`limit` says why).
 template <typename Force>
-double PreloadDeflection(const core::Parameters& p, const std::string& deflection, const std::string& force_name,
-                         const Force& force, double lo, double hi, const std::string& limit) {
-  if (p.Given(deflection) && p.Given(force_name)) {
-    p.Fail(force_name, "give the preload either as " + deflection + " or as " + force_name + ", not both");
-  }
-  if (!p.Given(force_name)) return p.Given(deflection) ? p.Real(deflection) : 0.0;
-  const double target = p.Real(force_name);
+double PreloadDeflection(const core::Parameters& p, const core::RealParam& deflection,
+                         const core::RealParam& force_param, const Force& force, double lo, double hi,
+                         const std::string& limit) {
+  if (!p.Given(force_param)) return p.GetOr(deflection, 0.0);
+  const double target = p.Get(force_param);
   if (target == 0.0) return 0.0;
   const double largest = core::Value(force(core::Dual<1>(hi)));
   if (target > largest) {
-    p.Fail(force_name, std::to_string(target) + " N is beyond the largest force " + std::to_string(largest) +
-                           " N (" + limit + ")");
+    p.Fail(force_param,
+           std::to_string(target) + " N is beyond the largest force " + std::to_string(largest) + " N (" + limit + ")");
   }
   return SolveIncreasing(force, target, lo, hi);
 }

@@ -18,7 +18,9 @@ namespace hydromech::mechanical {
 struct StickSlip {
   double k = 1e8;  // stick stiffness
   double d = 1e4;  // stick damping
-  int state = 0;   // mode index of `state`; `anchor` is state + 1
+  // The owner's modes `state` and `anchor` (both owners declare them first, in this order).
+  core::ModeId state{0, "state"};
+  core::ModeId anchor{1, "anchor"};
   static constexpr double kEntryMargin = 1e-6;
 
   template <typename T>
@@ -29,30 +31,30 @@ struct StickSlip {
       x.Guard(state, s * v);
       return s * Fk;
     }
-    const T f = k * (r - x.Mode(state + 1, 0.0)) + d * v;
+    const T f = k * (r - x.Mode(anchor, 0.0)) + d * v;
     x.Guard(state, Fs - abs(f));
     return f;
   }
   /// Modes at a state: slipping where |v| is above v_rest, else stuck with f = 0.
   void Initial(double r, double v, double v_rest, double* modes) const {
-    modes[state] = std::abs(v) > v_rest ? (v > 0.0 ? 1.0 : -1.0) : 0.0;
-    modes[state + 1] = r;
+    modes[state.index] = std::abs(v) > v_rest ? (v > 0.0 ? 1.0 : -1.0) : 0.0;
+    modes[anchor.index] = r;
   }
   /// At an event of `state`: slip -> stick (f continuous), stick -> slip along f.
   void Event(double r, double v, double Fk, const bool* crossed, double* modes) const {
-    if (!crossed[state]) return;
-    const double s = modes[state];
+    if (!crossed[state.index]) return;
+    const double s = modes[state.index];
     if (s != 0.0) {
       // f continuous, a hair inside the static force: with Fs = Fk the stick guard
       // Fs - |f| would start at round-off (k r eps) and a contact at rest would flip.
       // The damping term too: v at the located root is round-off, but d v can exceed the
       // margin of a small Fk, and the contact would flip between stick and slip.
-      modes[state] = 0.0;
-      modes[state + 1] = r - (s * Fk * (1.0 - kEntryMargin) - d * v) / k;
+      modes[state.index] = 0.0;
+      modes[anchor.index] = r - (s * Fk * (1.0 - kEntryMargin) - d * v) / k;
       return;
     }
-    const double f = k * (r - modes[state + 1]) + d * v;
-    modes[state] = f > 0.0 ? 1.0 : -1.0;
+    const double f = k * (r - modes[anchor.index]) + d * v;
+    modes[state.index] = f > 0.0 ? 1.0 : -1.0;
   }
 };
 

@@ -7,19 +7,21 @@ namespace hydromech::mechanical {
 /// when connected): a load torque on a drum, a motor.
 class TorqueSource final : public core::Component<TorqueSource> {
  public:
-  enum { kFlange, kIn };
+  static constexpr core::RotationalPort kFlange{0, "flange", "where the torque acts"};
+  static constexpr core::SignalIn kIn = core::SignalIn{1, "tau_in", "torque [N m]"}.Optional();
+  static inline const core::RealParam kTau =
+      core::Real("tau", "N m", "torque when tau_in is not connected").Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "mechanical.TorqueSource",
       .doc = "Torque tau on the flange in the +phi direction; tau from the signal input tau_in [N m] when connected.",
-      .ports = {{"flange", core::Domain::kRotational, "where the torque acts"},
-                {"tau_in", core::Domain::kSignalIn, "torque [N m]", true}},
-      .params = {{"tau", "N m", "torque when tau_in is not connected", 0.0}}};
+      .ports = {kFlange, kIn},
+      .params = {kTau}};
 
-  explicit TorqueSource(const core::Parameters& p) : Component(p), tau_(p.Real("tau")) {}
+  explicit TorqueSource(const core::Parameters& p) : Component(p), tau_(p.Get(kTau)) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.through(kFlange) = -(Connected(kIn) ? x.in(kIn) : T(tau_));
+    eq.torque(kFlange) = -(Connected(kIn) ? x.in(kIn) : T(tau_));
   }
 
  private:

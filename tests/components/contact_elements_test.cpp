@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "component_eval.hpp"
 #include "components/mechanical/friction.hpp"
@@ -33,6 +34,17 @@ TEST(HardStop, Equation3144RearStopMaxZeroMinusKxPlusL) {
   const auto upper = MakeComponent<mechanical::HardStop>({{{"K", 1e6}, {"s_stop", 1e-3}, {"side", 1.0}}, {}, {}});
   EXPECT_NEAR(ForceOn(upper, 1.5e-3, 0.0), -500.0, 1e-9);
   EXPECT_EQ(ForceOn(upper, 0.5e-3, 0.0), 0.0);
+}
+
+TEST(HardStop, SideIsMinusOneOrPlusOne) {
+  for (double side : {0.0, 0.5, -2.0}) {
+    try {
+      MakeComponent<mechanical::HardStop>({{{"K", 1e6}, {"side", side}}, {}, {}});
+      ADD_FAILURE() << "side = " << side << " was accepted";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("components.c.params.side: must"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(HardStop, DampingOnlyInContactAndNeverPulling) {
@@ -66,6 +78,23 @@ TEST(Friction, RegularisedCoulombTanh) {
   EXPECT_NEAR(ForceOn(fr, 0.0, -1e-2, 1), Fc, 1e-9);
   EXPECT_NEAR(ForceOn(fr, 0.0, v_eps, 1), -Fc * std::tanh(1.0), 1e-9);
   EXPECT_EQ(ForceOn(fr, 0.0, 0.0, 1), 0.0);
+}
+
+TEST(Friction, StaticBelowKineticOrAnUnknownModelIsRejected) {
+  const auto error = [](const core::GivenValues& values) {
+    try {
+      MakeComponent<mechanical::Friction>(values);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error({{{"Fc", 500.0}, {"Fs", 400.0}}, {}, {}}),
+            "components.c.params.Fs: the static friction force must not be below Fc");
+  EXPECT_EQ(error({{{"Fc", 500.0}}, {{"model", "viscous"}}, {}}),
+            R"(components.c.params.model: expected one of "stick-slip", "tanh", got "viscous")");
+  EXPECT_EQ(error({{{"Fc", 500.0}, {"k_stick", 0.0}}, {}, {}}),
+            "components.c.params.k_stick: must be positive, got 0 N/m");
 }
 
 }  // namespace

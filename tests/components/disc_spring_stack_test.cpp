@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "component_eval.hpp"
 #include "core/errors.hpp"
@@ -84,6 +85,27 @@ TEST(DiscSpringStack, NoTensionAndPreloadBeyondTheFlatStackIsAnError) {
   EXPECT_NEAR(disc.DiscStiffness(s_max), 0.0, 1e-9 * disc.DiscStiffness(0.0));
   tall.reals["F_pre"] = 1.001 * disc.DiscForce(s_max);
   EXPECT_THROW(MakeComponent<DiscSpringStack>(tall), core::InputError);
+}
+
+// The declaration says what a parameter set must be; the core's messages name the path.
+TEST(DiscSpringStack, InvalidParametersAreRejectedWithThePath) {
+  const auto error = [](const core::GivenValues& values) {
+    try {
+      MakeComponent<DiscSpringStack>(values);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(Table44({{"s_pre", 1e-3}, {"F_pre", 1e3}})),
+            "components.c.params.s_pre: give s_pre, or F_pre, not both s_pre and F_pre");
+  EXPECT_EQ(error(Table44({{"Nd", 2.5}})), "components.c.params.Nd: expected a whole number, got 2.5");
+  EXPECT_EQ(error(Table44({{"Nd", 0.0}})), "components.c.params.Nd: must lie in [1, 10000], got 0");
+  EXPECT_EQ(error(Table44({{"Di", 0.125}})), "components.c.params.Di: must be smaller than Do");
+  EXPECT_EQ(error(Table44({{"t", 0.0}})), "components.c.params.t: must be positive, got 0 m");
+  core::GivenValues model = Table44();
+  model.texts["friction_model"] = "coulomb";
+  EXPECT_EQ(error(model), R"(components.c.params.friction_model: expected one of "hysteresis", "tanh", got "coulomb")");
 }
 
 TEST(DiscSpringStack, Equation3136EdgeFrictionByDirectionOfMotion) {

@@ -118,7 +118,7 @@ std::vector<BoundaryCase> Cases() {
                                     "params": {"Do": "125 mm", "Di": "64 mm", "h0": "2.6 mm", "t": "8 mm", "Nd": 1e10}},
                                     "f": {"type": "mechanical.Fixed"})",
                               R"(["s.a", "f.flange"])")}},
-       "components.s.params.Nd: expected a whole number from -2147483648 to 2147483647, got 1e+10"},
+       "components.s.params.Nd: must lie in [1, 10000], got 1e+10"},
       {"subcircuit_contains_itself",
        {{"test.json", R"({"subcircuits": {"S": {"components": {"x": {"type": "S"}}}}, "components": {"s": {"type": "S"}}})"}},
        "subcircuits.S(s).components.x.type: subcircuit S contains itself (S -> S)"},
