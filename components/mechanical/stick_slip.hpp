@@ -18,7 +18,8 @@ namespace hydromech::mechanical {
 struct StickSlip {
   double k = 1e8;  // stick stiffness
   double d = 1e4;  // stick damping
-  // The owner's modes `state` and `anchor` (both owners declare them first, in this order).
+  // The owner's mode handles: StickSlip{.k = ..., .d = ..., .state = kState, .anchor = kAnchor}.
+  // The defaults are the layout both owners declare (state first, then anchor).
   core::ModeId state{0, "state"};
   core::ModeId anchor{1, "anchor"};
   static constexpr double kEntryMargin = 1e-6;
