@@ -57,27 +57,26 @@ inline double LimitNominal(double lo, double hi) {
 }
 
 /// Base of the periodic sources with corners (signal.Square, signal.Triangle): the
-/// parameters amplitude, frequency (> 0), offset, t_start; the output y = Value(t, left)
-/// of the derived class; y = offset before t_start (start value); every corner is a
-/// breakpoint. Derived supplies Corner(j) (increasing, Corner(0) = t_start), Guess(t)
-/// (a nearby corner index) and Value.
+/// parameters amplitude, frequency, offset, t_start (Derived declares their handles
+/// kAmplitude, kFrequency (> 0), kOffset, kTStart and the output kY); the output
+/// y = Value(t, left) of the derived class; y = offset before t_start (start value); every
+/// corner is a breakpoint. Derived supplies Corner(j) (increasing, Corner(0) = t_start),
+/// Guess(t) (a nearby corner index) and Value.
 template <typename Derived>
 class PeriodicSource : public core::Component<Derived> {
  public:
   explicit PeriodicSource(const core::Parameters& p)
       : core::Component<Derived>(p),
-        amplitude_(p.Real("amplitude")),
-        period_(1.0 / p.Real("frequency")),
-        offset_(p.Real("offset")),
-        t_start_(p.Real("t_start")) {
-    if (!(p.Real("frequency") > 0.0)) p.Fail("frequency", "must be positive");
-  }
+        amplitude_(p.Get(Derived::kAmplitude)),
+        period_(1.0 / p.Get(Derived::kFrequency)),
+        offset_(p.Get(Derived::kOffset)),
+        t_start_(p.Get(Derived::kTStart)) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.output(0) = x.in(0) - self().Value(x.time(), x.left_limit());
+    eq.output(Derived::kY) = x.out(Derived::kY) - self().Value(x.time(), x.left_limit());
   }
-  void Start(double* y, double*) const final { y[0] = offset_; }
+  void Start(core::StartValues& s) const final { s.out(Derived::kY) = offset_; }
   double OutputNominal(int) const final { return PeakNominal(offset_, amplitude_); }
   void Breakpoints(double t0, double t1, std::vector<double>& out) const final {
     AppendCorners(t0, t1, self().Guess(t0) - 2, [this](long j) { return self().Corner(j); }, out);

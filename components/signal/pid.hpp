@@ -16,27 +16,32 @@ namespace hydromech::signal {
 /// branch); the tracking term keeps I bounded while the output saturates.
 class Pid final : public core::Component<Pid> {
  public:
-  enum { kR, kM, kY };
-  enum { kI, kFilter };
+  static constexpr core::SignalIn kR{0, "r", "reference (set point)"};
+  static constexpr core::SignalIn kM{1, "m", "measurement"};
+  static constexpr core::SignalOut kY{2, "y", "controller output"};
+  static constexpr core::Var kI{0, "I", "", "integral part", 1.0};
+  static constexpr core::Var kFilter{1, "x_f", "", "derivative filter state (lagged error)", 1.0};
+  static constexpr core::ModeId kUpper{0, "upper", "1 while the output is held at y_max"};
+  static constexpr core::ModeId kLower{1, "lower", "1 while the output is held at y_min"};
+  static inline const core::RealParam kKp = core::Real("kp", "", "proportional gain").Default(1.0);
+  static inline const core::RealParam kKi = core::Real("ki", "", "integral gain [1/s]").Default(0.0);
+  static inline const core::RealParam kKd = core::Real("kd", "", "derivative gain [s]").Default(0.0);
+  // Tf is needed when kd != 0, Tt when kp/ki <= 0 with a finite limit: relations the constructor checks.
+  static inline const core::RealParam kTf =
+      core::Real("Tf", "s", "derivative filter time constant (needed when kd != 0)").Positive().Optional();
+  static inline const core::RealParam kTt =
+      core::Real("Tt", "s", "anti-windup tracking time constant (default Ti or sqrt(Ti Td))").Positive().Optional();
+  static inline const core::RealParam kYMin = core::Real("y_min", "", "lower output limit").Default(-core::kInf);
+  static inline const core::RealParam kYMax = core::Real("y_max", "", "upper output limit").Default(core::kInf);
+  static inline const core::RealParam kI0 = core::Real("I0", "", "start value of the integral part").Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "signal.PID",
       .doc = "PID: y = clamp(kp e + I + D, y_min, y_max), e = r - m, I' = ki e + (y - v)/Tt "
              "(back-calculation anti-windup), D = kd s/(Tf s + 1) e.",
-      .ports = {{"r", core::Domain::kSignalIn, "reference (set point)"},
-                {"m", core::Domain::kSignalIn, "measurement"},
-                {"y", core::Domain::kSignalOut, "controller output"}},
-      .params = {{"kp", "", "proportional gain", 1.0},
-                 {"ki", "", "integral gain [1/s]", 0.0},
-                 {"kd", "", "derivative gain [s]", 0.0},
-                 {"Tf", "s", "derivative filter time constant (needed when kd != 0)", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"Tt", "s", "anti-windup tracking time constant (default Ti or sqrt(Ti Td))", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"y_min", "", "lower output limit", -core::kInf},
-                 {"y_max", "", "upper output limit", core::kInf},
-                 {"I0", "", "start value of the integral part", 0.0}},
-      .vars = {{"I", "", "integral part", 1.0}, {"x_f", "", "derivative filter state (lagged error)", 1.0}},
-      .modes = {{"upper", "1 while the output is held at y_max"}, {"lower", "1 while the output is held at y_min"}}};
+      .ports = {kR, kM, kY},
+      .params = {kKp, kKi, kKd, kTf, kTt, kYMin, kYMax, kI0},
+      .vars = {kI, kFilter},
+      .modes = {kUpper, kLower}};
 
   explicit Pid(const core::Parameters& p);
 
@@ -47,12 +52,12 @@ class Pid final : public core::Component<Pid> {
     const T& filter = x.var(kFilter);
     const T d = derivative_ ? kd_ / Tf_ * (e - filter) : T(0.0);
     const T v = kp_ * e + integral + d;
-    const T y = core::Limit(x, v, y_min_, y_max_, 0, 1);
-    eq.output(kY) = x.in(kY) - y;
+    const T y = core::Limit(x, v, y_min_, y_max_, kUpper, kLower);
+    eq.output(kY) = x.out(kY) - y;
     eq.internal(kI) = integrate_ ? x.var_dot(kI) - ki_ * e - (y - v) / Tt_ : integral - I0_;
     eq.internal(kFilter) = derivative_ ? Tf_ * x.var_dot(kFilter) - (e - filter) : filter - e;
   }
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override;
   double OutputNominal(int) const override;  // the larger finite output limit
 
   double tracking_time() const { return Tt_; }

@@ -7,12 +7,10 @@ namespace hydromech::signal {
 
 Ramp::Ramp(const core::Parameters& p)
     : Component(p),
-      height_(p.Real("height")),
-      duration_(p.Real("duration")),
-      offset_(p.Real("offset")),
-      t_start_(p.Real("t_start")) {
-  if (!(duration_ > 0.0)) p.Fail("duration", "must be positive (use signal.Step for a jump)");
-}
+      height_(p.Get(kHeight)),
+      duration_(p.Get(kDuration)),
+      offset_(p.Get(kOffset)),
+      t_start_(p.Get(kTStart)) {}
 
 double Ramp::Value(double t) const {
   if (t <= t_start_) return offset_;

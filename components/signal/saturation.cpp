@@ -4,8 +4,9 @@
 
 namespace hydromech::signal {
 
-Saturation::Saturation(const core::Parameters& p) : Component(p), lower_(p.Real("lower")), upper_(p.Real("upper")) {
-  if (!(lower_ < upper_)) p.Fail("upper", "must be above lower");
+Saturation::Saturation(const core::Parameters& p)
+    : Component(p), lower_(p.Get(kLowerLimit)), upper_(p.Get(kUpperLimit)) {
+  if (!(lower_ < upper_)) p.Fail(kUpperLimit, "must be above lower");
 }
 
 double Saturation::OutputNominal(int) const { return LimitNominal(lower_, upper_); }

@@ -7,20 +7,24 @@ namespace hydromech::signal {
 /// `lower` (u <= lower), so each step stays on one branch (y = u or y = the limit).
 class Saturation final : public core::Component<Saturation> {
  public:
-  enum { kU, kY };
+  static constexpr core::SignalIn kU{0, "u", "input"};
+  static constexpr core::SignalOut kY{1, "y", "output"};
+  static constexpr core::ModeId kUpper{0, "upper", "1 while the output is held at the upper limit"};
+  static constexpr core::ModeId kLower{1, "lower", "1 while the output is held at the lower limit"};
+  static inline const core::RealParam kLowerLimit = core::Real("lower", "", "lower limit").Default(-core::kInf);
+  static inline const core::RealParam kUpperLimit = core::Real("upper", "", "upper limit").Default(core::kInf);
   static inline const core::Declaration kDeclaration{
       .type = "signal.Saturation",
       .doc = "Saturation: y = u limited to [lower, upper] (either may be infinite).",
-      .ports = {{"u", core::Domain::kSignalIn, "input"}, {"y", core::Domain::kSignalOut, "output"}},
-      .params = {{"lower", "", "lower limit", -core::kInf}, {"upper", "", "upper limit", core::kInf}},
-      .modes = {{"upper", "1 while the output is held at the upper limit"},
-                {"lower", "1 while the output is held at the lower limit"}}};
+      .ports = {kU, kY},
+      .params = {kLowerLimit, kUpperLimit},
+      .modes = {kUpper, kLower}};
 
   explicit Saturation(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.output(kY) = x.in(kY) - core::Limit(x, x.in(kU), lower_, upper_, 0, 1);
+    eq.output(kY) = x.out(kY) - core::Limit(x, x.in(kU), lower_, upper_, kUpper, kLower);
   }
   double OutputNominal(int) const override;  // the larger finite limit
 

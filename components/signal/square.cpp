@@ -2,10 +2,6 @@
 
 namespace hydromech::signal {
 
-Square::Square(const core::Parameters& p) : PeriodicSource(p), duty_(p.Real("duty")) {
-  if (!(duty_ > 0.0 && duty_ < 1.0)) p.Fail("duty", "must lie strictly between 0 and 1");
-}
-
 double Square::Corner(long j) const {
   const double periods = static_cast<double>(j / 2) + (j % 2 == 1 ? duty_ : 0.0);
   return t_start_ + periods * period_;

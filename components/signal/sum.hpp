@@ -13,36 +13,41 @@ namespace hydromech::signal {
 class Sum final : public core::Component<Sum> {
  public:
   static constexpr int kMaxInputs = 8;
-  enum { kY };  // inputs u1 .. u8 are ports 1 .. 8
+  static constexpr core::SignalOut kY{0, "y", "output"};
+  static constexpr std::array<core::SignalIn, kMaxInputs> kU = {
+      core::SignalIn{1, "u1", "input 1"},
+      core::SignalIn{2, "u2", "input 2"},
+      core::SignalIn{3, "u3", "input 3 (when signs has 3 or more)"}.Optional(),
+      core::SignalIn{4, "u4", "input 4"}.Optional(),
+      core::SignalIn{5, "u5", "input 5"}.Optional(),
+      core::SignalIn{6, "u6", "input 6"}.Optional(),
+      core::SignalIn{7, "u7", "input 7"}.Optional(),
+      core::SignalIn{8, "u8", "input 8"}.Optional()};
+  // Only '+' and '-', 2 to 8 of them: checked by the constructor.
+  static inline const core::TextParam kSigns = core::Text("signs", "one '+' or '-' per input").Default("++");
   static inline const core::Declaration kDeclaration{
       .type = "signal.Sum",
       .doc = "Sum: y = s1 u1 + s2 u2 + ... with the signs of the text `signs` (\"+-\": u1 - u2), 2 to 8 inputs.",
-      .ports = {{"y", core::Domain::kSignalOut, "output"},
-                {"u1", core::Domain::kSignalIn, "input 1"},
-                {"u2", core::Domain::kSignalIn, "input 2"},
-                {"u3", core::Domain::kSignalIn, "input 3 (when signs has 3 or more)", true},
-                {"u4", core::Domain::kSignalIn, "input 4", true},
-                {"u5", core::Domain::kSignalIn, "input 5", true},
-                {"u6", core::Domain::kSignalIn, "input 6", true},
-                {"u7", core::Domain::kSignalIn, "input 7", true},
-                {"u8", core::Domain::kSignalIn, "input 8", true}},
-      .params = {{"signs", "", "one '+' or '-' per input", core::kRequired, -core::kInf, core::kInf,
-                  core::ParamKind::kText, "++"}}};
+      .ports = {kY, kU[0], kU[1], kU[2], kU[3], kU[4], kU[5], kU[6], kU[7]},
+      .params = {kSigns}};
 
   explicit Sum(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    T y = x.in(kY);
-    for (int i = 0; i < n_; ++i) y = y - sign_[i] * x.in(1 + i);
+    T y = x.out(kY);
+    for (int i = 0; i < n_; ++i) y = y - sign_[i] * x.in(kU[i]);
     eq.output(kY) = y;
   }
-  /// Checks that exactly the inputs named by `signs` are connected.
-  void Start(double* y, double* yp) const override;
-  bool MayDepend(int r, int c) const override { return r == kY && c <= n_; }
+  /// The connections are known once the network is built, before its start values:
+  /// here the check that exactly the inputs named by `signs` are connected.
+  void Start(core::StartValues&) const override { CheckInputsMatchSigns(); }
+  void DeclarePattern(core::Pattern& p) const override;
 
  private:
-  core::Parameters params_;  // for the deferred check in Start
+  void CheckInputsMatchSigns() const;
+
+  core::Parameters where_;  // the instance's JSON path, for the error of the deferred check
   int n_ = 0;
   std::array<double, kMaxInputs> sign_{};
 };

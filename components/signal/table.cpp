@@ -5,15 +5,12 @@
 
 namespace hydromech::signal {
 
-Table::Table(const core::Parameters& p) : Component(p) {
-  const std::string& mode = p.Text("interpolation");
-  if (mode != "hold" && mode != "linear") p.Fail("interpolation", "expected \"hold\" or \"linear\", got \"" + mode + "\"");
-  hold_ = mode == "hold";
-  const core::Table& pts = p.TableValue("points");
-  if (pts.empty()) p.Fail("points", "needs at least one point [t, y]");
+Table::Table(const core::Parameters& p) : Component(p), hold_(p.Get(kInterpolation) == "hold") {
+  const core::Table& pts = p.Get(kPoints);
+  if (pts.empty()) p.Fail(kPoints, "needs at least one point [t, y]");
   for (size_t i = 0; i < pts.size(); ++i) {
-    if (pts[i].size() != 2) p.Fail("points", "row " + std::to_string(i) + " must be [t, y]");
-    if (i > 0 && !(pts[i][0] > pts[i - 1][0])) p.Fail("points", "times must increase (row " + std::to_string(i) + ")");
+    if (pts[i].size() != 2) p.Fail(kPoints, "row " + std::to_string(i) + " must be [t, y]");
+    if (i > 0 && !(pts[i][0] > pts[i - 1][0])) p.Fail(kPoints, "times must increase (row " + std::to_string(i) + ")");
     t_.push_back(pts[i][0]);
     y_.push_back(pts[i][1]);
   }

@@ -122,9 +122,22 @@ TEST(Pid, ParametersAndDefaults) {
   EXPECT_DOUBLE_EQ(make({{"kp", 2.0}, {"ki", 4.0}, {"kd", 0.1}, {"Tf", 0.01}}).tracking_time(),
                    std::sqrt(0.5 * 0.05));  // sqrt(Ti Td)
   EXPECT_DOUBLE_EQ(make({{"kp", 2.0}, {"ki", 4.0}, {"Tt", 0.3}}).tracking_time(), 0.3);
-  EXPECT_THROW(make({{"kd", 0.1}}), core::InputError);                                    // needs Tf
-  EXPECT_THROW(make({{"kp", 0.0}, {"ki", 1.0}, {"y_max", 1.0}}), core::InputError);       // needs Tt
-  EXPECT_THROW(make({{"y_min", 1.0}, {"y_max", 1.0}}), core::InputError);
+  const auto error = [&](const std::map<std::string, double>& reals) {
+    try {
+      make(reals);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::vector<std::pair<std::map<std::string, double>, std::string>> bad = {
+      {{{"kd", 0.1}}, "components.pid.params.Tf: a derivative part (kd != 0) needs a filter time constant"},
+      {{{"kd", 0.1}, {"Tf", 0.0}}, "components.pid.params.Tf: must be positive"},
+      {{{"kp", 0.0}, {"ki", 1.0}, {"y_max", 1.0}}, "components.pid.params.Tt: give the tracking time constant"},
+      {{{"kp", 2.0}, {"ki", 4.0}, {"Tt", 0.0}}, "components.pid.params.Tt: must be positive"},
+      {{{"y_min", 1.0}, {"y_max", 1.0}}, "components.pid.params.y_max: must be above y_min"},
+  };
+  for (const auto& [reals, want] : bad) EXPECT_NE(error(reals).find(want), std::string::npos) << error(reals);
   // Residual: with ki = 0 the integral part is the constant bias I0.
   const signal::Pid p = make({{"kp", 2.0}, {"I0", 0.5}});
   const double y[5] = {3.0, 1.0, 5.0, 0.7, 1.5}, yp[5] = {};  // r, m, y, I, x_f

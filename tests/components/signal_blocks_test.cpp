@@ -84,7 +84,14 @@ TEST(SignalTable, BadTablesNameTheParameter) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(MakeTable({{0.0, 1.0}}, "spline"), core::InputError);
+  try {
+    MakeTable({{0.0, 1.0}}, "spline");
+    ADD_FAILURE() << "accepted interpolation \"spline\"";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(R"(components.u.params.interpolation: expected one of "hold", "linear")"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SignalSine, ValuesAndStart) {
@@ -165,7 +172,32 @@ TEST(SignalRamp, ValuesAndBreakpoints) {
   EXPECT_EQ(r.Value(2.5), 2.0);
   EXPECT_EQ(r.Value(9.0), 2.0);
   EXPECT_EQ(BreakpointsOf(r, 0.0, 5.0), (std::vector<double>{0.5, 2.5}));
-  EXPECT_THROW(Make<signal::Ramp>({{"duration", 0.0}}), core::InputError);
+}
+
+/// The InputError of building C from `reals`, or "no error".
+template <typename C>
+std::string ErrorOf(const std::map<std::string, double>& reals) {
+  try {
+    Make<C>(reals);
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The declared bounds of the sources: the message names the JSON path of the parameter.
+TEST(SignalSources, OutOfRangeParametersNameThePath) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {ErrorOf<signal::Ramp>({{"duration", 0.0}}), "components.s.params.duration: must be positive"},
+      {ErrorOf<signal::Square>({{"frequency", 0.0}}), "components.s.params.frequency: must be positive"},
+      {ErrorOf<signal::Triangle>({{"frequency", -1.0}}), "components.s.params.frequency: must be positive"},
+      {ErrorOf<signal::Sine>({{"frequency", -1.0}}), "components.s.params.frequency: must not be negative"},
+      {ErrorOf<signal::Square>({{"frequency", 1.0}, {"duty", 0.0}}), "components.s.params.duty: must lie in (0, 1)"},
+      {ErrorOf<signal::Square>({{"frequency", 1.0}, {"duty", 1.0}}), "components.s.params.duty: must lie in (0, 1)"},
+  };
+  for (const auto& [what, want] : cases) EXPECT_NE(what.find(want), std::string::npos) << what;
+  // A sine of frequency 0 is the constant offset + amplitude sin(phase).
+  EXPECT_EQ(Make<signal::Sine>({{"frequency", 0.0}, {"phase", 0.5}}).Value(1.0, false), std::sin(0.5));
 }
 
 // A square wave through a gain, simulated: at every output time the exact value, and at a
