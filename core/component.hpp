@@ -215,6 +215,7 @@ class StartValues {
  public:
   StartValues(double* y, double* yp, int num_ports) : y_(y), yp_(yp), num_ports_(num_ports) {}
   double& p(HydraulicPort a) { return y_[a.index]; }
+  double& p_dot(HydraulicPort a) { return yp_[a.index]; }
   double& s(TranslationalPort a) { return y_[a.index]; }
   double& s_dot(TranslationalPort a) { return yp_[a.index]; }
   double& phi(RotationalPort a) { return y_[a.index]; }
@@ -384,6 +385,10 @@ class ComponentBase {
   /// After the connections are known: the alternatives of the declaration that name a
   /// signal input (Declaration::alternatives) hold. Throws an InputError naming the path.
   void CheckAlternatives() const;
+  /// After the connections are known (the network calls it after CheckAlternatives): a
+  /// component whose admissible connections depend on its parameters checks them here and
+  /// rejects with FailParameter. Default: nothing to check.
+  virtual void CheckConnections() const {}
   /// Judges a physical port's termination (what the network found at its node):
   /// set `error` to reject the netlist (InputError) or `warning` to print one.
   /// Default: any termination is fine.
@@ -396,6 +401,10 @@ class ComponentBase {
 
  protected:
   /// Internal variables whose number depends on parameters (modal lines).
+  /// An InputError naming the parameter: "components.s.params.signs: <message>".
+  [[noreturn]] void FailParameter(const ParamDecl& d, const std::string& message) const {
+    throw InputError(path_ + ".params." + d.name + ": " + message);
+  }
   VarId AddVariable(VarDecl v) {
     vars_.push_back(std::move(v));
     return {static_cast<int>(vars_.size()) - 1};

@@ -161,6 +161,7 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
       node_ports_.push_back({PortRef{i, p}});
     }
     c.CheckAlternatives();  // an alternative that is a signal input: now known
+    c.CheckConnections();
   }
 }
 

@@ -2,7 +2,7 @@
 
 namespace hydromech::signal {
 
-Sum::Sum(const core::Parameters& p) : Component(p), where_(p.instance(), p.path()) {
+Sum::Sum(const core::Parameters& p) : Component(p) {
   const std::string& s = p.Get(kSigns);
   if (s.size() < 2 || s.size() > static_cast<size_t>(kMaxInputs)) {
     p.Fail(kSigns, "needs 2 to 8 signs, one per input, got \"" + s + "\"");
@@ -14,14 +14,14 @@ Sum::Sum(const core::Parameters& p) : Component(p), where_(p.instance(), p.path(
   n_ = static_cast<int>(s.size());
 }
 
-void Sum::CheckInputsMatchSigns() const {
+void Sum::CheckConnections() const {
   for (int i = 2; i < kMaxInputs; ++i) {  // u1 and u2 are required inputs (the network checks them)
     const bool used = i < n_;
     if (used == Connected(kU[i])) continue;
     const std::string input = kU[i].name;
-    where_.Fail(kSigns, "has " + std::to_string(n_) +
-                            (used ? " signs but " + input + " must be connected"
-                                  : " signs, so " + input + " must stay unconnected"));
+    FailParameter(kSigns, "has " + std::to_string(n_) +
+                              (used ? " signs but " + input + " must be connected"
+                                    : " signs, so " + input + " must stay unconnected"));
   }
 }
 

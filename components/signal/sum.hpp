@@ -39,15 +39,11 @@ class Sum final : public core::Component<Sum> {
     for (int i = 0; i < n_; ++i) y = y - sign_[i] * x.in(kU[i]);
     eq.output(kY) = y;
   }
-  /// The connections are known once the network is built, before its start values:
-  /// here the check that exactly the inputs named by `signs` are connected.
-  void Start(core::StartValues&) const override { CheckInputsMatchSigns(); }
+  /// Exactly the inputs named by `signs` are connected.
+  void CheckConnections() const override;
   void DeclarePattern(core::Pattern& p) const override;
 
  private:
-  void CheckInputsMatchSigns() const;
-
-  core::Parameters where_;  // the instance's JSON path, for the error of the deferred check
   int n_ = 0;
   std::array<double, kMaxInputs> sign_{};
 };

@@ -84,6 +84,7 @@ bool Connect(core::ComponentBase& c, const std::vector<bool>& connected) {
   std::vector<double> y(c.num_locals()), yp(c.num_locals());
   try {
     c.CheckAlternatives();
+    c.CheckConnections();
     c.StartInto(y.data(), yp.data());
   } catch (const core::InputError&) {
     return false;
