@@ -20,8 +20,26 @@ namespace hydromech::brake {
 /// "count": N on the instance gives N identical calipers.
 class Disc final : public core::Component<Disc> {
  public:
-  enum { kFlange, kFC };
-  enum { kState, kAnchor };
+  static constexpr core::RotationalPort kFlange{0, "flange", "drum or pulley carrying the disc"};
+  static constexpr core::SignalIn kFC{1, "FC", "clamping force of a caliper half [N]"};
+  static constexpr core::ModeId kState{0, "state", "0 stuck, +1 / -1 slipping with w > 0 / w < 0"};
+  static constexpr core::ModeId kAnchor{1, "anchor", "angle phi where the disc stuck [rad]"};
+  static_assert(kAnchor.index == kState.index + 1, "mechanical::StickSlip keeps its anchor after its state");
+  static inline const core::RealParam kMu =
+      core::Real("mu", "1", "lining-disc (kinetic) friction coefficient").NonNegative();
+  static inline const core::RealParam kMuS =
+      core::Real("mu_s", "1", "static friction coefficient, >= mu (default mu)").NonNegative().Optional();
+  static inline const core::RealParam kDB = core::Real("DB", "m", "brake disc diameter").Positive();
+  static inline const core::RealParam kWl =
+      core::Real("wl", "m", "lining width (table 4.3)").Default(0.300).NonNegative();
+  static inline const core::RealParam kWEps =
+      core::Real("w_eps", "rad/s", "regularisation speed of the tanh law").Default(1e-3).Positive();
+  static inline const core::RealParam kKStick =
+      core::Real("k_stick", "N m/rad", "torsional stiffness of the stuck contact").Default(1e9).Positive();
+  static inline const core::RealParam kDStick =
+      core::Real("d_stick", "N m s/rad", "torsional damping of the stuck contact").Default(1e6).NonNegative();
+  static inline const core::TextParam kModel =
+      core::Text("model", "stick-slip or tanh").Default("stick-slip").OneOf({"stick-slip", "tanh"});
   static inline const core::Declaration kDeclaration{
       .type = "brake.Disc",
       .doc = "Disc brake torque of one caliper: FB = 2 mu FC (2.3), TB = FB (DB - wl)/2 (2.4) against the rotation "
@@ -29,19 +47,9 @@ class Disc final : public core::Component<Disc> {
              "until w = 0; stick k_stick (phi - phi_stuck) + d_stick w until it reaches the static capacity "
              "(mu_s/mu) TB (no creep). \"tanh\": TB tanh(w/w_eps). FC: clamping force of one caliper half "
              "(signal input, e.g. mechanical.BrakeLining F; negative values count as 0). count N: N calipers.",
-      .ports = {{"flange", core::Domain::kRotational, "drum or pulley carrying the disc"},
-                {"FC", core::Domain::kSignalIn, "clamping force of a caliper half [N]"}},
-      .params = {{"mu", "1", "lining-disc (kinetic) friction coefficient", core::kRequired, 0.0},
-                 core::OptionalReal("mu_s", "1", "static friction coefficient, >= mu (default mu)", 0.0),
-                 {"DB", "m", "brake disc diameter", core::kRequired, 0.0},
-                 {"wl", "m", "lining width (table 4.3)", 0.300, 0.0},
-                 {"w_eps", "rad/s", "regularisation speed of the tanh law", 1e-3, 0.0},
-                 {"k_stick", "N m/rad", "torsional stiffness of the stuck contact", 1e9, 0.0},
-                 {"d_stick", "N m s/rad", "torsional damping of the stuck contact", 1e6, 0.0},
-                 {"model", "", "stick-slip or tanh", core::kRequired, -core::kInf, core::kInf, core::ParamKind::kText,
-                  "stick-slip"}},
-      .modes = {{"state", "0 stuck, +1 / -1 slipping with w > 0 / w < 0"},
-                {"anchor", "angle phi where the disc stuck [rad]"}}};
+      .ports = {kFlange, kFC},
+      .params = {kMu, kMuS, kDB, kWl, kWEps, kKStick, kDStick, kModel},
+      .modes = {kState, kAnchor}};
 
   explicit Disc(const core::Parameters& p);
 
@@ -51,10 +59,10 @@ class Disc final : public core::Component<Disc> {
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T torque = lever_ * Max(x.in(kFC), T(0.0));
-    const T w = x.across_dot(kFlange);
+    const T w = x.phi_dot(kFlange);
     const T tanh_law = torque * tanh(w / w_eps_);
-    eq.through(kFlange) =
-        stick_slip_ ? law_.Force(x, x.across(kFlange), w, torque, static_ratio_ * torque, tanh_law) : tanh_law;
+    eq.torque(kFlange) =
+        stick_slip_ ? law_.Force(x, x.phi(kFlange), w, torque, static_ratio_ * torque, tanh_law) : tanh_law;
   }
   void InitialModes(const core::Locals<double>& x, const double*, double* modes) const override;
   bool UsesModes() const override { return stick_slip_; }

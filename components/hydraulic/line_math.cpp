@@ -28,56 +28,32 @@ LineConstants LineConstants::Make(double L, double r, double rho, double nu, dou
   return k;
 }
 
-std::vector<core::ParamDecl> CommonLineParams() {
-  using core::kInf;
-  using core::kRequired;
-  using core::ParamKind;
-  return {
-      {"L", "m", "line length", kRequired, 0.0, kInf},
-      {"d", "m", "inner diameter (or give r)", kRequired, 0.0, kInf, ParamKind::kReal, "", true},
-      {"r", "m", "inner radius (alternative to d)", kRequired, 0.0, kInf, ParamKind::kReal, "", true},
-      {"rho", "kg/m^3", "density (default: the netlist's fluid)", kRequired, 0.0, kInf, ParamKind::kReal, "", true},
-      {"nu", "m^2/s", "kinematic viscosity (default: the fluid's mu/rho at its temperature)", kRequired, 0.0, kInf,
-       ParamKind::kReal, "", true},
-      {"beta", "Pa", "effective bulk modulus of the filled line, fluid and wall (overrides the fluid and E_wall)",
-       kRequired, 0.0, kInf, ParamKind::kReal, "", true},
-      {"p_ref", "Pa", "pressure at which the fluid's effective bulk modulus is taken (default p0, else 0)", kRequired,
-       -kInf, kInf, ParamKind::kReal, "", true},
-      {"E_wall", "Pa", "Young's modulus of a thin wall: 1/beta = 1/beta_fluid + d/(E_wall e_wall)", kRequired, 0.0,
-       kInf, ParamKind::kReal, "", true},
-      {"e_wall", "m", "wall thickness (with E_wall)", kRequired, 0.0, kInf, ParamKind::kReal, "", true},
-      {"p0", "Pa", "start pressure at a (init given; the line starts in steady flow q0)", kRequired, -kInf, kInf,
-       ParamKind::kReal, "", true},
-      {"q0", "m^3/s", "start flow from a to b (init given)", 0.0},
-  };
+std::vector<core::ParamDecl> LineParams(std::vector<core::ParamDecl> own) {
+  std::vector<core::ParamDecl> p = {kLength, kDiameter, kRadius,        kDensity, kViscosity, kBulkModulus,
+                                    kPRef,   kEWall,    kWallThickness, kP0,      kQ0};
+  p.insert(p.end(), own.begin(), own.end());
+  return p;
+}
+
+std::vector<core::Alternatives> LineAlternatives() {
+  return {core::OneOf({{kDiameter.name}, {kRadius.name}}),
+          core::OneOf({{kBulkModulus.name}, {kEWall.name, kWallThickness.name}}).Optional()};
 }
 
 LineConstants LineFromParameters(const core::Parameters& p) {
-  const bool has_d = p.Given("d"), has_r = p.Given("r");
-  if (has_d == has_r) p.Fail(has_d ? "r" : "d", "give the inner diameter d or the radius r (exactly one)");
-  const double r = has_d ? 0.5 * p.Real("d") : p.Real("r");
-  if (!(r > 0.0)) p.Fail(has_d ? "d" : "r", "must be positive");
-  const double L = p.Real("L");
-  if (!(L > 0.0)) p.Fail("L", "must be positive");
+  const double r = p.Given(kDiameter) ? 0.5 * p.Get(kDiameter) : p.Get(kRadius);
   const core::Fluid& f = p.fluid();
-  const double rho = p.Given("rho") ? p.Real("rho") : f.rho;
-  const double nu = p.Given("nu") ? p.Real("nu") : f.Mu() / f.rho;
-  if (!(rho > 0.0)) p.Fail("rho", "must be positive");
-  if (!(nu > 0.0)) p.Fail("nu", "must be positive");
+  const double rho = p.GetOr(kDensity, f.rho);
+  const double nu = p.GetOr(kViscosity, f.Mu() / f.rho);
   double beta = 0.0;
-  if (p.Given("beta")) {
-    if (p.Given("E_wall") || p.Given("e_wall")) p.Fail("beta", "give either beta or the wall (E_wall, e_wall)");
-    beta = p.Real("beta");
+  if (p.Given(kBulkModulus)) {
+    beta = p.Get(kBulkModulus);
   } else {
-    const double p_ref = p.Given("p_ref") ? p.Real("p_ref") : (p.Given("p0") ? p.Real("p0") : 0.0);
-    beta = f.EffectiveBulkModulus(p_ref);
-    if (p.Given("E_wall") != p.Given("e_wall")) {
-      p.Fail(p.Given("E_wall") ? "e_wall" : "E_wall", "a thin wall needs both E_wall and e_wall");
-    }
-    if (p.Given("E_wall")) beta = 1.0 / (1.0 / beta + 2.0 * r / (p.Real("E_wall") * p.Real("e_wall")));
+    beta = f.EffectiveBulkModulus(p.GetOr(kPRef, p.GetOr(kP0, 0.0)));
+    if (p.Given(kEWall)) beta = 1.0 / (1.0 / beta + 2.0 * r / (p.Get(kEWall) * p.Get(kWallThickness)));
   }
-  if (!(beta > 0.0) || !std::isfinite(beta)) p.Fail("beta", "the effective bulk modulus must be positive");
-  return LineConstants::Make(L, r, rho, nu, beta);
+  if (!(beta > 0.0) || !std::isfinite(beta)) p.Fail(kBulkModulus, "the effective bulk modulus must be positive");
+  return LineConstants::Make(p.Get(kLength), r, rho, nu, beta);
 }
 
 Complex BesselNOfZ(Complex z, Complex* dN_dz) {
@@ -154,13 +130,13 @@ RLMatch MatchRL(double Omega) {
   return m;
 }
 
-Form ParseForm(const core::Parameters& p, const std::string& name) {
-  const std::string& s = p.Text(name);
+Form ParseForm(const core::Parameters& p, const core::TextParam& d) {
+  const std::string& s = p.Get(d);
   if (s == "PQ") return Form::kPQ;
   if (s == "QP") return Form::kQP;
   if (s == "PP") return Form::kPP;
   if (s == "QQ") return Form::kQQ;
-  p.Fail(name, "expected PQ, QP, PP or QQ, got \"" + s + "\"");
+  throw core::InternalError(p.path() + ".params." + d.name + ": form \"" + s + "\" is not in the declaration's texts");
 }
 
 const char* FormName(Form f) {
@@ -173,16 +149,17 @@ const char* FormName(Form f) {
   return "?";
 }
 
-core::ParamDecl FormParam(const std::string& doc) {
-  return {"form", "", doc, core::kRequired, -core::kInf, core::kInf, core::ParamKind::kText, "PQ"};
+core::TextParam FormParam(const std::string& doc) {
+  return core::Text("form", doc).Default("PQ").OneOf({"PQ", "QP", "PP", "QQ"});
 }
 
-Friction ParseFriction(const core::Parameters& p, const std::string& name) {
-  const std::string& s = p.Text(name);
+Friction ParseFriction(const core::Parameters& p, const core::TextParam& d) {
+  const std::string& s = p.Get(d);
   if (s == "lossless") return Friction::kLossless;
   if (s == "linear") return Friction::kLinear;
   if (s == "dissipative") return Friction::kDissipative;
-  p.Fail(name, "expected lossless, linear or dissipative, got \"" + s + "\"");
+  throw core::InternalError(p.path() + ".params." + d.name + ": friction \"" + s +
+                            "\" is not in the declaration's texts");
 }
 
 const char* FrictionName(Friction f) {

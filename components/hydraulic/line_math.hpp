@@ -35,11 +35,42 @@ struct LineConstants {
   static LineConstants Make(double L, double r, double rho, double nu, double beta);
 };
 
-/// The geometry, fluid and wall parameters every line type declares (appended
-/// to a declaration's own list).
-std::vector<core::ParamDecl> CommonLineParams();
+/// The geometry, fluid and wall parameters every line type declares (LineParams puts
+/// them before a type's own); the core checks their bounds and the alternatives
+/// (LineAlternatives): d or r, and beta or the thin wall (E_wall with e_wall) or neither.
+inline const core::RealParam kLength = core::Real("L", "m", "line length").Positive();
+inline const core::RealParam kDiameter = core::Real("d", "m", "inner diameter (or give r)").Positive().Optional();
+inline const core::RealParam kRadius = core::Real("r", "m", "inner radius (alternative to d)").Positive().Optional();
+inline const core::RealParam kDensity =
+    core::Real("rho", "kg/m^3", "density (default: the netlist's fluid)").Positive().Optional();
+inline const core::RealParam kViscosity =
+    core::Real("nu", "m^2/s", "kinematic viscosity (default: the fluid's mu/rho at its temperature)")
+        .Positive()
+        .Optional();
+inline const core::RealParam kBulkModulus =
+    core::Real("beta", "Pa",
+               "effective bulk modulus of the filled line, fluid and wall (overrides the fluid and E_wall)")
+        .Positive()
+        .Optional();
+inline const core::RealParam kPRef =
+    core::Real("p_ref", "Pa", "pressure at which the fluid's effective bulk modulus is taken (default p0, else 0)")
+        .Optional();
+inline const core::RealParam kEWall =
+    core::Real("E_wall", "Pa", "Young's modulus of a thin wall: 1/beta = 1/beta_fluid + d/(E_wall e_wall)")
+        .Positive()
+        .Optional();
+inline const core::RealParam kWallThickness =
+    core::Real("e_wall", "m", "wall thickness (with E_wall)").Positive().Optional();
+inline const core::RealParam kP0 =
+    core::Real("p0", "Pa", "start pressure at a (init given; the line starts in steady flow q0)").Optional();
+inline const core::RealParam kQ0 = core::Real("q0", "m^3/s", "start flow from a to b (init given)").Default(0.0);
+
+/// The common parameters followed by a line type's own.
+std::vector<core::ParamDecl> LineParams(std::vector<core::ParamDecl> own);
+/// The alternatives of the common parameters: d or r; beta or (E_wall, e_wall), or neither.
+std::vector<core::Alternatives> LineAlternatives();
 /// Resolves the common parameters (netlist fluid or explicit values, thin-wall
-/// compliance) and checks them; errors name the parameter.
+/// compliance); an effective bulk modulus that is not positive names beta.
 LineConstants LineFromParameters(const core::Parameters& p);
 
 /// N(s_bar) = I0(z)/I2(z), z = sqrt(s_bar) (1.3.1): backward recurrence for |z| <= 60,
@@ -65,14 +96,16 @@ RLMatch MatchRL(double Omega);
 /// The causality form of a line (1.8.3): PQ = mixed A (pressure-input a, flow-input b),
 /// QP = mixed B (the mirror), PP = admittance Y (both pressure-input), QQ = impedance Z.
 enum class Form { kPP, kQQ, kPQ, kQP };
-Form ParseForm(const core::Parameters& p, const std::string& name);
+/// The form named by the text parameter `d` (one of FormParam's texts: the core checked it).
+Form ParseForm(const core::Parameters& p, const core::TextParam& d);
 const char* FormName(Form f);
-/// The declaration of a "form" parameter with its default.
-core::ParamDecl FormParam(const std::string& doc);
+/// The declaration of a "form" parameter: default PQ, one of PQ, QP, PP, QQ.
+core::TextParam FormParam(const std::string& doc);
 
 /// The friction models of a line.
 enum class Friction { kLossless, kLinear, kDissipative };
-Friction ParseFriction(const core::Parameters& p, const std::string& name);
+/// The friction model named by the text parameter `d` (lossless, linear or dissipative).
+Friction ParseFriction(const core::Parameters& p, const core::TextParam& d);
 const char* FrictionName(Friction f);
 
 /// The exact line (1.3) at Laplace variable s != 0.

@@ -2,6 +2,7 @@
 // hydraulic.LumpedLine: a transmission line as a chain of N segments of
 // capacitance, inertance and resistance on a staggered grid (spec 1.9.4;
 // docs/transmission-lines.md).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,46 +29,64 @@ class LumpedLine final : public core::Component<LumpedLine> {
  public:
   using Form = line::Form;
   static constexpr Form kPP = Form::kPP, kQQ = Form::kQQ, kPQ = Form::kPQ, kQP = Form::kQP;
-  enum { kA, kB };
-  static const core::Declaration kDeclaration;
+  static constexpr core::HydraulicPort kA{0, "a", "end at x = 0"};
+  static constexpr core::HydraulicPort kB{1, "b", "end at x = L"};
+  static inline const core::IntParam kN =
+      core::Integer("N", "number of segments").Default(10.0).AtLeast(1).AtMost(5000);
+  static inline const core::TextParam kForm =
+      line::FormParam("end elements: PQ (inductive a, capacitive b), QP (mirror), PP (inductive ends, T-type), QQ "
+                      "(capacitive ends, Pi-type)");
+  static inline const core::TextParam kFriction =
+      core::Text("friction", "laminar (Hagen-Poiseuille) or turbulent (Darcy: 64/Re, Blasius, blended)")
+          .Default("laminar")
+          .OneOf({"laminar", "turbulent"});
+  static inline const core::TextParam kUnsteady =
+      core::Text("unsteady", "frequency-dependent laminar friction: none or trikha (3 states per branch)")
+          .Default("none")
+          .OneOf({"none", "trikha"});
+  static inline const core::Declaration kDeclaration{
+      .type = "hydraulic.LumpedLine",
+      .doc = "Transmission line as N lumped C-L-R segments on a staggered grid with half elements at the ends "
+             "(spec 1.9.4): form PQ/QP (one inductive, one capacitive end), PP (inductive ends), QQ (capacitive "
+             "ends); laminar or turbulent friction, optional Trikha frequency-dependent friction. Eigenfrequency "
+             "error -(omega T)^2/(24 N^2). An inductive end's flow is a state: connect it to a volume, a pressure "
+             "source or a restriction, never to a flow source.",
+      .ports = {kA, kB},
+      .params = line::LineParams({kN, kForm, kFriction, kUnsteady}),
+      .uses_fluid = true,
+      .alternatives = line::LineAlternatives()};
 
   explicit LumpedLine(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const int np = num_ports();
-    // Value and derivative of a local slot: a port's across variable or an internal variable.
-    const auto val = [&](int slot) -> const T& { return slot < np ? x.across(slot) : x.var(slot - np); };
-    const auto dot = [&](int slot) -> const T& { return slot < np ? x.across_dot(slot) : x.var_dot(slot - np); };
     for (const Node& nd : nodes_) {
       T net(0.0);  // flow into the node from the chain
-      for (int b : nd.in) net += val(branches_[b].q);
-      for (int b : nd.out) net -= val(branches_[b].q);
-      if (nd.slot < np) {
-        eq.through(nd.slot) = nd.C * dot(nd.slot) - net;  // capacitive end: a volume at the port
+      for (int b : nd.in) net += x.var(branches_[b].q);
+      for (int b : nd.out) net -= x.var(branches_[b].q);
+      if (nd.p.port) {
+        eq.flow(*nd.p.port) = nd.C * nd.p.dot(x) - net;  // capacitive end: a volume at the port
       } else {
-        eq.internal(nd.slot - np) = (nd.C * dot(nd.slot) - net) / qn_;
+        eq.internal(nd.p.var) = (nd.C * nd.p.dot(x) - net) / qn_;
       }
     }
     for (const Branch& br : branches_) {
-      const T& q = val(br.q);
+      const T& q = x.var(br.q);
       T friction = br.R * q;
       if (turbulent_) friction = friction * (line::FrictionFactorTimesRe(abs(q) * re_per_q_) / 64.0);
-      if (unsteady_) {
-        for (int j = 0; j < kUnsteadyTerms; ++j) {
-          const T& w = val(br.w0 + j);
-          friction += br.R * kTrikhaK[j] * (q - w);
-          eq.internal(br.w0 + j - np) = (dot(br.w0 + j) * tau_[j] - q + w) / qn_;
-        }
+      for (size_t j = 0; j < br.w.size(); ++j) {
+        const T& w = x.var(br.w[j]);
+        friction += br.R * kTrikhaK[j] * (q - w);
+        eq.internal(br.w[j]) = (x.var_dot(br.w[j]) * tau_[j] - q + w) / qn_;
       }
-      eq.internal(br.q - np) = (br.I * dot(br.q) - val(br.left) + val(br.right) + friction) / kPref;
+      eq.internal(br.q) = (br.I * x.var_dot(br.q) - br.left.value(x) + br.right.value(x) + friction) / kPref;
     }
-    if (end_a_branch_ >= 0) eq.through(kA) = val(branches_[end_a_branch_].q);
-    if (end_b_branch_ >= 0) eq.through(kB) = -val(branches_[end_b_branch_].q);
+    if (end_a_branch_ >= 0) eq.flow(kA) = x.var(branches_[end_a_branch_].q);
+    if (end_b_branch_ >= 0) eq.flow(kB) = -x.var(branches_[end_b_branch_].q);
   }
 
-  void Start(double* y, double* yp) const override;
-  bool MayDepend(int r, int c) const override;
+  void Start(core::StartValues& s) const override;
+  void DeclarePattern(core::Pattern& p) const override;
   void CheckTermination(int port, const core::Termination& t, std::string& error, std::string& warning) const override;
 
   const line::LineConstants& constants() const { return k_; }
@@ -79,17 +98,33 @@ class LumpedLine final : public core::Component<LumpedLine> {
   static constexpr double kTrikhaK[kUnsteadyTerms] = {20.0, 4.05, 0.5};  // m_j / 2
   static constexpr double kTrikhaN[kUnsteadyTerms] = {8000.0, 200.0, 26.4};
 
+  /// A pressure point of the chain: a port (an end) or an inner node's variable.
+  struct Point {
+    std::optional<core::HydraulicPort> port;
+    core::VarId var{-1};  // when not a port
+    template <typename T>
+    const T& value(const core::Locals<T>& x) const {
+      return port ? x.p(*port) : x.var(var);
+    }
+    template <typename T>
+    const T& dot(const core::Locals<T>& x) const {
+      return port ? x.p_dot(*port) : x.var_dot(var);
+    }
+    core::Slot slot() const { return port ? core::Slot(*port) : core::Slot(var); }
+  };
   struct Node {
-    int slot;  // local slot of its pressure: a port (capacitive end) or an internal variable
+    Point p;  // its pressure: a port (capacitive end) or an inner node
     double C;
     std::vector<int> in, out;  // branches flowing into / out of the node
   };
   struct Branch {
-    int left, right;  // local slots of the pressures at its ends (ports or nodes)
-    int q;            // local slot of its flow (left -> right)
-    int w0;           // first unsteady-friction state (if any)
+    Point left, right;           // the pressures at its ends (ports or nodes)
+    core::VarId q;               // its flow (left -> right)
+    std::vector<core::VarId> w;  // unsteady-friction states (Trikha), if any
     double I, R;
   };
+
+  void BuildChain();
 
   line::LineConstants k_;
   Form form_;
@@ -101,7 +136,6 @@ class LumpedLine final : public core::Component<LumpedLine> {
   std::vector<Node> nodes_;
   std::vector<Branch> branches_;
   int end_a_branch_ = -1, end_b_branch_ = -1;  // inductive ends: the branch at the port
-  std::vector<std::vector<int>> deps_;         // local pattern, sorted per row
   double p0_, q0_;
   bool p0_given_;
 };

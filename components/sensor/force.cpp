@@ -2,12 +2,11 @@
 
 namespace hydromech::sensor {
 
-bool Force::MayDepend(int r, int c) const {
-  const int f = num_ports();
-  if (r == kA || r == kB) return c == f;
-  if (r == kF) return c == kF || c == f;
-  if (r == f) return c == kA || c == kB;
-  return false;
+void Force::DeclarePattern(core::Pattern& p) const {
+  p.Only(kA, {kForce});  // through(a) = f
+  p.Only(kB, {kForce});  // through(b) = -f
+  p.Only(kF, {kF, kForce});
+  p.Only(kForce, {kA, kB});  // s_a = s_b
 }
 
 }  // namespace hydromech::sensor

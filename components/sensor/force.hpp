@@ -9,28 +9,29 @@ namespace hydromech::sensor {
 /// compression for a push from a towards b. Output f [N].
 class Force final : public core::Component<Force> {
  public:
-  enum { kA, kB, kF };
+  static constexpr core::TranslationalPort kA{0, "a", "flange a"};
+  static constexpr core::TranslationalPort kB{1, "b", "flange b"};
+  static constexpr core::SignalOut kF{2, "f", "transmitted force [N]"};
+  static constexpr core::Var kForce{0, "force", "N", "transmitted force", 1e3};
   static inline const core::Declaration kDeclaration{
       .type = "sensor.Force",
       .doc = "Ideal force sensor in series (rigid: s_a = s_b); output f = force the a side exerts on it in +s "
              "(= force it passes on to the b side) [N].",
-      .ports = {{"a", core::Domain::kTranslational, "flange a"},
-                {"b", core::Domain::kTranslational, "flange b"},
-                {"f", core::Domain::kSignalOut, "transmitted force [N]"}},
-      .vars = {{"force", "N", "transmitted force", 1e3}}};
+      .ports = {kA, kB, kF},
+      .vars = {kForce}};
 
   explicit Force(const core::Parameters& p) : Component(p) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T& f = x.var(0);
-    eq.through(kA) = f;
-    eq.through(kB) = -f;
-    eq.internal(0) = (x.across(kA) - x.across(kB)) / 1e-3;  // rigid, scaled to mm
-    eq.output(kF) = x.in(kF) - f;
+    const T& f = x.var(kForce);
+    eq.force(kA) = f;
+    eq.force(kB) = -f;
+    eq.internal(kForce) = (x.s(kA) - x.s(kB)) / 1e-3;  // rigid, scaled to mm
+    eq.output(kF) = x.out(kF) - f;
   }
-  bool MayDepend(int r, int c) const override;
-  double OutputNominal(int) const override { return kDeclaration.vars[0].nominal; }
+  void DeclarePattern(core::Pattern& p) const override;
+  double OutputNominal(int) const override { return kForce.nominal; }
 };
 
 }  // namespace hydromech::sensor

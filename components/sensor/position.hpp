@@ -6,21 +6,24 @@ namespace hydromech::sensor {
 /// Ideal position sensor: no force (f = 0), output s = position of the flange [m].
 class Position final : public core::Component<Position> {
  public:
-  enum { kFlange, kS };
+  static constexpr core::TranslationalPort kFlange{0, "flange", "measured flange"};
+  static constexpr core::SignalOut kS{1, "s", "position [m]"};
   static inline const core::Declaration kDeclaration{
       .type = "sensor.Position",
       .doc = "Ideal position sensor: exerts no force, output s = position of the flange [m].",
-      .ports = {{"flange", core::Domain::kTranslational, "measured flange"},
-                {"s", core::Domain::kSignalOut, "position [m]"}}};
+      .ports = {kFlange, kS}};
 
   explicit Position(const core::Parameters& p) : Component(p) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.through(kFlange) = T(0.0);
-    eq.output(kS) = x.in(kS) - x.across(kFlange);
+    eq.force(kFlange) = T(0.0);
+    eq.output(kS) = x.out(kS) - x.s(kFlange);
   }
-  bool MayDepend(int r, int c) const override { return r == kS && (c == kFlange || c == kS); }
+  void DeclarePattern(core::Pattern& p) const override {
+    p.None(kFlange);
+    p.Only(kS, {kFlange, kS});
+  }
   double OutputNominal(int) const override { return core::AcrossNominal(core::Domain::kTranslational); }
 };
 

@@ -6,21 +6,24 @@ namespace hydromech::sensor {
 /// Ideal pressure sensor: no flow (q_a = 0), output p = p_a [Pa].
 class Pressure final : public core::Component<Pressure> {
  public:
-  enum { kA, kP };
+  static constexpr core::HydraulicPort kA{0, "a", "measured node"};
+  static constexpr core::SignalOut kP{1, "p", "pressure [Pa]"};
   static inline const core::Declaration kDeclaration{
       .type = "sensor.Pressure",
       .doc = "Ideal pressure sensor: takes no flow, output p = pressure at a [Pa, gauge].",
-      .ports = {{"a", core::Domain::kHydraulic, "measured node"},
-                {"p", core::Domain::kSignalOut, "pressure [Pa]"}}};
+      .ports = {kA, kP}};
 
   explicit Pressure(const core::Parameters& p) : Component(p) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.through(kA) = T(0.0);
-    eq.output(kP) = x.in(kP) - x.across(kA);
+    eq.flow(kA) = T(0.0);
+    eq.output(kP) = x.out(kP) - x.p(kA);
   }
-  bool MayDepend(int r, int c) const override { return r == kP && (c == kA || c == kP); }
+  void DeclarePattern(core::Pattern& p) const override {
+    p.None(kA);
+    p.Only(kP, {kA, kP});
+  }
   double OutputNominal(int) const override { return core::AcrossNominal(core::Domain::kHydraulic); }
 };
 

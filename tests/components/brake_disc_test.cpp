@@ -28,6 +28,28 @@ TEST(BrakeDisc, Equations23And24TorqueOpposesRotation) {
   EXPECT_EQ(Residual(disc, {0.0, -FC}, {5.0, 0.0})[0], 0.0);  // no negative clamping force
 }
 
+TEST(BrakeDisc, ParameterErrorsNameTheParameter) {
+  const auto error = [](const core::GivenValues& v) -> std::string {
+    try {
+      MakeComponent<brake::Disc>(v);
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error({{{"mu", 0.4}, {"DB", 0.3}}, {}, {}}),
+            "components.c.params.DB: the disc diameter must exceed the lining width wl");
+  EXPECT_EQ(error({{{"mu", 0.4}, {"mu_s", 0.3}, {"DB", 3.0}}, {}, {}}),
+            "components.c.params.mu_s: the static friction coefficient must not be below mu");
+  EXPECT_EQ(error({{{"mu", 0.4}, {"DB", 3.0}, {"w_eps", 0.0}}, {}, {}}),
+            "components.c.params.w_eps: must be positive, got 0 rad/s");
+  EXPECT_EQ(error({{{"mu", 0.4}, {"DB", 3.0}, {"k_stick", -1.0}}, {}, {}}),
+            "components.c.params.k_stick: must be positive, got -1 N m/rad");
+  EXPECT_EQ(error({{{"mu", -0.1}, {"DB", 3.0}}, {}, {}}), "components.c.params.mu: must not be negative, got -0.1");
+  EXPECT_EQ(error({{{"mu", 0.4}, {"DB", 3.0}}, {{"model", "coulomb"}}, {}}),
+            R"(components.c.params.model: expected one of "stick-slip", "tanh", got "coulomb")");
+}
+
 // N = 4 calipers (count 4) braking a drum inertia: constant deceleration N TB / J.
 TEST(BrakeDisc, Equation24DeceleratesAnInertia) {
   const auto net = testing::Load(R"({

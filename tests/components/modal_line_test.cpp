@@ -209,9 +209,13 @@ TEST(ModalLine, SteadyStartStateSection174) {
         const auto c = Make(type, v);
         const int n = c->num_locals();
         std::vector<double> y(n, std::nan("")), yp(n, std::nan("")), f(n);
-        c->Start(y.data(), yp.data());
-        c->EvalResidual(0.0, false, nullptr, y.data(), yp.data(), f.data());
+        c->StartInto(y.data(), yp.data());
         SCOPED_TRACE(std::string(type) + " " + form + " " + friction);
+        for (int r = 2; r < n; ++r) EXPECT_EQ(yp[r], 0.0) << "start derivative of " << c->vars()[r - 2].name;
+        for (int port : {0, 1}) {
+          if (std::isnan(yp[port])) yp[port] = 0.0;  // no opinion on p': the network's default
+        }
+        c->EvalResidual(0.0, false, nullptr, y.data(), yp.data(), f.data());
         const double R = friction == "lossless" ? 0.0 : TestLine().R;
         EXPECT_NEAR(y[0], 80e5, 1e-6);
         EXPECT_NEAR(y[0] - y[1], R * 2e-5, 1e-6 * R * 2e-5 + 1e-6);
@@ -234,17 +238,33 @@ TEST(ModalLine, ParameterErrorsNameTheParameter) {
   };
   core::GivenValues v = TestLineValues("PQ", "dissipative", 8);
   v.texts["form"] = "PZ";
-  expect_error(v, "components.line.params.form: expected PQ, QP, PP or QQ");
+  expect_error(v, R"(components.line.params.form: expected one of "PQ", "QP", "PP", "QQ", got "PZ")");
   v = TestLineValues("PQ", "sticky", 8);
-  expect_error(v, "components.line.params.friction: expected lossless, linear or dissipative");
+  expect_error(v, R"(components.line.params.friction: expected one of "lossless", "linear", "dissipative")");
   v = TestLineValues("PQ", "dissipative", 8);
   v.reals["d"] = 0.01;
-  expect_error(v, "give the inner diameter d or the radius r");
+  expect_error(v, "components.line.params.d: give d, or r, not both d and r");
+  v = TestLineValues("PQ", "dissipative", 8);
+  v.reals.erase("r");
+  expect_error(v, "components.line.params.d: give d, or r");
   v = TestLineValues("PQ", "dissipative", 8);
   v.reals["E_wall"] = 2e11;
-  expect_error(v, "components.line.params.beta: give either beta or the wall");
+  expect_error(v, "components.line.params.beta: give beta, or E_wall and e_wall, not both");
+  v = TestLineValues("PQ", "dissipative", 8);
+  v.reals.erase("beta");
+  v.reals["e_wall"] = 2e-3;
+  expect_error(v, "components.line.params.E_wall: needed together with E_wall and e_wall");
   v = TestLineValues("PQ", "dissipative", 2.5);
   expect_error(v, "components.line.params.N: expected a whole number");
+  v = TestLineValues("PQ", "dissipative", 8);
+  v.reals["L"] = 0.0;
+  expect_error(v, "components.line.params.L: must be positive");
+  v = TestLineValues("PQ", "dissipative", 8);
+  v.reals["static_correction"] = 0.5;
+  expect_error(v, "components.line.params.static_correction: expected a whole number");
+  v = TestLineValues("QQ", "dissipative", 8);
+  v.reals["end_compliance"] = 1.0;
+  expect_error(v, "components.line.params.end_compliance: the QQ form has the exact capacitance already");
 }
 
 TEST(ModalLine, FluidAndThinWallCompliance) {

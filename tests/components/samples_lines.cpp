@@ -1,21 +1,50 @@
 // Samples for the generic component tests (component_samples.hpp): lines components.
 #include "component_samples.hpp"
+#include "components/hydraulic/line_math.hpp"
+#include "components/hydraulic/lumped_line.hpp"
+#include "components/hydraulic/modal_line.hpp"
 
 namespace hydromech::testing {
 
+namespace {
+
+namespace line = hydraulic::line;
+
+/// A line of length L [m] and inner diameter d [m].
+Sample Line(double L, double d) { return Sample().Set(line::kLength, L).Set(line::kDiameter, d); }
+
+}  // namespace
+
 SampleMap LineSamples() {
+  using hydraulic::LumpedLine;
+  using hydraulic::ModalLine;
   return {
-      {"hydraulic.ModalLine",
-       {{{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}}, {}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}, {"end_compliance", 1.0}}, {{"form", "QP"}, {"friction", "linear"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}, {"end_compliance", 1.0}}, {{"form", "PP"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QQ"}, {"friction", "lossless"}}, {}}},
-        {{{{"L", 5.0}, {"r", 0.004}, {"N", 3.0}, {"beta", 1.2e9}}, {{"form", "QQ"}}, {}}}}},
-      {"hydraulic.LumpedLine",
-       {{{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}}, {}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 3.0}, {"nu", 1e-7}}, {{"form", "PP"}, {"friction", "turbulent"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QQ"}, {"unsteady", "trikha"}}, {}}},
-        {{{{"L", 10.0}, {"d", 0.01}, {"N", 2.0}}, {{"form", "QP"}}, {}}}}},
+      Samples<ModalLine>({
+          Line(10.0, 0.01).Set(ModalLine::kN, 3),
+          Line(10.0, 0.01)
+              .Set(ModalLine::kN, 2)
+              .Set(ModalLine::kEndCompliance, 1)
+              .Set(ModalLine::kForm, "QP")
+              .Set(ModalLine::kFriction, "linear"),
+          Line(10.0, 0.01).Set(ModalLine::kN, 3).Set(ModalLine::kEndCompliance, 1).Set(ModalLine::kForm, "PP"),
+          Line(10.0, 0.01).Set(ModalLine::kN, 2).Set(ModalLine::kForm, "QQ").Set(ModalLine::kFriction, "lossless"),
+          Sample()
+              .Set(line::kLength, 5.0)
+              .Set(line::kRadius, 0.004)
+              .Set(ModalLine::kN, 3)
+              .Set(line::kBulkModulus, 1.2e9)
+              .Set(ModalLine::kForm, "QQ"),
+      }),
+      Samples<LumpedLine>({
+          Line(10.0, 0.01).Set(LumpedLine::kN, 3),
+          Line(10.0, 0.01)
+              .Set(LumpedLine::kN, 3)
+              .Set(line::kViscosity, 1e-7)
+              .Set(LumpedLine::kForm, "PP")
+              .Set(LumpedLine::kFriction, "turbulent"),
+          Line(10.0, 0.01).Set(LumpedLine::kN, 2).Set(LumpedLine::kForm, "QQ").Set(LumpedLine::kUnsteady, "trikha"),
+          Line(10.0, 0.01).Set(LumpedLine::kN, 2).Set(LumpedLine::kForm, "QP"),
+      }),
   };
 }
 
