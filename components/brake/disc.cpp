@@ -12,7 +12,7 @@ Disc::Disc(const core::Parameters& p)
   if (mu_s < mu) p.Fail(kMuS, "the static friction coefficient must not be below mu");
   static_ratio_ = mu > 0.0 ? mu_s / mu : 1.0;
   lever_ = 2.0 * mu * (DB - wl) / 2.0;
-  law_ = mechanical::StickSlip{p.Get(kKStick), p.Get(kDStick), kState.index};
+  law_ = mechanical::StickSlip{.k = p.Get(kKStick), .d = p.Get(kDStick), .state = kState, .anchor = kAnchor};
 }
 
 void Disc::InitialModes(const core::Locals<double>& x, const double*, double* modes) const {

@@ -24,7 +24,6 @@ class Disc final : public core::Component<Disc> {
   static constexpr core::SignalIn kFC{1, "FC", "clamping force of a caliper half [N]"};
   static constexpr core::ModeId kState{0, "state", "0 stuck, +1 / -1 slipping with w > 0 / w < 0"};
   static constexpr core::ModeId kAnchor{1, "anchor", "angle phi where the disc stuck [rad]"};
-  static_assert(kAnchor.index == kState.index + 1, "mechanical::StickSlip keeps its anchor after its state");
   static inline const core::RealParam kMu =
       core::Real("mu", "1", "lining-disc (kinetic) friction coefficient").NonNegative();
   static inline const core::RealParam kMuS =
