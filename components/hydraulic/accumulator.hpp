@@ -27,8 +27,48 @@ namespace hydromech::hydraulic {
 /// p_G + p_atm = (p_pr + p_atm) phi (V_T/V_G)^n.
 class Accumulator final : public core::Component<Accumulator> {
  public:
-  enum { kA };
-  enum { kEmpty, kFull };  // modes
+  static constexpr core::HydraulicPort kA{0, "a", "liquid port (q > 0 charges)"};
+  static constexpr core::Var kV{0, "V", "m^3", "liquid volume V_L", 1e-3};
+  /// The second state with tau_th (added at construction, AddVariable).
+  static constexpr core::Var kPhi{1, "phi", "1", "adiabat variable theta (V_G/V_T)^(n-1), theta = T_gas/T_wall", 1.0};
+  static constexpr core::ModeId kEmpty{0, "empty",
+                                       "1 while the separator sits on the empty stop, V_L < 0 (stop_width = 0)"};
+  static constexpr core::ModeId kFull{1, "full", "1 while the gas is compressed to V_dead, V_L > V_C (stop_width = 0)"};
+
+  static inline const core::RealParam kV0 =
+      core::Real("V0", "m^3", "total volume V_T (gas volume at pre-charge)").Positive();
+  static inline const core::RealParam kPPre =
+      core::Real("p_pre", "Pa", "gas pre-charge pressure p_pr (gauge)").NonNegative();
+  static inline const core::RealParam kN =
+      core::Real("n", "1",
+                 "polytropic index (1.4 adiabatic N2, 1.0 isothermal); with tau_th the ratio of specific heats")
+          .Default(1.4)
+          .AtLeast(1.0)
+          .AtMost(2.0);
+  // Below V0: checked in the constructor.
+  static inline const core::RealParam kVDead =
+      core::Real("V_dead", "m^3", "minimum gas volume (separator fully compressed); default 0.05 V0")
+          .Positive()
+          .Optional();
+  static inline const core::RealParam kKs =
+      core::Real("K_s", "Pa/m^3",
+                 "hard-stop stiffness; default 1e3 (p_full + p_atm)/V_C (penetration <= 1e-3 V_C at the full pressure)")
+          .Positive()
+          .Optional();
+  static inline const core::RealParam kStopWidth =
+      core::Real("stop_width", "1", "stop smoothing width dV relative to V_C; 0: exact stops as events")
+          .Default(1e-4)
+          .NonNegative()
+          .AtMost(0.1);
+  static inline const core::RealParam kGIn =
+      core::Real("G_in", "m^3/s/Pa", "inlet (neck) conductance; unset: no inlet resistance").Positive().Optional();
+  static inline const core::RealParam kTauTh =
+      core::Real("tau_th", "s", "gas heat-transfer time constant; unset: polytropic law").Positive().Optional();
+  static inline const core::RealParam kPAtm =
+      core::Real("p_atm", "Pa", "atmospheric pressure (the gas law is absolute)").Default(101325.0).NonNegative();
+  static inline const core::RealParam kP0 =
+      core::Real("p0", "Pa", "start pressure (init given): V_L from the charging curve").Optional();
+
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Accumulator",
       .doc = "Gas-charged accumulator (spec valves-accumulator 2.2, Simscape Gas-Charged Accumulator (IL)): "
@@ -38,28 +78,10 @@ class Accumulator final : public core::Component<Accumulator> {
              "(V_L <= 0 on the empty stop). Optional gas heat transfer tau_th: theta = T_g/T_w, "
              "dtheta/dt = -(n-1) theta dV_G/dt / V_G + (1-theta)/tau_th, p_G + p_atm = (p_pr + p_atm)(V_T/V_G) theta, "
              "solved with the extra state phi = theta (V_G/V_T)^(n-1): theta dphi/dt = phi (1 - theta)/tau_th.",
-      .ports = {{"a", core::Domain::kHydraulic, "liquid port (q > 0 charges)"}},
-      .params = {{"V0", "m^3", "total volume V_T (gas volume at pre-charge)", core::kRequired, 0.0},
-                 {"p_pre", "Pa", "gas pre-charge pressure p_pr (gauge)", core::kRequired, 0.0},
-                 {"n", "1", "polytropic index (1.4 adiabatic N2, 1.0 isothermal); with tau_th the ratio of "
-                            "specific heats", 1.4, 1.0, 2.0},
-                 {"V_dead", "m^3", "minimum gas volume (separator fully compressed); default 0.05 V0",
-                  core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
-                 {"K_s", "Pa/m^3", "hard-stop stiffness; default 1e3 (p_full + p_atm)/V_C (penetration "
-                                   "<= 1e-3 V_C at the full pressure)",
-                  core::kRequired, 0.0, core::kInf, core::ParamKind::kReal, "", true},
-                 {"stop_width", "1", "stop smoothing width dV relative to V_C; 0: exact stops as events", 1e-4, 0.0,
-                  0.1},
-                 {"G_in", "m^3/s/Pa", "inlet (neck) conductance; unset: no inlet resistance", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"tau_th", "s", "gas heat-transfer time constant; unset: polytropic law", core::kRequired, 0.0,
-                  core::kInf, core::ParamKind::kReal, "", true},
-                 {"p_atm", "Pa", "atmospheric pressure (the gas law is absolute)", 101325.0, 0.0},
-                 {"p0", "Pa", "start pressure (init given): V_L from the charging curve", core::kRequired,
-                  -core::kInf, core::kInf, core::ParamKind::kReal, "", true}},
-      .vars = {{"V", "m^3", "liquid volume V_L", 1e-3}},
-      .modes = {{"empty", "1 while the separator sits on the empty stop, V_L < 0 (stop_width = 0)"},
-                {"full", "1 while the gas is compressed to V_dead, V_L > V_C (stop_width = 0)"}}};
+      .ports = {kA},
+      .params = {kV0, kPPre, kN, kVDead, kKs, kStopWidth, kGIn, kTauTh, kPAtm, kP0},
+      .vars = {kV},
+      .modes = {kEmpty, kFull}};
 
   explicit Accumulator(const core::Parameters& p);
 
@@ -89,26 +111,26 @@ class Accumulator final : public core::Component<Accumulator> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T& v_l = x.var(0);
-    const T phi = thermal_ ? x.var(1) : T(1.0);
+    const T& v_l = x.var(kV);
+    const T phi = thermal_ ? x.var(phi_) : T(1.0);
     T v_plus;
     const T p_l = LiquidPressure(x, v_l, phi, &v_plus);
     if (g_in_ > 0.0) {
       // The neck flow is the port's flow: the node sees the conductance G_in.
-      const T q = g_in_ * (x.across(kA) - p_l);
-      eq.through(kA) = q;
-      eq.internal(0) = (x.var_dot(0) - q) / (g_in_ * 1e5);
+      const T q = g_in_ * (x.p(kA) - p_l);
+      eq.flow(kA) = q;
+      eq.internal(kV) = (x.var_dot(kV) - q) / (g_in_ * 1e5);
     } else {
-      eq.through(kA) = x.var_dot(0);
-      eq.internal(0) = (x.across(kA) - p_l) / 1e5;
+      eq.flow(kA) = x.var_dot(kV);
+      eq.internal(kV) = (x.p(kA) - p_l) / 1e5;
     }
     if (thermal_) {
       const T theta = phi * pow(v_t_ / GasVolume(v_plus), n_ - 1.0);  // T_g / T_w
-      eq.internal(1) = theta * x.var_dot(1) - phi * (1.0 - theta) / tau_th_;
+      eq.internal(phi_) = theta * x.var_dot(phi_) - phi * (1.0 - theta) / tau_th_;
     }
   }
 
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override;
   bool UsesModes() const override { return dv_ == 0.0; }
 
   /// Charging curve inverted: V_L with p_L(V_L, phi) = p, by bisection (p_L increases with V_L).
@@ -119,6 +141,7 @@ class Accumulator final : public core::Component<Accumulator> {
  private:
   double v_t_, p_pre_, p_pre_abs_, n_, v_dead_, v_c_, k_s_, dv_, g_in_, tau_th_, p_atm_, p0_;
   bool thermal_;
+  core::VarId phi_{-1};  // kPhi, with tau_th only
 };
 
 }  // namespace hydromech::hydraulic

@@ -1,5 +1,5 @@
 #pragma once
-#include "components/hydraulic/piston.hpp"
+#include "components/hydraulic/piston_laws.hpp"
 #include "core/component.hpp"
 
 namespace hydromech::hydraulic {
@@ -16,7 +16,13 @@ namespace hydromech::hydraulic {
 ///   dp/dt = beta_e(p)/(V0 - 2N A x) (Q + 2N A dx/dt)  for x <= 0.
 class Chamber final : public core::Component<Chamber> {
  public:
-  enum { kA, kFlange };
+  static constexpr core::HydraulicPort kA{0, "a", "pressure port"};
+  static constexpr core::TranslationalPort kFlange{1, "flange", "piston rod"};
+  static inline const core::RealParam kArea = piston::kArea;
+  static inline const core::IntParam kDirection = piston::kDirection;
+  static inline const core::RealParam kVDead =
+      core::Real("V_dead", "m^3", "oil volume at s = s0").Default(0.0).NonNegative();
+  static inline const core::RealParam kS0 = core::Real("s0", "m", "flange position where V = V_dead").Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Chamber",
       .doc = "Piston chamber (3.107): V = V_dead + direction A (s - s0), q = V/beta_e(p) dp/dt + dV/dt with "
@@ -25,20 +31,17 @@ class Chamber final : public core::Component<Chamber> {
              "positive capacitance when bottomed out; no floor for V_dead = 0: then connect a Volume to the port). "
              "Volume V0 + Chamber(V_dead = 0, count 2N) is the stand of (3.167): "
              "dp/dt = beta_e/(V0 - 2N A x) (Q + 2N A dx/dt).",
-      .ports = {{"a", core::Domain::kHydraulic, "pressure port"},
-                {"flange", core::Domain::kTranslational, "piston rod"}},
-      .params = {Piston::kArea, Piston::kDirection,
-                 {"V_dead", "m^3", "oil volume at s = s0", 0.0, 0.0},
-                 {"s0", "m", "flange position where V = V_dead", 0.0}},
+      .ports = {kA, kFlange},
+      .params = {kArea, kDirection, kVDead, kS0},
       .uses_fluid = true};
 
   explicit Chamber(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    Piston::Displacement(signed_area_, x, eq);
-    const T V = Max(V_dead_ + signed_area_ * (x.across(kFlange) - s0_), T(V_floor_));
-    eq.through(kA) += V / fluid_.EffectiveBulkModulus(x.across(kA)) * x.across_dot(kA);
+    piston::Displacement(signed_area_, kA, kFlange, x, eq);
+    const T V = Max(V_dead_ + signed_area_ * (x.s(kFlange) - s0_), T(V_floor_));
+    eq.flow(kA) += V / fluid_.EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
   }
 
  private:

@@ -2,13 +2,12 @@
 
 namespace hydromech::hydraulic {
 
-CheckValve::CheckValve(const core::Parameters& p) : Component(p), p_crack_(p.Real("p_crack")) {
+CheckValve::CheckValve(const core::Parameters& p) : Component(p), p_crack_(p.Get(kPCrack)) {
   valve_.law = ReadFlowLaw(p);
-  valve_.p_range = p.Real("p_range");
-  if (!(valve_.p_range > 0.0)) p.Fail("p_range", "must be positive");
-  valve_.f = p.Real("f");
-  valve_.a_max = ReadMaxArea(p, valve_.law, p_crack_ + valve_.p_range);
-  valve_.a_leak = ReadLeakArea(p, valve_.a_max);
+  valve_.p_range = p.Get(kPRange);
+  valve_.f = p.Get(kF);
+  valve_.a_max = ReadMaxArea(p, valve_.law, kQNom, p_crack_ + valve_.p_range);
+  valve_.a_leak = ReadLeakArea(p, kALeak, valve_.a_max);
 }
 
 }  // namespace hydromech::hydraulic

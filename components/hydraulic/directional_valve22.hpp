@@ -16,40 +16,59 @@ namespace hydromech::hydraulic {
 /// Without a connected cmd input the constant command u is used.
 /// Events: mode `energized` switches where cmd crosses the threshold; with f = 0 the
 /// opening's clamp to [0, 1] is exact, its ends the modes `seated` and `full`.
+/// A_max from exactly one of A_max, d or q_nom (the core checks the alternatives).
 class DirectionalValve22 final : public core::Component<DirectionalValve22> {
  public:
-  enum { kA, kB, kCmd };
+  static constexpr core::HydraulicPort kA{0, "a", "port a"};
+  static constexpr core::HydraulicPort kB{1, "b", "port b"};
+  static constexpr core::SignalIn kCmd = core::SignalIn{2, "cmd", "command, energized when > threshold"}.Optional();
+  static constexpr core::Var kS{0, "s", "1", "spool position (0 rest, 1 energized)", 1.0};
+  static constexpr core::ModeId kFull = valve::kFull;
+  static constexpr core::ModeId kSeated = valve::kSeated;
+  static constexpr core::ModeId kEnergized{2, "energized",
+                                           "1 while cmd > threshold (the command switches the solenoid: an event)"};
+
+  static inline const core::TextParam kNormally =
+      core::Text("normally", "closed or open (the rest position)").Default("closed").OneOf({"closed", "open"});
+  static inline const core::RealParam kAMax = valve::kMaxArea;
+  static inline const core::RealParam kD = valve::kDiameter;
+  static inline const core::RealParam kQNom =
+      core::Real("q_nom", "m^3/s", "flow at dp_nom through the open valve (alternative to A_max)")
+          .Positive()
+          .Optional();
+  static inline const core::RealParam kDpNom =
+      core::Real("dp_nom", "Pa", "pressure drop of q_nom").Default(5e5).Positive();
+  static inline const core::RealParam kALeak = valve::kLeakArea;
+  static inline const core::RealParam kTSwitch = core::Real("t_switch", "s", "switching time").Default(0.02).Positive();
+  static inline const core::TextParam kActuator =
+      core::Text("actuator", "lag (first order) or ramp (constant speed)").Default("lag").OneOf({"lag", "ramp"});
+  static inline const core::RealParam kOverlap =
+      core::Real("overlap", "1", "spool overlap x_ov: opening starts at s = x_ov")
+          .Default(0.0)
+          .NonNegative()
+          .AtMost(0.99);
+  static inline const core::RealParam kThreshold =
+      core::Real("threshold", "", "command level that energizes").Default(0.5);
+  static inline const core::RealParam kU =
+      core::Real("u", "", "constant command when cmd is not connected").Default(0.0);
+  static inline const core::RealParam kS0 =
+      core::Real("s0", "1", "start spool position (init given); default: the constant command's").Optional();
+  static inline const core::RealParam kCd = valve::kCd;
+  static inline const core::RealParam kDelta = valve::kDelta;
+  static inline const core::RealParam kF = valve::kSmoothing;
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.DirectionalValve22",
       .doc = "2/2 on/off directional valve (spec 3.7, valves 14-17 of fig. 2.2): energized when cmd > threshold; "
              "spool position s (0 rest, 1 energized), opening o = s (normally closed) or 1 - s (normally open); "
              "actuator lag: (t_switch/3) ds/dt = c - s (95 % at t_switch) or ramp: ds/dt = sat((c - s)/0.01)/t_switch; "
              "A = A_leak + (A_max - A_leak) X_s((o - x_ov)/(1 - x_ov)), q = OrificeFlow(p_a - p_b, A) (3.99).",
-      .ports = {{"a", core::Domain::kHydraulic, "port a"},
-                {"b", core::Domain::kHydraulic, "port b"},
-                {"cmd", core::Domain::kSignalIn, "command, energized when > threshold", true}},
-      .params = {{"normally", "", "closed or open (the rest position)", core::kRequired, -core::kInf, core::kInf,
-                  core::ParamKind::kText, "closed"},
-                 OptionalParam("A_max", "m^2", "full-open area"),
-                 OptionalParam("d", "m", "full-open diameter (alternative to A_max)"),
-                 OptionalParam("q_nom", "m^3/s", "flow at dp_nom through the open valve (alternative to A_max)"),
-                 {"dp_nom", "Pa", "pressure drop of q_nom", 5e5, 0.0},
-                 OptionalParam("A_leak", "m^2", "leakage area when closed; default 1e-6 A_max"),
-                 {"t_switch", "s", "switching time", 0.02, 0.0},
-                 {"actuator", "", "lag (first order) or ramp (constant speed)", core::kRequired, -core::kInf,
-                  core::kInf, core::ParamKind::kText, "lag"},
-                 {"overlap", "1", "spool overlap x_ov: opening starts at s = x_ov", 0.0, 0.0, 0.99},
-                 {"threshold", "", "command level that energizes", 0.5},
-                 {"u", "", "constant command when cmd is not connected", 0.0},
-                 OptionalParam("s0", "1", "start spool position (init given); default: the constant command's"),
-                 CdParam(),
-                 DeltaParam(),
-                 SmoothingParam()},
-      .vars = {{"s", "1", "spool position (0 rest, 1 energized)", 1.0}},
+      .ports = {kA, kB, kCmd},
+      .params = {kNormally, kAMax, kD, kQNom, kDpNom, kALeak, kTSwitch, kActuator, kOverlap, kThreshold, kU, kS0, kCd,
+                 kDelta, kF},
+      .vars = {kS},
       .uses_fluid = true,
-      .modes = {ValveOpeningModes()[0], ValveOpeningModes()[1],
-                {"energized", "1 while cmd > threshold (the command switches the solenoid: an event)"}}};
-  enum { kFull, kSeated, kEnergized };
+      .modes = {kFull, kSeated, kEnergized},
+      .alternatives = {valve::kMaxAreaChoice}};
 
   explicit DirectionalValve22(const core::Parameters& p);
 
@@ -63,22 +82,22 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T u = Connected(kCmd) ? T(Value(x.in(kCmd))) : T(u_);  // a switch: no derivative
     const double c = x.Switch(kEnergized, u - threshold_) ? 1.0 : 0.0;
-    const T& s = x.var(0);
+    const T& s = x.var(kS);
     if (ramp_) {
       const T z = (c - s) / kRampBand;
-      eq.internal(0) = t_switch_ * x.var_dot(0) - (2.0 * SmoothUnitClamp(0.5 * (z + 1.0), 0.01) - 1.0);
+      eq.internal(kS) = t_switch_ * x.var_dot(kS) - (2.0 * SmoothUnitClamp(0.5 * (z + 1.0), 0.01) - 1.0);
     } else {
-      eq.internal(0) = t_switch_ / 3.0 * x.var_dot(0) - (c - s);
+      eq.internal(kS) = t_switch_ / 3.0 * x.var_dot(kS) - (c - s);
     }
     const T opening = normally_open_ ? 1.0 - s : s;
-    const T q = law_(x.across(kA) - x.across(kB),
+    const T q = law_(x.p(kA) - x.p(kB),
                      ValveArea(x, (opening - overlap_) / (1.0 - overlap_), a_leak_, a_max_, f_, kFull, kSeated));
-    eq.through(kA) = q;
-    eq.through(kB) = -q;
+    eq.flow(kA) = q;
+    eq.flow(kB) = -q;
   }
-  // No MayDepend override: the command enters as a switch (zero derivative), but the
+  // No DeclarePattern: the command enters as a switch (zero derivative), but the
   // declared pattern must keep it, or the network would think nobody reads it.
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override;
 
   static constexpr double kRampBand = 0.01;
   bool UsesModes() const override { return Connected(kCmd) || f_ == 0.0; }

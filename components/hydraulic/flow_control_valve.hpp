@@ -17,7 +17,8 @@ namespace hydromech::hydraulic {
 /// Regulated flow above the minimum drop dp_set (1 + (A_o/A_c,max)^2) approx.: the metering
 /// drop stays within [dp_set, dp_set + dp_range], so q is between OrificeFlow(dp_set, A_o) and
 /// q_set = OrificeFlow(dp_set + dp_range, A_o) (A_o sized from q_set when given). Below it, or
-/// in reverse (compensator fully open), an orifice. A_o from q_set, A_o, or the input area.
+/// in reverse (compensator fully open), an orifice. A_o from q_set or A_o (at most one of the
+/// two, the core checks the alternatives), or the input area, which overrides them when connected.
 /// With f = 0 the compensator's clamp is exact and its ends are events (modes `closed`:
 /// down to its leakage, `open`: fully open; docs/events.md). That is the default: dp_m is
 /// an algebraic unknown, and the C1 corner of the smoothed clamp (f > 0) sits in its own
@@ -26,46 +27,61 @@ namespace hydromech::hydraulic {
 /// (3 emergency stops in 1000 random variations failed there with f = 0.01).
 class FlowControlValve final : public core::Component<FlowControlValve> {
  public:
-  enum { kA, kB, kArea };
-  enum { kClosed, kOpen };  // modes
+  static constexpr core::HydraulicPort kA{0, "a", "inlet"};
+  static constexpr core::HydraulicPort kB{1, "b", "outlet"};
+  static constexpr core::SignalIn kArea =
+      core::SignalIn{2, "area", "metering area A_o [m^2] (adjustable throttle)"}.Optional();
+  static constexpr core::Var kDpM{0, "dp_m", "Pa",
+                                  "metering-orifice drop p_a - p_M (p_M between orifice and compensator)", 1e5};
+  static constexpr core::ModeId kClosed{0, "closed",
+                                        "1 while the compensator is closed to its leakage (f = 0: the exact clamp)"};
+  static constexpr core::ModeId kOpen{1, "open", "1 while the compensator is fully open (f = 0: the exact clamp)"};
+
+  static inline const core::RealParam kQSet =
+      core::Real("q_set", "m^3/s", "regulated flow (sizes A_o)").Positive().Optional();
+  static inline const core::RealParam kAO =
+      core::Real("A_o", "m^2", "metering orifice area (alternative to q_set)").Positive().Optional();
+  static inline const core::RealParam kDpSet =
+      core::Real("dp_set", "Pa", "compensator set drop across the metering orifice").Default(5e5).Positive();
+  static inline const core::RealParam kDpRange =
+      core::Real("dp_range", "Pa", "compensator regulation range").Default(0.5e5).Positive();
+  // Required when neither q_set nor A_o sizes the default: checked in the constructor.
+  static inline const core::RealParam kACMax =
+      core::Real("A_c_max", "m^2", "fully open compensator area; default 3 A_o").Positive().Optional();
+  static inline const core::RealParam kALeak =
+      core::Real("A_leak", "m^2", "compensator leakage area; default 1e-6 A_c_max").Positive().Optional();
+  static inline const core::RealParam kCd = valve::kCd;
+  static inline const core::RealParam kDelta = valve::kDelta;
+  static inline const core::RealParam kF = valve::kSmoothing.Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.FlowControlValve",
       .doc = "Pressure-compensated flow control valve (spec 3.6, valve 8 of fig. 2.2): metering orifice a -> M "
              "(A_o), normally open compensator M -> b with A_c = A_leak + (A_c_max - A_leak)(1 - X_s), "
              "X = (p_a - p_M - dp_set)/dp_range; OrificeFlow(p_a - p_M, A_o) = OrificeFlow(p_M - p_b, A_c) "
-             "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown). Holds q_set = OrificeFlow(dp_set + dp_range, A_o) "
-             "within sqrt(1 + dp_range/dp_set) above the minimum drop; an orifice below it and in reverse.",
-      .ports = {{"a", core::Domain::kHydraulic, "inlet"},
-                {"b", core::Domain::kHydraulic, "outlet"},
-                {"area", core::Domain::kSignalIn, "metering area A_o [m^2] (adjustable throttle)", true}},
-      .params = {OptionalParam("q_set", "m^3/s", "regulated flow (sizes A_o)"),
-                 OptionalParam("A_o", "m^2", "metering orifice area (alternative to q_set)"),
-                 {"dp_set", "Pa", "compensator set drop across the metering orifice", 5e5, 0.0},
-                 {"dp_range", "Pa", "compensator regulation range", 0.5e5, 0.0},
-                 OptionalParam("A_c_max", "m^2", "fully open compensator area; default 3 A_o"),
-                 OptionalParam("A_leak", "m^2", "compensator leakage area; default 1e-6 A_c_max"),
-                 CdParam(),
-                 DeltaParam(),
-                 SmoothingParam(0.0)},
-      .vars = {{"dp_m", "Pa", "metering-orifice drop p_a - p_M (p_M between orifice and compensator)", 1e5}},
+             "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown). "
+             "Holds q_set = OrificeFlow(dp_set + dp_range, A_o) within sqrt(1 + dp_range/dp_set) above the "
+             "minimum drop; an orifice below it and in reverse.",
+      .ports = {kA, kB, kArea},
+      .params = {kQSet, kAO, kDpSet, kDpRange, kACMax, kALeak, kCd, kDelta, kF},
+      .vars = {kDpM},
       .uses_fluid = true,
-      .modes = {{"closed", "1 while the compensator is closed to its leakage (f = 0: the exact clamp)"},
-                {"open", "1 while the compensator is fully open (f = 0: the exact clamp)"}}};
+      .modes = {kClosed, kOpen},
+      .alternatives = {core::OneOf({{"q_set"}, {"A_o"}}).Optional()}};
 
   explicit FlowControlValve(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T area = Connected(kArea) ? x.in(kArea) : T(a_o_);
-    const T& dp_o = x.var(0);
+    const T& dp_o = x.var(kDpM);
     // The compensator's closing X: its area falls from A_c_max (X <= 0) to A_leak (X >= 1).
     const T closing = ValveArea(x, T((dp_o - dp_set_) / dp_range_), 0.0, 1.0, f_, kClosed, kOpen);
     const T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - closing);
     const T q_o = law_(dp_o, area);
-    const T q_c = law_(x.across(kA) - dp_o - x.across(kB), a_c);
-    eq.internal(0) = (q_o - q_c) / q_scale_;
-    eq.through(kA) = q_o;
-    eq.through(kB) = -q_c;
+    const T q_c = law_(x.p(kA) - dp_o - x.p(kB), a_c);
+    eq.internal(kDpM) = (q_o - q_c) / q_scale_;
+    eq.flow(kA) = q_o;
+    eq.flow(kB) = -q_c;
   }
 
   bool UsesModes() const override { return f_ == 0.0; }

@@ -9,20 +9,22 @@ namespace hydromech::hydraulic {
 /// an output (a transmission line's pressure-input end); put a volume between.
 class FlowSource final : public core::Component<FlowSource> {
  public:
-  enum { kA, kIn };
+  static constexpr core::HydraulicPort kA{0, "a", "outlet"};
+  static constexpr core::SignalIn kIn = core::SignalIn{1, "q_in", "flow set point [m^3/s]"}.Optional();
+  static inline const core::RealParam kQ =
+      core::Real("q", "m^3/s", "delivered flow when q_in is not connected").Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.FlowSource",
       .doc = "Ideal flow source: delivers q (or the signal input q_in [m^3/s] when connected) into port a, "
              "through(a) = -q, at any pressure.",
-      .ports = {{"a", core::Domain::kHydraulic, "outlet"},
-                {"q_in", core::Domain::kSignalIn, "flow set point [m^3/s]", true}},
-      .params = {{"q", "m^3/s", "delivered flow when q_in is not connected", 0.0}}};
+      .ports = {kA, kIn},
+      .params = {kQ}};
 
-  explicit FlowSource(const core::Parameters& p) : Component(p), q_(p.Real("q")) {}
+  explicit FlowSource(const core::Parameters& p) : Component(p), q_(p.Get(kQ)) {}
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.through(kA) = -(Connected(kIn) ? x.in(kIn) : T(q_));
+    eq.flow(kA) = -(Connected(kIn) ? x.in(kIn) : T(q_));
   }
 
  private:

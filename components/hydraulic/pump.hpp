@@ -20,8 +20,39 @@ namespace hydromech::hydraulic {
 /// eps_ss = 0 at and above p_set, `full_flow`: eps_ss = 1 below p_set - p_band).
 class Pump final : public core::Component<Pump> {
  public:
-  enum { kP, kT, kSpeed };
-  enum { kDeadhead, kFullFlow };  // modes
+  static constexpr core::HydraulicPort kP{0, "p", "pressure port (delivers the flow)"};
+  static constexpr core::HydraulicPort kT{1, "t", "suction / drain (tank)"};
+  static constexpr core::SignalIn kSpeed =
+      core::SignalIn{2, "speed", "relative drive speed n (1 = nominal)"}.Optional();
+  static constexpr core::Var kEps{0, "eps", "1", "displacement fraction (swash-plate angle / maximum)", 1.0};
+  static constexpr core::ModeId kDeadhead{
+      0, "deadhead", "1 while the compensator holds no flow (p - p_t >= p_set; f = 0: the exact clamp)"};
+  static constexpr core::ModeId kFullFlow{1, "full_flow", "1 while below the regulation band (f = 0: the exact clamp)"};
+
+  static inline const core::RealParam kQMax =
+      core::Real("q_max", "m^3/s", "maximum geometric flow (displacement x speed)").Positive();
+  static inline const core::RealParam kPSet =
+      core::Real("p_set", "Pa", "compensator setting (deadhead pressure rise)").Positive();
+  // At most p_set: checked in the constructor.
+  static inline const core::RealParam kPBand =
+      core::Real("p_band", "Pa", "regulation band: full flow up to p_set - p_band").Default(5e5).Positive();
+  static inline const core::RealParam kGLeak =
+      core::Real("G_leak", "m^3/s/Pa", "drain leakage conductance; default (1 - eta_v) q_max / p_set")
+          .NonNegative()
+          .Optional();
+  static inline const core::RealParam kEtaV =
+      core::Real("eta_v", "1", "volumetric efficiency at p_set (sets the default G_leak)")
+          .Default(0.98)
+          .NonNegative()
+          .AtMost(1.0);
+  static inline const core::RealParam kTau =
+      core::Real("tau", "s", "swash-plate (compensator) time constant; 0: instantaneous").Default(0.0).NonNegative();
+  static inline const core::RealParam kEps0 =
+      core::Real("eps0", "1", "start displacement fraction (init given, tau > 0)")
+          .Default(1.0)
+          .NonNegative()
+          .AtMost(1.0);
+  static inline const core::RealParam kF = valve::kSmoothing;
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Pump",
       .doc = "Variable-displacement pressure-compensated pump, flow source (thesis 2.1): displacement fraction eps, "
@@ -29,20 +60,10 @@ class Pump final : public core::Component<Pump> {
              "below p_set - p_band, deadhead at p_set; tau = 0: algebraic), delivered flow "
              "q = q_max n eps - G_leak (p_p - p_t) (drain leakage, G_leak = (1 - eta_v) q_max/p_set by default; "
              "n = the optional input speed, relative drive speed, 1 when unconnected).",
-      .ports = {{"p", core::Domain::kHydraulic, "pressure port (delivers the flow)"},
-                {"t", core::Domain::kHydraulic, "suction / drain (tank)"},
-                {"speed", core::Domain::kSignalIn, "relative drive speed n (1 = nominal)", true}},
-      .params = {{"q_max", "m^3/s", "maximum geometric flow (displacement x speed)", core::kRequired, 0.0},
-                 {"p_set", "Pa", "compensator setting (deadhead pressure rise)", core::kRequired, 0.0},
-                 {"p_band", "Pa", "regulation band: full flow up to p_set - p_band", 5e5, 0.0},
-                 OptionalParam("G_leak", "m^3/s/Pa", "drain leakage conductance; default (1 - eta_v) q_max / p_set"),
-                 {"eta_v", "1", "volumetric efficiency at p_set (sets the default G_leak)", 0.98, 0.0, 1.0},
-                 {"tau", "s", "swash-plate (compensator) time constant; 0: instantaneous", 0.0, 0.0},
-                 {"eps0", "1", "start displacement fraction (init given, tau > 0)", 1.0, 0.0, 1.0},
-                 SmoothingParam()},
-      .vars = {{"eps", "1", "displacement fraction (swash-plate angle / maximum)", 1.0}},
-      .modes = {{"deadhead", "1 while the compensator holds no flow (p - p_t >= p_set; f = 0: the exact clamp)"},
-                {"full_flow", "1 while below the regulation band (f = 0: the exact clamp)"}}};
+      .ports = {kP, kT, kSpeed},
+      .params = {kQMax, kPSet, kPBand, kGLeak, kEtaV, kTau, kEps0, kF},
+      .vars = {kEps},
+      .modes = {kDeadhead, kFullFlow}};
 
   explicit Pump(const core::Parameters& p);
 
@@ -53,15 +74,17 @@ class Pump final : public core::Component<Pump> {
   }
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T dp = x.across(kP) - x.across(kT);
-    const T& eps = x.var(0);
-    eq.internal(0) = tau_ * x.var_dot(0) - (SteadyFraction(x, dp) - eps);
+    const T dp = x.p(kP) - x.p(kT);
+    const T& eps = x.var(kEps);
+    eq.internal(kEps) = tau_ * x.var_dot(kEps) - (SteadyFraction(x, dp) - eps);
     const T n = Connected(kSpeed) ? x.in(kSpeed) : T(1.0);
     const T q = q_max_ * n * eps - g_leak_ * dp;
-    eq.through(kP) = -q;
-    eq.through(kT) = q;
+    eq.flow(kP) = -q;
+    eq.flow(kT) = q;
   }
-  void Start(double* y, double* yp) const override;
+  void Start(core::StartValues& s) const override {
+    if (tau_ > 0.0) s.var(kEps) = eps0_;
+  }
   double leakage_conductance() const { return g_leak_; }
   bool UsesModes() const override { return f_ == 0.0; }
 

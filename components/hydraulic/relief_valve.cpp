@@ -6,24 +6,26 @@ namespace hydromech::hydraulic {
 
 namespace {
 
+using RV = ReliefValve;
+
+// At most one of p_range, p_full, gradient (the core checks the alternatives).
 double ReliefRange(const core::Parameters& p) {
-  const int given = int(p.Given("p_range")) + int(p.Given("p_full")) + int(p.Given("gradient"));
-  if (given > 1) p.Fail("p_range", "give at most one of p_range, p_full or gradient");
   double r = 0.0;
-  if (p.Given("p_range")) {
-    r = p.Real("p_range");
-  } else if (p.Given("p_full")) {
-    if (!p.Given("p_crack")) p.Fail("p_full", "needs p_crack (with the input p_set give p_range)");
-    r = p.Real("p_full") - p.Real("p_crack");
-  } else if (p.Given("gradient")) {
-    if (!p.Given("q_nom")) p.Fail("gradient", "needs q_nom, the flow at the full-open pressure");
-    if (p.Real("gradient") <= 0.0) p.Fail("gradient", "must be positive");
-    r = p.Real("q_nom") / p.Real("gradient");
+  if (p.Given(RV::kPRange)) {
+    r = p.Get(RV::kPRange);
+  } else if (p.Given(RV::kPFull)) {
+    if (!p.Given(RV::kPCrack)) p.Fail(RV::kPFull, "needs p_crack (with the input p_set give p_range)");
+    r = p.Get(RV::kPFull) - p.Get(RV::kPCrack);
+  } else if (p.Given(RV::kGradient)) {
+    if (!p.Given(RV::kQNom)) p.Fail(RV::kGradient, "needs q_nom, the flow at the full-open pressure");
+    r = p.Get(RV::kQNom) / p.Get(RV::kGradient);
   } else {
-    if (!p.Given("p_crack")) p.Fail("p_range", "give p_range when the cracking pressure comes from the input p_set");
-    r = 0.05 * p.Real("p_crack");
+    if (!p.Given(RV::kPCrack)) {
+      p.Fail(RV::kPRange, "give p_range when the cracking pressure comes from the input p_set");
+    }
+    r = 0.05 * p.Get(RV::kPCrack);
   }
-  if (!(r > 0.0)) p.Fail(p.Given("p_full") ? "p_full" : "p_range", "the regulation range must be positive");
+  if (!(r > 0.0)) p.Fail(p.Given(RV::kPFull) ? RV::kPFull : RV::kPRange, "the regulation range must be positive");
   return r;
 }
 
@@ -31,27 +33,22 @@ PressureOpenedOrifice ReliefLaw(const core::Parameters& p) {
   PressureOpenedOrifice v;
   v.law = ReadFlowLaw(p);
   v.p_range = ReliefRange(p);
-  v.f = p.Real("f");
-  const std::string& control = p.Text("control");
-  if (control != "differential" && control != "gauge") p.Fail("control", "expected differential or gauge");
-  v.gauge = control == "gauge";
-  const double p_full = p.Given("p_crack") ? p.Real("p_crack") + v.p_range : std::nan("");
-  v.a_max = ReadMaxArea(p, v.law, p_full);
-  v.a_leak = ReadLeakArea(p, v.a_max);
+  v.f = p.Get(RV::kF);
+  v.gauge = p.Get(RV::kControl) == "gauge";
+  const double p_full = p.Get(RV::kPCrack) + v.p_range;  // NaN without p_crack
+  v.a_max = ReadMaxArea(p, v.law, RV::kQNom, p_full);
+  v.a_leak = ReadLeakArea(p, RV::kALeak, v.a_max);
   return v;
 }
 
 }  // namespace
 
 ReliefValve::ReliefValve(const core::Parameters& p)
-    : Component(p),
-      p_crack_(p.Given("p_crack") ? p.Real("p_crack") : std::nan("")),
-      valve_(ReliefLaw(p)),
-      name_(p.instance()) {}
+    : Component(p), p_crack_(p.Get(kPCrack)), valve_(ReliefLaw(p)), path_(p.path()) {}
 
-void ReliefValve::Start(double*, double*) const {
+void ReliefValve::Start(core::StartValues&) const {
   if (std::isnan(p_crack_) && !Connected(kSet)) {
-    throw core::InputError(name_ + ": hydraulic.ReliefValve needs p_crack or a connected input p_set");
+    throw core::InputError(path_ + ".params.p_crack: give p_crack, or connect the input 'p_set'");
   }
 }
 

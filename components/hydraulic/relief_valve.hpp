@@ -1,4 +1,6 @@
 #pragma once
+#include <string>
+
 #include "components/hydraulic/valve_laws.hpp"
 #include "core/component.hpp"
 
@@ -12,14 +14,42 @@ namespace hydromech::hydraulic {
 ///   X      = (p_ctrl - p_crack) / p_range,          p_full = p_crack + p_range
 ///   A      = A_leak + (A_max - A_leak) X_s           (X_s: C1 smoothing 3.2a, factor f)
 ///   q      = OrificeFlow(p_a - p_b, A)               (3.99, from a to b)
-/// The leakage area keeps dq/dp > 0 when closed. A_max from A_max, d, or q_nom
-/// at the full-open pressure; p_range from p_range, p_full, a pressure-flow
-/// gradient (p_range = q_nom / gradient) or 5 % of p_crack.
+/// The leakage area keeps dq/dp > 0 when closed. A_max from exactly one of A_max, d, or
+/// q_nom at the full-open pressure; p_range from at most one of p_range, p_full, a
+/// pressure-flow gradient (p_range = q_nom / gradient), or else 5 % of p_crack (the core
+/// checks the alternatives). The cracking pressure is the input p_set when connected,
+/// else p_crack; p_crack may be given beside the input to size p_full and q_nom.
 /// With f = 0 the opening's clamp is exact and its ends are events (modes `seated`, `full`);
 /// the default f = 0.01 is the C1 smoothing and needs none.
 class ReliefValve final : public core::Component<ReliefValve> {
  public:
-  enum { kA, kB, kSet };
+  static constexpr core::HydraulicPort kA{0, "a", "inlet (the relieved side)"};
+  static constexpr core::HydraulicPort kB{1, "b", "outlet (tank side)"};
+  static constexpr core::SignalIn kSet =
+      core::SignalIn{2, "p_set", "cracking pressure [Pa], overrides p_crack"}.Optional();
+  static constexpr core::ModeId kFull = valve::kFull;
+  static constexpr core::ModeId kSeated = valve::kSeated;
+
+  // p_crack or the input p_set, or both (checked in Start).
+  static inline const core::RealParam kPCrack =
+      core::Real("p_crack", "Pa", "cracking pressure (unless p_set is connected)").Optional();
+  static inline const core::RealParam kPRange =
+      core::Real("p_range", "Pa", "regulation range: fully open at p_crack + p_range").Positive().Optional();
+  static inline const core::RealParam kPFull =
+      core::Real("p_full", "Pa", "full-open pressure (alternative to p_range)").Optional();
+  static inline const core::RealParam kGradient =
+      core::Real("gradient", "m^3/s/Pa", "pressure-flow gradient q_nom/p_range (with q_nom)").Positive().Optional();
+  static inline const core::RealParam kAMax = valve::kMaxArea;
+  static inline const core::RealParam kD = valve::kDiameter;
+  static inline const core::RealParam kQNom =
+      core::Real("q_nom", "m^3/s", "flow at the full-open pressure (alternative to A_max)").Positive().Optional();
+  static inline const core::RealParam kALeak = valve::kLeakArea;
+  static inline const core::RealParam kCd = valve::kCd;
+  static inline const core::RealParam kDelta = valve::kDelta;
+  static inline const core::RealParam kF = valve::kSmoothing;
+  static inline const core::TextParam kControl = core::Text("control", "differential (p_a - p_b) or gauge (p_a)")
+                                                     .Default("differential")
+                                                     .OneOf({"differential", "gauge"});
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.ReliefValve",
       .doc = "Direct-acting relief valve, static (spec 3.3, Simscape IL linear parameterisation): "
@@ -28,35 +58,24 @@ class ReliefValve final : public core::Component<ReliefValve> {
              "p_crack from the optional signal input p_set (the electrically set prime-application valve 10 "
              "of fig. 2.2) or the parameter; p_range from p_range, p_full - p_crack, q_nom/gradient or "
              "0.05 p_crack; A_max from A_max, d or q_nom at the full-open pressure.",
-      .ports = {{"a", core::Domain::kHydraulic, "inlet (the relieved side)"},
-                {"b", core::Domain::kHydraulic, "outlet (tank side)"},
-                {"p_set", core::Domain::kSignalIn, "cracking pressure [Pa], overrides p_crack", true}},
-      .params = {OptionalParam("p_crack", "Pa", "cracking pressure (unless p_set is connected)"),
-                 OptionalParam("p_range", "Pa", "regulation range: fully open at p_crack + p_range"),
-                 OptionalParam("p_full", "Pa", "full-open pressure (alternative to p_range)"),
-                 OptionalParam("gradient", "m^3/s/Pa", "pressure-flow gradient q_nom/p_range (with q_nom)"),
-                 OptionalParam("A_max", "m^2", "full-open area"),
-                 OptionalParam("d", "m", "full-open diameter (alternative to A_max)"),
-                 OptionalParam("q_nom", "m^3/s", "flow at the full-open pressure (alternative to A_max)"),
-                 OptionalParam("A_leak", "m^2", "leakage area when closed; default 1e-6 A_max"),
-                 CdParam(),
-                 DeltaParam(),
-                 SmoothingParam(),
-                 {"control", "", "differential (p_a - p_b) or gauge (p_a)", core::kRequired, -core::kInf,
-                  core::kInf, core::ParamKind::kText, "differential"}},
+      .ports = {kA, kB, kSet},
+      .params = {kPCrack, kPRange, kPFull, kGradient, kAMax, kD, kQNom, kALeak, kCd, kDelta, kF, kControl},
       .uses_fluid = true,
-      .modes = ValveOpeningModes()};
+      .modes = {kFull, kSeated},
+      .alternatives = {core::OneOf({{"p_range"}, {"p_full"}, {"gradient"}}).Optional(), valve::kMaxAreaChoice}};
 
   explicit ReliefValve(const core::Parameters& p);
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     const T p_crack = Connected(kSet) ? x.in(kSet) : T(p_crack_);
-    const T q = valve_.Flow(x, x.across(kA), x.across(kB), p_crack);
-    eq.through(kA) = q;
-    eq.through(kB) = -q;
+    const T q = valve_.Flow(x, x.p(kA), x.p(kB), p_crack);
+    eq.flow(kA) = q;
+    eq.flow(kB) = -q;
   }
-  void Start(double* y, double* yp) const override;
+  /// Fails (InputError naming p_crack) when neither p_crack nor the input p_set gives the
+  /// cracking pressure: connections are only known once the network is built.
+  void Start(core::StartValues& s) const override;
 
   const PressureOpenedOrifice& law() const { return valve_; }
   bool UsesModes() const override { return valve_.f == 0.0; }
@@ -65,7 +84,7 @@ class ReliefValve final : public core::Component<ReliefValve> {
  private:
   double p_crack_;  // NaN when the input must supply it
   PressureOpenedOrifice valve_;
-  std::string name_;
+  std::string path_;  // JSON path of the instance, for the check in Start
 };
 
 }  // namespace hydromech::hydraulic

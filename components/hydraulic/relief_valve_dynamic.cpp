@@ -8,46 +8,39 @@ namespace hydromech::hydraulic {
 ReliefValveDynamic::ReliefValveDynamic(const core::Parameters& p)
     : Component(p),
       law_(ReadFlowLaw(p)),
-      d_s_(p.Real("d_s")),
+      d_s_(p.Get(kDs)),
       a_s_(std::numbers::pi / 4.0 * d_s_ * d_s_),
-      p_crack_(p.Given("p_crack") ? p.Real("p_crack") : std::nan("")),
-      k_(p.Real("k")),
-      m_eq_(p.Real("m") + p.Real("m_spring") / 3.0),
+      p_crack_(p.Get(kPCrack)),  // NaN when not given
+      k_(p.Get(kK)),
+      m_eq_(p.Get(kM) + p.Get(kMSpring) / 3.0),
       b_(0.0),
-      x_max_(p.Real("x_max")),
-      k_c_(p.Real("K_c")),
-      dx_(p.Real("stop_width") * p.Real("x_max")),
-      k_ff_(p.Real("K_ff")),
+      x_max_(p.Get(kXMax)),
+      k_c_(p.Get(kKc)),
+      dx_(p.Get(kStopWidth) * p.Get(kXMax)),
+      k_ff_(p.Get(kKff)),
       a_leak_(0.0),
-      sin_a_(p.Given("alpha") ? std::sin(p.Real("alpha")) : 1.0),
-      cos_a_(p.Given("alpha") ? std::cos(p.Real("alpha")) : 0.0),
-      x0_(p.Real("x0")),
-      v0_(p.Real("v0")),
+      sin_a_(p.Given(kAlpha) ? std::sin(p.Get(kAlpha)) : 1.0),
+      cos_a_(p.Given(kAlpha) ? std::cos(p.Get(kAlpha)) : 0.0),
+      x0_(p.Get(kX0)),
+      v0_(p.Get(kV0)),
       f_scale_(0.0),
-      cone_(p.Given("alpha")),
-      name_(p.instance()) {
-  if (d_s_ <= 0.0) p.Fail("d_s", "must be positive");
-  if (k_ <= 0.0) p.Fail("k", "must be positive");
-  if (m_eq_ <= 0.0) p.Fail("m", "must be positive");
-  if (x_max_ <= 0.0) p.Fail("x_max", "must be positive");
-  if (cone_ && !(p.Real("alpha") > 0.0 && p.Real("alpha") < std::numbers::pi / 2.0)) {
-    p.Fail("alpha", "the half-angle must lie in (0, 90 deg)");
-  }
-  if (cone_ && x_max_ * sin_a_ * cos_a_ >= d_s_) p.Fail("x_max", "too long for the cone: the area would shrink");
-  b_ = p.Given("b") ? p.Real("b") : std::sqrt(k_ * m_eq_);
-  if (b_ < 0.0) p.Fail("b", "must not be negative");
+      cone_(p.Given(kAlpha)),
+      path_(p.path()) {
+  if (!(m_eq_ > 0.0)) p.Fail(kM, "the moving mass m + m_spring/3 must be positive");
+  if (cone_ && x_max_ * sin_a_ * cos_a_ >= d_s_) p.Fail(kXMax, "too long for the cone: the area would shrink");
+  b_ = p.GetOr(kDamping, std::sqrt(k_ * m_eq_));
   a_leak_ = 0.0;
   const double a_open = Area(x_max_);
-  a_leak_ = ReadLeakArea(p, a_open);
+  a_leak_ = ReadLeakArea(p, kALeak, a_open);
   f_scale_ = k_ * x_max_;
 }
 
-void ReliefValveDynamic::Start(double* y, double*) const {
+void ReliefValveDynamic::Start(core::StartValues& s) const {
   if (std::isnan(p_crack_) && !Connected(kSet)) {
-    throw core::InputError(name_ + ": hydraulic.ReliefValveDynamic needs p_crack or a connected input p_set");
+    throw core::InputError(path_ + ".params.p_crack: give p_crack, or connect the input 'p_set'");
   }
-  y[3] = x0_;
-  y[4] = v0_;
+  s.var(kX) = x0_;
+  s.var(kV) = v0_;
 }
 
 }  // namespace hydromech::hydraulic

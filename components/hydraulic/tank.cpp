@@ -2,8 +2,6 @@
 
 namespace hydromech::hydraulic {
 
-Tank::Tank(const core::Parameters& p) : Component(p), p_(p.Real("p")) {}
-
-void Tank::Start(double* y, double*) const { y[0] = p_; }
+Tank::Tank(const core::Parameters& p) : Component(p), p_(p.Get(kP)) {}
 
 }  // namespace hydromech::hydraulic

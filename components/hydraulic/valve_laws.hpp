@@ -57,7 +57,7 @@ T StopPenalty(const T& d, double K, double delta) {
 /// delta = 0 the exact K max(d, 0), contact being mode `contact` of the component (closes
 /// where d rises through 0, opens where it falls through 0; docs/events.md).
 template <typename T>
-T StopForce(const core::Locals<T>& x, const T& d, double K, double delta, int contact) {
+T StopForce(const core::Locals<T>& x, const T& d, double K, double delta, core::ModeId contact) {
   if (delta > 0.0) return StopPenalty(d, K, delta);
   return x.Switch(contact, d) ? K * d : T(0.0);
 }
@@ -75,7 +75,7 @@ T SmoothPositive(const T& x, double delta) {
 /// delta > 0 the C1 SmoothPositive; with delta = 0 the exact max(v, 0), its branch held by
 /// the stop's mode `stop` (1 while v < 0).
 template <typename T>
-T PositivePart(const core::Locals<T>& x, const T& v, double delta, int stop) {
+T PositivePart(const core::Locals<T>& x, const T& v, double delta, core::ModeId stop) {
   if (delta > 0.0) return SmoothPositive(v, delta);
   return x.Mode(stop, v <= 0.0) != 0.0 ? T(0.0) : v;
 }
@@ -91,15 +91,10 @@ T ValveArea(const T& opening, double a_leak, double a_max, double f) {
 /// (opening <= 0) and the full opening (>= 1) being modes `seated`, `full` of the
 /// component (docs/events.md). f > 0: the C1 smoothing, no event.
 template <typename T>
-T ValveArea(const core::Locals<T>& x, const T& opening, double a_leak, double a_max, double f, int full, int seated) {
+T ValveArea(const core::Locals<T>& x, const T& opening, double a_leak, double a_max, double f, core::ModeId full,
+            core::ModeId seated) {
   if (f > 0.0) return ValveArea(opening, a_leak, a_max, f);
   return a_leak + (a_max - a_leak) * core::Limit(x, opening, 0.0, 1.0, full, seated);
-}
-/// Modes of a valve whose opening is clamped by events (ValveArea with f = 0).
-inline const std::vector<core::ModeDecl>& ValveOpeningModes() {
-  static const std::vector<core::ModeDecl> modes = {{"full", "1 while fully open (f = 0: the exact clamp)"},
-                                                    {"seated", "1 while on the seat (f = 0: the exact clamp)"}};
-  return modes;
 }
 
 /// Orifice area that passes flow q at pressure drop dp according to OrificeFlow
@@ -115,22 +110,43 @@ struct FlowLaw {
   }
   double AreaFor(double q, double dp) const { return AreaForFlow(q, dp, rho, mu, cd, delta); }
 };
-/// Reads Cd and delta (declared with CdParam, DeltaParam) and the instance's fluid.
+
+/// Parameters and modes shared by the valves: each valve copies the handles it uses into
+/// its own (`static inline const core::RealParam kCd = valve::kCd;`) and lists them in its
+/// declaration. The full-open area is one of A_max, d (A = pi d^2/4) or q_nom (the flow at
+/// the full-open pressure drop; each valve declares its own q_nom, whose doc names that drop).
+namespace valve {
+inline const core::RealParam kCd =
+    core::Real("Cd", "1", "discharge coefficient (turbulent limit of 3.99)").Default(0.611).Positive().AtMost(1.0);
+inline const core::RealParam kDelta =
+    core::Real("delta", "1", "laminar flow coefficient of 3.99").Default(0.137).Positive().AtMost(10.0);
+/// "f", the smoothing factor of the opening (3.2a); 0: the exact clamp with events.
+inline const core::RealParam kSmoothing =
+    core::Real("f", "1", "smoothing factor of the opening (spec 3.2a); 0: the exact clamp, its ends events")
+        .Default(0.01)
+        .NonNegative()
+        .AtMost(1.0);
+inline const core::RealParam kMaxArea = core::Real("A_max", "m^2", "full-open area").Positive().Optional();
+inline const core::RealParam kDiameter =
+    core::Real("d", "m", "full-open diameter (alternative to A_max)").Positive().Optional();
+inline const core::RealParam kLeakArea =
+    core::Real("A_leak", "m^2", "leakage area when closed; default 1e-6 A_max").Positive().Optional();
+/// Exactly one of A_max, d or q_nom.
+inline const core::Alternatives kMaxAreaChoice = core::OneOf({{"A_max"}, {"d"}, {"q_nom"}});
+/// The modes of a valve whose opening is clamped by events (ValveArea with f = 0).
+inline constexpr core::ModeId kFull{0, "full", "1 while fully open (f = 0: the exact clamp)"};
+inline constexpr core::ModeId kSeated{1, "seated", "1 while on the seat (f = 0: the exact clamp)"};
+}  // namespace valve
+
+/// Reads Cd and delta (valve::kCd, valve::kDelta) and the instance's fluid.
 FlowLaw ReadFlowLaw(const core::Parameters& p);
 
-// Parameter declarations shared by the valves.
-core::ParamDecl CdParam();
-core::ParamDecl DeltaParam();
-/// "f", the smoothing factor of the opening (3.2a); 0: the exact clamp with events.
-core::ParamDecl SmoothingParam(double default_f = 0.01);
-core::ParamDecl OptionalParam(const char* name, const char* unit, const char* doc);
-
-/// Full-open area from exactly one of A_max, d (A = pi d^2/4) or q_nom (the flow
-/// at the pressure drop dp_nom through the full opening). Fails naming the
-/// parameter when none or several are given, or when q_nom has no dp_nom > 0.
-double ReadMaxArea(const core::Parameters& p, const FlowLaw& law, double dp_nom);
-/// A_leak if given, otherwise rel * A_max; checked against A_max.
-double ReadLeakArea(const core::Parameters& p, double a_max, double rel = 1e-6);
+/// Full-open area from the one of A_max, d (A = pi d^2/4) or q_nom (the flow at the
+/// pressure drop dp_nom through the full opening) that is given (valve::kMaxAreaChoice).
+/// Fails naming q_nom when dp_nom is not positive.
+double ReadMaxArea(const core::Parameters& p, const FlowLaw& law, const core::RealParam& q_nom, double dp_nom);
+/// The leakage area a_leak if given, otherwise rel * a_max; checked against a_max.
+double ReadLeakArea(const core::Parameters& p, const core::RealParam& a_leak, double a_max, double rel = 1e-6);
 
 /// Pressure-opened valve (spec 3.3 relief, 3.5 check; Simscape linear parameterisation):
 ///   p_ctrl = p_a - p_b (or p_a, gauge), X = (p_ctrl - p_crack)/p_range,
@@ -148,11 +164,11 @@ struct PressureOpenedOrifice {
   T Flow(const T& p_a, const T& p_b, const T& p_crack) const {
     return law(p_a - p_b, Area(p_a, p_b, p_crack));
   }
-  /// With the component's opening modes (0 full, 1 seated): events when f = 0.
+  /// With the component's opening modes (valve::kFull, valve::kSeated): events when f = 0.
   template <typename T>
   T Flow(const core::Locals<T>& x, const T& p_a, const T& p_b, const T& p_crack) const {
     const T ctrl = gauge ? p_a : p_a - p_b;
-    return law(p_a - p_b, ValveArea(x, (ctrl - p_crack) / p_range, a_leak, a_max, f, 0, 1));
+    return law(p_a - p_b, ValveArea(x, (ctrl - p_crack) / p_range, a_leak, a_max, f, valve::kFull, valve::kSeated));
   }
 };
 

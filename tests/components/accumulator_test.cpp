@@ -24,6 +24,17 @@ double ChargingCurve(double p, double v_t, double p_pre, double n) {
   return v_t * (1.0 - std::pow((p_pre + kAtm) / (p + kAtm), 1.0 / n));
 }
 
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 TEST(Accumulator, ChargingCurveIsPolytropic) {
   for (double n : {1.0, 1.2, 1.4}) {
     const auto acc = MakeComponent<Accumulator>({{{"V0", 2e-3}, {"p_pre", 60e5}, {"n", n}}, {}, {}});
@@ -153,6 +164,18 @@ TEST(Accumulator, ThermalTimeConstantRelaxesFromAdiabatToIsotherm) {
   EXPECT_NEAR(1e-3 - tr[0].back(), vg_isotherm, 1e-5 * vg_isotherm);
   // phi -> (V_G/V_T)^(n-1) at the wall temperature.
   EXPECT_NEAR(tr[1].back(), std::pow(vg_isotherm / 1e-3, 0.4), 1e-5);
+}
+
+TEST(Accumulator, ParameterChecks) {
+  ExpectRejected<Accumulator>({{{"V0", 1e-3}, {"p_pre", 50e5}, {"V_dead", 1e-3}}, {}, {}},
+                              "components.c.params.V_dead: must be below V0");
+  ExpectRejected<Accumulator>({{{"V0", 0.0}, {"p_pre", 50e5}}, {}, {}}, "components.c.params.V0: must be positive");
+  ExpectRejected<Accumulator>({{{"V0", 1e-3}, {"p_pre", 50e5}, {"tau_th", 0.0}}, {}, {}},
+                              "components.c.params.tau_th: must be positive");
+  ExpectRejected<Accumulator>({{{"V0", 1e-3}, {"p_pre", 50e5}, {"G_in", -1e-9}}, {}, {}},
+                              "components.c.params.G_in: must be positive");
+  ExpectRejected<Accumulator>({{{"V0", 1e-3}, {"p_pre", 50e5}, {"K_s", 0.0}}, {}, {}},
+                              "components.c.params.K_s: must be positive");
 }
 
 }  // namespace

@@ -18,6 +18,17 @@ using testing::Residual;
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
 
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 TEST(CheckValve, OpensAboveCrackingAndOnlyLeaksInReverse) {
   const double a_max = 2e-5, a_leak = 2e-11;
   const auto cv = MakeComponent<hydraulic::CheckValve>({{{"A_max", a_max}, {"p_crack", 0.5e5}, {"p_range", 1e5}}, {}, {}});
@@ -57,6 +68,21 @@ TEST(CheckValve, RectifiesAPressurePulse) {
   EXPECT_GT(tr[1][i_end], tr[1][i_top] - 1e3);  // held: the reverse leakage is negligible
   EXPECT_LT(tr[2][i_end], 0.0);                 // what little flows, flows back
   EXPECT_GT(tr[2][i_end], -1e-9);
+}
+
+// The full-open area from exactly one of A_max, d, q_nom (declared alternatives, shared by
+// the valves); the leakage area below it.
+TEST(CheckValve, FullOpenAreaIsOneOfAmaxDOrQnom) {
+  using hydraulic::CheckValve;
+  ExpectRejected<CheckValve>({{{"p_crack", 0.5e5}}, {}, {}}, "components.c.params.A_max: give A_max, or d, or q_nom");
+  ExpectRejected<CheckValve>({{{"A_max", 1e-5}, {"d", 4e-3}}, {}, {}},
+                             "components.c.params.A_max: give A_max, or d, or q_nom, not both A_max and d");
+  ExpectRejected<CheckValve>({{{"d", -4e-3}}, {}, {}}, "components.c.params.d: must be positive, got -0.004 m");
+  ExpectRejected<CheckValve>({{{"A_max", 1e-5}, {"A_leak", 1e-5}}, {}, {}},
+                             "components.c.params.A_leak: must be below the full-open area");
+  ExpectRejected<CheckValve>({{{"A_max", 1e-5}, {"p_range", 0.0}}, {}, {}},
+                             "components.c.params.p_range: must be positive");
+  ExpectRejected<CheckValve>({{{"A_max", 1e-5}, {"f", 1.5}}, {}, {}}, "components.c.params.f: must lie in [0, 1]");
 }
 
 }  // namespace

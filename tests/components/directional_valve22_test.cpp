@@ -19,6 +19,17 @@ using testing::Residual;
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
 
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 std::string Switching(const std::string& params) {
   return R"({
     "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
@@ -76,9 +87,22 @@ TEST(DirectionalValve22, OverlapDelaysTheOpening) {
   // Without a connected command the constant u decides; s starts where it points.
   const auto on = MakeComponent<hydraulic::DirectionalValve22>({{{"A_max", 1e-5}, {"u", 1.0}}, {}, {}});
   std::vector<double> y(4, std::nan("")), yp(4, 0.0);
-  on.Start(y.data(), yp.data());
+  on.StartInto(y.data(), yp.data());
   EXPECT_EQ(y[3], 1.0);
   EXPECT_NEAR(Residual(on, {0.0, 0.0, 0.0, 1.0})[3], 0.0, 1e-15);
+}
+
+TEST(DirectionalValve22, ParameterChecks) {
+  using hydraulic::DirectionalValve22;
+  ExpectRejected<DirectionalValve22>(
+      {{{"A_max", 1e-5}}, {{"normally", "half"}}, {}},
+      "components.c.params.normally: expected one of \"closed\", \"open\", got \"half\"");
+  ExpectRejected<DirectionalValve22>({{{"A_max", 1e-5}}, {{"actuator", "spring"}}, {}},
+                                     "components.c.params.actuator: expected one of \"lag\", \"ramp\"");
+  ExpectRejected<DirectionalValve22>({{{"A_max", 1e-5}, {"t_switch", 0.0}}, {}, {}},
+                                     "components.c.params.t_switch: must be positive");
+  ExpectRejected<DirectionalValve22>({{{"q_nom", 1e-4}, {"d", 4e-3}}, {}, {}},
+                                     "components.c.params.d: give A_max, or d, or q_nom, not both d and q_nom");
 }
 
 }  // namespace

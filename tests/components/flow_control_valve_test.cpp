@@ -19,6 +19,17 @@ using testing::MakeComponent;
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
 
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
 constexpr double kQset = 10.0 / 60000.0;
 
 // Steady flow from a source at P through the valve to tank.
@@ -117,6 +128,20 @@ TEST(FlowControlValve, ExactCompensatorClampSwitchesByEventsAndAgreesWithTheSmoo
   for (size_t i = 0; i < exact.t.size(); ++i) {
     EXPECT_NEAR(exact[0][i], smooth[0][i], 1.5e-6) << exact.t[i];
   }
+}
+
+// A_o from at most one of q_set and A_o (declared alternatives); without either the input
+// area gives it, and A_c_max has no default then.
+TEST(FlowControlValve, MeteringAreaFromQsetOrAoNotBoth) {
+  using hydraulic::FlowControlValve;
+  ExpectRejected<FlowControlValve>({{{"q_set", kQset}, {"A_o", 5e-6}}, {}, {}},
+                                   "components.c.params.q_set: give q_set, or A_o, not both q_set and A_o");
+  ExpectRejected<FlowControlValve>({{}, {}, {}}, "components.c.params.A_c_max: give A_c_max when the metering area");
+  ExpectRejected<FlowControlValve>({{{"A_o", 5e-6}, {"dp_set", 0.0}}, {}, {}},
+                                   "components.c.params.dp_set: must be positive");
+  ExpectRejected<FlowControlValve>({{{"A_o", 5e-6}, {"A_leak", 2e-5}}, {}, {}},
+                                   "components.c.params.A_leak: must be below the full-open area");
+  EXPECT_NO_THROW(MakeComponent<FlowControlValve>({{{"A_c_max", 1e-5}}, {}, {}}));
 }
 
 }  // namespace

@@ -1,13 +1,15 @@
 // Laminar-turbulent orifice (spec section 3, thesis 3.89-3.100, fig. 3.10) and the
 // laminar restriction (Hagen-Poiseuille, 2.2).
+#include "components/hydraulic/orifice.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "components/hydraulic/laminar_restriction.hpp"
-#include "components/hydraulic/orifice.hpp"
 #include "test_support.hpp"
 
 namespace hydromech {
@@ -166,6 +168,27 @@ TEST(LaminarRestriction, HagenPoiseuille22) {
   r.EvalResidual(0.0, false, nullptr, y, yp, f);
   EXPECT_NEAR(f[0], 4e5 * kPi * 1e-8 / (128.0 * kMu * 2.0), 1e-18);
   EXPECT_EQ(f[1], -f[0]);
+}
+
+// G, or both L and d (declared alternatives).
+TEST(LaminarRestriction, ConductanceOrPipe) {
+  const auto error = [](const core::GivenValues& v) -> std::string {
+    try {
+      const hydraulic::LaminarRestriction r(
+          core::BuildParameters(hydraulic::LaminarRestriction::kDeclaration, "r", "components.r", v, core::Fluid{}));
+    } catch (const core::InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(error({}).find("components.r.params.G: give G, or L and d"), std::string::npos) << error({});
+  const core::GivenValues only_l{{{"L", 2.0}}, {}, {}};
+  EXPECT_NE(error(only_l).find("components.r.params.d: needed together with L"), std::string::npos) << error(only_l);
+  const core::GivenValues both{{{"G", 1e-11}, {"L", 2.0}, {"d", 0.01}}, {}, {}};
+  EXPECT_NE(error(both).find("components.r.params.G: give G, or L and d, not both G and L and d"), std::string::npos)
+      << error(both);
+  const core::GivenValues no_length{{{"L", 0.0}, {"d", 0.01}}, {}, {}};
+  EXPECT_NE(error(no_length).find("components.r.params.L: must be positive"), std::string::npos) << error(no_length);
 }
 
 }  // namespace

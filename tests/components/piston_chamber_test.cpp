@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "component_eval.hpp"
 #include "components/hydraulic/chamber.hpp"
@@ -15,6 +16,17 @@ using testing::MakeComponent;
 using testing::Residual;
 
 constexpr double kA = 74.6e-4;  // table 4.2
+
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
 
 TEST(Piston, ForceDirectionAndPowerBalance) {
   for (double direction : {-1.0, 1.0}) {
@@ -59,6 +71,18 @@ TEST(Chamber, Equation3167cStandVolumeWithZeroDeadVolume) {
     const double reduced = oil.EffectiveBulkModulus(p) / (V0 - twoN * kA * x) * (Q + twoN * kA * xdot);
     EXPECT_NEAR(reduced, pdot, 1e-9 * pdot) << "x = " << x;
   }
+}
+
+// direction is a whole number, -1 or +1 (shared by the piston and the chamber).
+TEST(Piston, DirectionIsMinusOneOrPlusOne) {
+  ExpectRejected<hydraulic::Piston>({{{"A", kA}, {"direction", 0.0}}, {}, {}},
+                                    "components.c.params.direction: must be -1 or +1");
+  ExpectRejected<hydraulic::Chamber>({{{"A", kA}, {"direction", 0.5}}, {}, {}},
+                                     "components.c.params.direction: expected a whole number, got 0.5");
+  ExpectRejected<hydraulic::Chamber>({{{"A", kA}, {"direction", 2.0}}, {}, {}},
+                                     "components.c.params.direction: must lie in [-1, 1], got 2");
+  ExpectRejected<hydraulic::Chamber>({{{"A", kA}, {"V_dead", -1e-6}}, {}, {}},
+                                     "components.c.params.V_dead: must not be negative");
 }
 
 }  // namespace

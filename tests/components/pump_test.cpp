@@ -1,6 +1,8 @@
 // hydraulic.Pump (thesis 2.1: pressure-compensated variable-displacement pump as a
 // flow source): the compensator characteristic against a load orifice, the
 // deadhead pressure with drain leakage, and the first-order swash-plate response.
+#include "components/hydraulic/pump.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "component_eval.hpp"
 #include "components/hydraulic/orifice.hpp"
 #include "test_support.hpp"
 
@@ -21,6 +24,17 @@ std::string Num(double v) {
 }
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
+
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    testing::MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
 
 constexpr double kQmax = 40.0 / 60000.0, kPset = 150e5, kBand = 10e5;
 
@@ -148,6 +162,17 @@ TEST(Pump, SpeedInputScalesTheDisplacementFlow) {
   }
   EXPECT_NEAR(tr[0][15], 0.5, 1e-12);
   EXPECT_NEAR(-tr[1].back(), -g * 100e5, 1e-12);  // stopped: only the leakage flows back
+}
+
+TEST(Pump, ParameterChecks) {
+  using hydraulic::Pump;
+  ExpectRejected<Pump>({{{"q_max", kQmax}, {"p_set", 5e5}, {"p_band", 10e5}}, {}, {}},
+                       "components.c.params.p_band: must not exceed p_set");
+  ExpectRejected<Pump>({{{"q_max", 0.0}, {"p_set", kPset}}, {}, {}}, "components.c.params.q_max: must be positive");
+  ExpectRejected<Pump>({{{"q_max", kQmax}, {"p_set", kPset}, {"G_leak", -1e-12}}, {}, {}},
+                       "components.c.params.G_leak: must not be negative");
+  ExpectRejected<Pump>({{{"q_max", kQmax}, {"p_set", kPset}, {"eta_v", 1.1}}, {}, {}},
+                       "components.c.params.eta_v: must lie in [0, 1], got 1.1");
 }
 
 }  // namespace

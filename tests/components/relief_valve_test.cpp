@@ -4,16 +4,18 @@
 // pressure from a signal (the prime-application valve 10 of fig. 2.2), and the
 // poppet's spring balance, natural frequency, stroke stops and agreement with
 // the static valve of the same p_range = k x_max / A_s.
+#include "components/hydraulic/relief_valve.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "component_eval.hpp"
 #include "components/hydraulic/orifice.hpp"
-#include "components/hydraulic/relief_valve.hpp"
 #include "components/hydraulic/relief_valve_dynamic.hpp"
 #include "test_support.hpp"
 
@@ -33,6 +35,17 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReliefValve, StaticCharacteristicIsTheLinearAreaLaw) {
@@ -279,6 +292,61 @@ TEST(ReliefValveDynamic, AgreesWithTheStaticValveInSteadyFlow) {
   EXPECT_GT(p_dyn, 100e5);
   EXPECT_LT(p_dyn, 100e5 + p_range);
   EXPECT_NEAR(p_dyn, p_static, 1e-4 * p_range);
+}
+
+// Neither p_crack nor the input p_set: rejected once the connections are known (Start).
+void ExpectCrackingPressureNeeded(core::ComponentBase& v, int p_set) {
+  std::vector<double> y(v.num_locals()), yp(v.num_locals());
+  try {
+    v.StartInto(y.data(), yp.data());
+    ADD_FAILURE() << "accepted without p_crack or p_set";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.c.params.p_crack: give p_crack, or connect the input 'p_set'"),
+              std::string::npos)
+        << e.what();
+  }
+  v.SetConnected(p_set, true);
+  EXPECT_NO_THROW(v.StartInto(y.data(), yp.data()));
+}
+
+// At most one of p_range, p_full, gradient; exactly one of A_max, d, q_nom (declared
+// alternatives); the cracking pressure from p_crack or the input p_set, checked once the
+// connections are known (Start).
+TEST(ReliefValve, ParameterAlternativesAreChecked) {
+  using hydraulic::ReliefValve;
+  ExpectRejected<ReliefValve>({{{"p_crack", 100e5}, {"p_range", 4e5}, {"p_full", 104e5}, {"A_max", 1e-5}}, {}, {}},
+                              "components.c.params.p_range: give p_range, or p_full, or gradient, not both p_range "
+                              "and p_full");
+  ExpectRejected<ReliefValve>({{{"p_crack", 100e5}, {"gradient", 1e-10}, {"A_max", 1e-5}}, {}, {}},
+                              "components.c.params.gradient: needs q_nom");
+  ExpectRejected<ReliefValve>({{{"p_crack", 100e5}, {"p_full", 99e5}, {"A_max", 1e-5}}, {}, {}},
+                              "components.c.params.p_full: the regulation range must be positive");
+  ExpectRejected<ReliefValve>({{{"p_range", 4e5}, {"q_nom", 1e-4}}, {}, {}},
+                              "components.c.params.q_nom: needs a positive full-open pressure drop");
+  ExpectRejected<ReliefValve>({{{"p_crack", 100e5}, {"A_max", 1e-5}}, {{"control", "absolute"}}, {}},
+                              "components.c.params.control: expected one of \"differential\", \"gauge\"");
+  auto rv = MakeComponent<ReliefValve>({{{"p_range", 4e5}, {"A_max", 1e-5}}, {}, {}});
+  ExpectCrackingPressureNeeded(rv, ReliefValve::kSet.index);
+  auto rvd =
+      MakeComponent<hydraulic::ReliefValveDynamic>({{{"d_s", 8e-3}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}}, {}, {}});
+  ExpectCrackingPressureNeeded(rvd, hydraulic::ReliefValveDynamic::kSet.index);
+}
+
+TEST(ReliefValveDynamic, ParameterChecks) {
+  using hydraulic::ReliefValveDynamic;
+  const auto with = [](const std::string& name, double value) {
+    core::GivenValues v{{{"d_s", 8e-3}, {"p_crack", 100e5}, {"k", 5e4}, {"m", 0.02}, {"x_max", 1e-3}}, {}, {}};
+    v.reals[name] = value;
+    return v;
+  };
+  ExpectRejected<ReliefValveDynamic>(with("alpha", 2.0), "components.c.params.alpha: must lie in (0, 1.5708) rad");
+  ExpectRejected<ReliefValveDynamic>(with("m", 0.0), "components.c.params.m: the moving mass m + m_spring/3");
+  core::GivenValues spring_mass = with("m", 0.0);
+  spring_mass.reals["m_spring"] = 0.06;  // a massless poppet moves a third of the spring
+  EXPECT_NO_THROW(MakeComponent<ReliefValveDynamic>(spring_mass));
+  ExpectRejected<ReliefValveDynamic>(with("b", -1.0), "components.c.params.b: must not be negative");
+  ExpectRejected<ReliefValveDynamic>(with("A_leak", 1.0),
+                                     "components.c.params.A_leak: must be below the full-open area");
 }
 
 }  // namespace
