@@ -1,7 +1,8 @@
 #pragma once
 // Laws shared by the orifice, the valves, the accumulator and the pump: the
 // laminar-turbulent orifice flow (3.99) and the smoothing primitives (C1: value and
-// slope continuous), each written once for double and core::Jet.
+// slope continuous), each written once for double and core::Jet; and the parameter
+// and mode handles the valves share (namespace valve).
 #include <cmath>
 
 #include "core/component.hpp"
