@@ -166,18 +166,6 @@ void ComponentBase::CheckAlternatives() const {
   }
 }
 
-Pattern ComponentBase::LocalPattern() const {
-  Pattern p(num_ports(), num_locals());
-  DeclarePattern(p);
-  for (int r = 0; r < num_locals(); ++r) {  // transitional: the predicate forms
-    for (int c = 0; c < num_locals(); ++c) {
-      if (!MayDepend(r, c)) p.Remove(r, c);
-      if (WeakDependence(r, c)) p.MarkWeak(r, c);
-    }
-  }
-  return p;
-}
-
 bool ParamDecl::required() const {
   if (optional) return false;
   if (kind == ParamKind::kText) return false;  // a text always has its default (possibly "")

@@ -43,10 +43,6 @@ class Parameters {
  public:
   Parameters(std::string instance, std::string path) : instance_(std::move(instance)), path_(std::move(path)) {}
 
-  double Real(const std::string& name) const;
-  int Integer(const std::string& name) const;  // a Real that must be a whole number
-  const std::string& Text(const std::string& name) const;
-  const core::Table& TableValue(const std::string& name) const;
   bool Given(const std::string& name) const;  // set in the netlist (not a default)
 
   double Get(const RealParam& d) const { return Real(d.name); }
@@ -70,6 +66,12 @@ class Parameters {
   void SetFluid(const Fluid& f) { fluid_ = f; }
 
  private:
+  // By name: components read through their handles (Get), so a name cannot be misspelt.
+  double Real(const std::string& name) const;
+  int Integer(const std::string& name) const;  // a Real that must be a whole number
+  const std::string& Text(const std::string& name) const;
+  const core::Table& TableValue(const std::string& name) const;
+
   template <typename V>
   struct Entry {
     V value;
@@ -91,12 +93,6 @@ class Locals {
          double* guards = nullptr, bool guards_only = false)
       : y_(y), yp_(yp), num_ports_(num_ports), t_(t), left_limit_(left_limit), modes_(modes), guards_(guards),
         guards_only_(guards_only) {}
-  const T& across(int port) const { return y_[port]; }
-  const T& across_dot(int port) const { return yp_[port]; }
-  const T& in(int port) const { return y_[port]; }  // signal value of a signal port
-  const T& var(int k) const { return y_[num_ports_ + k]; }
-  const T& var_dot(int k) const { return yp_[num_ports_ + k]; }
-
   // Named access (the handles of core/declaration.hpp).
   const T& p(HydraulicPort a) const { return y_[a.index]; }
   const T& p_dot(HydraulicPort a) const { return yp_[a.index]; }
@@ -111,13 +107,6 @@ class Locals {
   const T& out_dot(SignalOut a) const { return yp_[a.index]; }
   const T& var(VarId v) const { return y_[num_ports_ + v.index]; }
   const T& var_dot(VarId v) const { return yp_[num_ports_ + v.index]; }
-  bool Switch(ModeId m, const T& g, double hysteresis = 0.0) const { return Switch(m.index, g, hysteresis); }
-  bool Switch(ModeId m, bool free_on, const T& stay_on, const T& stay_off) const {
-    return Switch(m.index, free_on, stay_on, stay_off);
-  }
-  double Mode(ModeId m, double free_value) const { return Mode(m.index, free_value); }
-  bool mode_free(ModeId m) const { return mode_free(m.index); }
-  void Guard(ModeId m, const T& g) const { Guard(m.index, g); }
   double time() const { return t_; }
   /// True when t sits exactly on a breakpoint that the solver approaches from
   /// the left: inputs then return their value before the discontinuity.
@@ -125,35 +114,36 @@ class Locals {
   /// t is before tb, or at tb approached from the left.
   bool Before(double tb) const { return t_ < tb || (t_ == tb && left_limit_); }
 
-  /// Two-valued mode k (declared in Declaration::modes): on while g > 0. Held through a
+  /// Two-valued mode m (declared in Declaration::modes): on while g > 0. Held through a
   /// step, so the residual stays on one smooth branch; the solver stops where g crosses
   /// zero (+-hysteresis: on -> off at g = -h, off -> on at g = +h) and flips it. Free
   /// (no held modes): the sign of g decides.
-  bool Switch(int k, const T& g, double hysteresis = 0.0) const {
-    return Switch(k, Value(g) > 0.0, g + hysteresis, hysteresis - g);
+  bool Switch(ModeId m, const T& g, double hysteresis = 0.0) const {
+    return Switch(m, Value(g) > 0.0, g + hysteresis, hysteresis - g);
   }
-  /// Two-valued mode k with its own exit conditions: held on while stay_on > 0, held off
+  /// Two-valued mode m with its own exit conditions: held on while stay_on > 0, held off
   /// while stay_off > 0 (a contact that closes where the gap closes and opens where its
   /// force would pull). Free: `free_on` decides.
-  bool Switch(int k, bool free_on, const T& stay_on, const T& stay_off) const {
+  bool Switch(ModeId m, bool free_on, const T& stay_on, const T& stay_off) const {
+    const int k = m.index;
     if (modes_ == nullptr) {
       if (guards_ != nullptr) guards_[k] = free_on ? 1.0 : -1.0;  // for the default InitialModes
       return free_on;
     }
     if (std::isnan(modes_[k])) return free_on;  // released by the solver (sliding): no guard
     const bool on = modes_[k] != 0.0;
-    Guard(k, on ? stay_on : stay_off);
+    Guard(m, on ? stay_on : stay_off);
     return on;
   }
-  /// Mode k as held by the solver, or `free_value` (chosen from the state) when free.
-  double Mode(int k, double free_value) const { return mode_free(k) ? free_value : modes_[k]; }
-  /// Mode k is not held: no held modes at all, or released by the solver after chattering
+  /// Mode m as held by the solver, or `free_value` (chosen from the state) when free.
+  double Mode(ModeId m, double free_value) const { return mode_free(m) ? free_value : modes_[m.index]; }
+  /// Mode m is not held: no held modes at all, or released by the solver after chattering
   /// (NaN; docs/events.md). The component then uses its free (state-decided or regularised) law.
-  bool mode_free(int k) const { return modes_ == nullptr || std::isnan(modes_[k]); }
-  /// The guard of mode k: positive while the held mode is valid (components with
+  bool mode_free(ModeId m) const { return modes_ == nullptr || std::isnan(modes_[m.index]); }
+  /// The guard of mode m: positive while the held mode is valid (components with
   /// custom modes; Switch records its own).
-  void Guard(int k, const T& g) const {
-    if (guards_ != nullptr) guards_[k] = Value(g);
+  void Guard(ModeId m, const T& g) const {
+    if (guards_ != nullptr) guards_[m.index] = Value(g);
   }
   /// Only the guards are wanted (the solver's check after every step, ComponentBase::
   /// EvalGuards): a component whose equations are costly may return once its last Switch
@@ -172,17 +162,13 @@ class Locals {
   bool guards_only_;
 };
 
-/// u limited to [lo, hi] with the limits as events: modes `upper` and `lower` (indices
-/// of the caller's declaration) held through a step; an infinite limit has no event.
+/// u limited to [lo, hi] with the limits as events: modes `upper` and `lower` of the
+/// caller's declaration held through a step; an infinite limit has no event.
 template <typename T>
-T Limit(const Locals<T>& x, const T& u, double lo, double hi, int upper, int lower) {
+T Limit(const Locals<T>& x, const T& u, double lo, double hi, ModeId upper, ModeId lower) {
   if (std::isfinite(hi) && x.Switch(upper, u - hi)) return T(hi);
   if (std::isfinite(lo) && x.Switch(lower, lo - u)) return T(lo);
   return u;
-}
-template <typename T>
-T Limit(const Locals<T>& x, const T& u, double lo, double hi, ModeId upper, ModeId lower) {
-  return Limit(x, u, lo, hi, upper.index, lower.index);
 }
 
 /// Where a residual writes: one slot per port (the through variable into the
@@ -192,10 +178,6 @@ template <typename T>
 class Equations {
  public:
   Equations(T* f, int num_ports) : f_(f), num_ports_(num_ports) {}
-  T& through(int port) { return f_[port]; }
-  T& output(int port) { return f_[port]; }
-  T& internal(int k) { return f_[num_ports_ + k]; }
-
   // Named slots: the through variable into the component at a physical port, the
   // equation of a signal output, the equation of an internal variable.
   T& flow(HydraulicPort a) { return f_[a.index]; }
@@ -268,8 +250,6 @@ class Pattern {
   /// correction's small feedthrough): the network's index-1 check ignores it.
   void Weak(Slot row, Slot col) { weak_[static_cast<size_t>(row.Local(np_)) * n_ + col.Local(np_)] = 1; }
 
-  void Remove(int r, int c) { At(r, c) = 0; }  // transitional (the predicate forms)
-  void MarkWeak(int r, int c) { weak_[static_cast<size_t>(r) * n_ + c] = 1; }
   bool May(int r, int c) const { return allowed_[static_cast<size_t>(r) * n_ + c] != 0; }
   bool IsWeak(int r, int c) const { return weak_[static_cast<size_t>(r) * n_ + c] != 0; }
   int num_locals() const { return n_; }
@@ -347,9 +327,7 @@ class ComponentBase {
   }
 
   /// Start values for the locals (NaN = no opinion); y' start values likewise.
-  void StartInto(double* y, double* yp) const { Start(y, yp); }
-  /// Transitional pointer form (removed once every component writes StartValues).
-  virtual void Start(double* y, double* yp) const {
+  void StartInto(double* y, double* yp) const {
     StartValues s(y, yp, num_ports());
     Start(s);
   }
@@ -369,19 +347,12 @@ class ComponentBase {
   }
   /// Narrows the local Jacobian pattern (core::Pattern, by handles); dense by default.
   virtual void DeclarePattern(Pattern& p) const { (void)p; }
-  /// Transitional predicate forms (removed once every component declares its Pattern).
-  virtual bool MayDepend(int r, int c) const {
-    (void)r;
-    (void)c;
-    return true;
+  /// The declared pattern.
+  Pattern LocalPattern() const {
+    Pattern p(num_ports(), num_locals());
+    DeclarePattern(p);
+    return p;
   }
-  virtual bool WeakDependence(int r, int c) const {
-    (void)r;
-    (void)c;
-    return false;
-  }
-  /// The declared pattern (DeclarePattern and the transitional predicates together).
-  Pattern LocalPattern() const;
   /// After the connections are known: the alternatives of the declaration that name a
   /// signal input (Declaration::alternatives) hold. Throws an InputError naming the path.
   void CheckAlternatives() const;

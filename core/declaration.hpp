@@ -207,13 +207,6 @@ struct Alternatives {
 };
 inline Alternatives OneOf(std::vector<std::vector<std::string>> sets) { return {std::move(sets), true}; }
 
-/// Transitional: the positional form of an optional real (removed once every component
-/// declares with the builders).
-inline ParamDecl OptionalReal(std::string name, std::string unit, std::string doc, double lo = -kInf,
-                              double hi = kInf) {
-  return {std::move(name), std::move(unit), std::move(doc), kRequired, lo, hi, ParamKind::kReal, "", true};
-}
-
 struct Declaration {
   std::string type;  // "hydraulic.Volume"
   std::string doc;   // a one-line summary; the physics is in the class comment

@@ -657,7 +657,7 @@ void Network::Start(double* y, double* yp) const {
     const LocalMap& m = maps_[i];
     const int nl = static_cast<int>(m.var.size());
     std::vector<double> ly(nl, std::nan("")), lyp(nl, std::nan(""));
-    instances_[i].component->Start(ly.data(), lyp.data());
+    instances_[i].component->StartInto(ly.data(), lyp.data());
     for (int k = 0; k < nl; ++k) {
       const int j = m.var[k];
       if (j < 0) continue;

@@ -44,12 +44,10 @@ PressureOpenedOrifice ReliefLaw(const core::Parameters& p) {
 }  // namespace
 
 ReliefValve::ReliefValve(const core::Parameters& p)
-    : Component(p), p_crack_(p.Get(kPCrack)), valve_(ReliefLaw(p)), path_(p.path()) {}
+    : Component(p), p_crack_(p.Get(kPCrack)), valve_(ReliefLaw(p)) {}
 
-void ReliefValve::Start(core::StartValues&) const {
-  if (std::isnan(p_crack_) && !Connected(kSet)) {
-    throw core::InputError(path_ + ".params.p_crack: give p_crack, or connect the input 'p_set'");
-  }
+void ReliefValve::CheckConnections() const {
+  if (std::isnan(p_crack_) && !Connected(kSet)) FailParameter(kPCrack, "give p_crack, or connect the input 'p_set'");
 }
 
 }  // namespace hydromech::hydraulic

@@ -30,7 +30,7 @@ class ReliefValve final : public core::Component<ReliefValve> {
   static constexpr core::ModeId kFull = valve::kFull;
   static constexpr core::ModeId kSeated = valve::kSeated;
 
-  // p_crack or the input p_set, or both (checked in Start).
+  // p_crack or the input p_set, or both (checked once the connections are known).
   static inline const core::RealParam kPCrack =
       core::Real("p_crack", "Pa", "cracking pressure (unless p_set is connected)").Optional();
   static inline const core::RealParam kPRange =
@@ -74,8 +74,8 @@ class ReliefValve final : public core::Component<ReliefValve> {
     eq.flow(kB) = -q;
   }
   /// Fails (InputError naming p_crack) when neither p_crack nor the input p_set gives the
-  /// cracking pressure: connections are only known once the network is built.
-  void Start(core::StartValues& s) const override;
+  /// cracking pressure.
+  void CheckConnections() const override;
 
   const PressureOpenedOrifice& law() const { return valve_; }
   bool UsesModes() const override { return valve_.f == 0.0; }
@@ -84,7 +84,6 @@ class ReliefValve final : public core::Component<ReliefValve> {
  private:
   double p_crack_;  // NaN when the input must supply it
   PressureOpenedOrifice valve_;
-  std::string path_;  // JSON path of the instance, for the check in Start
 };
 
 }  // namespace hydromech::hydraulic

@@ -24,8 +24,7 @@ ReliefValveDynamic::ReliefValveDynamic(const core::Parameters& p)
       x0_(p.Get(kX0)),
       v0_(p.Get(kV0)),
       f_scale_(0.0),
-      cone_(p.Given(kAlpha)),
-      path_(p.path()) {
+      cone_(p.Given(kAlpha)) {
   if (!(m_eq_ > 0.0)) p.Fail(kM, "the moving mass m + m_spring/3 must be positive");
   if (cone_ && x_max_ * sin_a_ * cos_a_ >= d_s_) p.Fail(kXMax, "too long for the cone: the area would shrink");
   b_ = p.GetOr(kDamping, std::sqrt(k_ * m_eq_));
@@ -35,10 +34,11 @@ ReliefValveDynamic::ReliefValveDynamic(const core::Parameters& p)
   f_scale_ = k_ * x_max_;
 }
 
+void ReliefValveDynamic::CheckConnections() const {
+  if (std::isnan(p_crack_) && !Connected(kSet)) FailParameter(kPCrack, "give p_crack, or connect the input 'p_set'");
+}
+
 void ReliefValveDynamic::Start(core::StartValues& s) const {
-  if (std::isnan(p_crack_) && !Connected(kSet)) {
-    throw core::InputError(path_ + ".params.p_crack: give p_crack, or connect the input 'p_set'");
-  }
   s.var(kX) = x0_;
   s.var(kV) = v0_;
 }

@@ -22,7 +22,7 @@ namespace hydromech::hydraulic {
 /// K_ff = 2 Cd Cv cos(theta_jet) is the steady flow force coefficient (0: none). Static
 /// equivalent: x_eq = A_s (dp - p_crack)/k, p_range = k x_max / A_s; natural frequency sqrt(k / m_eq).
 /// The cracking pressure is the input p_set when connected, else p_crack (one of the two is
-/// needed: checked in Start, once the connections are known).
+/// needed: checked once the connections are known, once the connections are known).
 class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
  public:
   static constexpr core::HydraulicPort kA{0, "a", "inlet (the relieved side)"};
@@ -35,7 +35,7 @@ class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
   static constexpr core::ModeId kAtMax{1, "at_max", "1 while the poppet presses on its stroke end (stop_width = 0)"};
 
   static inline const core::RealParam kDs = core::Real("d_s", "m", "seat diameter").Positive();
-  // p_crack or the input p_set (both: p_set wins; checked in Start).
+  // p_crack or the input p_set (both: p_set wins; checked once the connections are known).
   static inline const core::RealParam kPCrack =
       core::Real("p_crack", "Pa", "cracking pressure (unless p_set is connected)").Optional();
   static inline const core::RealParam kK = core::Real("k", "N/m", "spring rate").Positive();
@@ -112,7 +112,8 @@ class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
     eq.flow(kB) = -q;
   }
   /// Fails (InputError naming p_crack) when neither p_crack nor the input p_set gives the
-  /// cracking pressure: connections are only known once the network is built.
+  /// cracking pressure.
+  void CheckConnections() const override;
   void Start(core::StartValues& s) const override;
   bool UsesModes() const override { return dx_ == 0.0; }
 
@@ -124,7 +125,6 @@ class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
   FlowLaw law_;
   double d_s_, a_s_, p_crack_, k_, m_eq_, b_, x_max_, k_c_, dx_, k_ff_, a_leak_, sin_a_, cos_a_, x0_, v0_, f_scale_;
   bool cone_;
-  std::string path_;  // JSON path of the instance, for the check in Start
 };
 
 }  // namespace hydromech::hydraulic

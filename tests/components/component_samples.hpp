@@ -27,16 +27,14 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 ///   Sample().Set(Friction::kFc, 500.0).Modes(Friction::kStick, {-1, 0, 1, kNaN}).Unguarded(Friction::kAnchor)
 struct ComponentSample {
   core::GivenValues values;
-  /// Random local values are nominal * U(lo, hi) (per slot, default -2..2):
-  /// components whose equations are only defined on a range narrow it here.
-  std::map<int, std::pair<double, double>> ranges = {};
   /// Values a mode is held at in the held evaluations (default 0, 1 and NaN = released):
   /// stick-slip's state -1, 0, +1, its anchor a position.
   std::map<int, std::vector<double>> mode_values = {};
   /// Modes without a guard of their own (stick-slip's anchor): exempt from the check
   /// that each mode was seen on both sides of its guard.
   std::set<int> unguarded_modes = {};
-  /// Ranges by handle (resolved with the component's port count).
+  /// Random local values are nominal * U(lo, hi) (per slot, default -2..2): components
+  /// whose equations are only defined on a range narrow it here (Range, by handle).
   std::vector<std::pair<core::Slot, std::pair<double, double>>> slot_ranges = {};
 
   ComponentSample& Set(const core::RealParam& p, double v) { return Put(values.reals, p, v); }
@@ -61,7 +59,6 @@ struct ComponentSample {
     for (const auto& [slot, r] : slot_ranges) {
       if (slot.Local(num_ports) == k) return r;
     }
-    if (auto it = ranges.find(k); it != ranges.end()) return it->second;
     return {-2.0, 2.0};
   }
 

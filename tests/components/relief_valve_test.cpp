@@ -29,6 +29,8 @@ using testing::Residual;
 constexpr double kRho = 876.0, kMu = 876.0 * 46e-6, kCd = 0.611, kDelta = 0.137;
 constexpr const char* kOil = R"("fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}})";
 
+// The orifice law itself is checked against (3.99)-(3.100) and fig. 3.10 in orifice_test.cpp;
+// here it is the known-good primitive under the area laws of the valves.
 double Q(double dp, double area) { return OrificeFlow(dp, area, kRho, kMu, kCd, kDelta); }
 
 std::string Num(double v) {
@@ -294,11 +296,10 @@ TEST(ReliefValveDynamic, AgreesWithTheStaticValveInSteadyFlow) {
   EXPECT_NEAR(p_dyn, p_static, 1e-4 * p_range);
 }
 
-// Neither p_crack nor the input p_set: rejected once the connections are known (Start).
+// Neither p_crack nor the input p_set: rejected once the connections are known.
 void ExpectCrackingPressureNeeded(core::ComponentBase& v, int p_set) {
-  std::vector<double> y(v.num_locals()), yp(v.num_locals());
   try {
-    v.StartInto(y.data(), yp.data());
+    v.CheckConnections();
     ADD_FAILURE() << "accepted without p_crack or p_set";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("components.c.params.p_crack: give p_crack, or connect the input 'p_set'"),
@@ -306,7 +307,7 @@ void ExpectCrackingPressureNeeded(core::ComponentBase& v, int p_set) {
         << e.what();
   }
   v.SetConnected(p_set, true);
-  EXPECT_NO_THROW(v.StartInto(y.data(), yp.data()));
+  EXPECT_NO_THROW(v.CheckConnections());
 }
 
 // At most one of p_range, p_full, gradient; exactly one of A_max, d, q_nom (declared

@@ -2,7 +2,7 @@
 // Network::Jacobian adds every component's jets into precomputed CSC positions,
 // scaled by the instance's multiplicity (count); ReducedDae::Jacobian gathers the
 // remaining rows and columns of it. A wrong weight, a wrong position or a component
-// pattern (MayDepend) that is too narrow shows here even when each component alone
+// pattern (DeclarePattern) that is too narrow shows here even when each component alone
 // is right. Checked at the steady state and at seeded perturbations of it, with the
 // modes free, held (core::Discrete from Network::InitialModes, at the steady state and
 // at the perturbed state: then a held branch is continued beyond its guard) and
