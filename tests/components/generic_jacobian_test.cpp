@@ -49,6 +49,16 @@ bool IsOptionalInput(const core::ComponentBase& c, int port) {
 /// An optional input left unconnected: the network reads no value for its slot (0).
 bool Unread(const core::ComponentBase& c, int k) { return k < c.num_ports() && IsOptionalInput(c, k) && !c.Connected(k); }
 
+/// A fluid whose bulk modulus depends on the pressure (entrained air, 3.49, and the
+/// tangent liquid law), so that every capacitance's dependence on p is checked too.
+core::Fluid PressureDependentFluid() {
+  core::Fluid f;
+  f.R = 0.005;
+  f.air = core::AirModel::kChoExp;
+  f.liquid = core::LiquidBulkModel::kTangent;
+  return f;
+}
+
 TEST(GenericComponentTest, EveryTypeHasASample) {
   for (const auto& [type, entry] : DefaultRegistry().entries()) {
     EXPECT_TRUE(testing::ComponentSamples().count(type)) << type << ": add a sample to tests/components/samples_*.cpp";
@@ -349,7 +359,8 @@ TEST_P(JacobianTest, MatchesCentralDifferencesAndDeclaredPattern) {
   int sample_index = 0;
   for (const testing::ComponentSample& sample : samples->second) {
     SCOPED_TRACE("sample " + std::to_string(sample_index++));
-    core::Parameters params = core::BuildParameters(*entry->declaration, "c", "components.c", sample.values);
+    core::Parameters params = core::BuildParameters(*entry->declaration, "c", "components.c", sample.values,
+                                                    PressureDependentFluid());
     last = entry->create(params);
     unguarded.insert(sample.unguarded_modes.begin(), sample.unguarded_modes.end());
     CheckSample(type, *last, sample, rng, coverage);
