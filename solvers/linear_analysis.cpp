@@ -213,9 +213,9 @@ std::vector<Pole> Poles(const DescriptorSystem& s) {
   if (reduced) {
     // Q^T E = [R P^T; 0]: top rows R P^T x_d' = A1d x_d + A1a x_a, bottom 0 = A2d x_d + A2a x_a.
     const Eigen::MatrixXd QtAd = qr.householderQ().adjoint() * Ad;
-    const Eigen::MatrixXd QtAa = qr.householderQ().adjoint() * Aa;
     Eigen::MatrixXd top = QtAd.topRows(nd);
-    if (na > 0) {
+    if (na > 0) {  // (Q^T applied to a matrix without columns is undefined behaviour in Eigen)
+      const Eigen::MatrixXd QtAa = qr.householderQ().adjoint() * Aa;
       Eigen::FullPivLU<Eigen::MatrixXd> lu(QtAa.bottomRows(na));
       lu.setThreshold(1e-12);
       if (lu.rank() < na) {

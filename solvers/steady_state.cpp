@@ -102,7 +102,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
     std::sort(order.begin(), order.end(),
               [&](int a, int b) { return std::abs(f[a] * rows[a]) > std::abs(f[b] * rows[b]); });
     std::ostringstream msg;
-    msg << "steady-state initialisation at t = " << t << " s failed (" << KINGetReturnFlagName(flag) << ")";
+    msg << "steady-state initialisation at t = " << t << " s failed (" << OwnedFlagName(KINGetReturnFlagName(flag)) << ")";
     if (!sundials_error.empty()) msg << ": " << sundials_error;
     msg << "\n  largest scaled residuals:";
     std::string advice;

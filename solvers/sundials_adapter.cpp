@@ -1,5 +1,7 @@
 #include "solvers/sundials_adapter.hpp"
 
+#include <cstdlib>
+
 #include <algorithm>
 
 #include "core/errors.hpp"
@@ -71,6 +73,12 @@ void CaptureSundialsError(int error_code, const char* module, const char* functi
   auto* out = static_cast<std::string*>(user_data);
   if (out == nullptr) return;
   *out = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
+}
+
+std::string OwnedFlagName(char* name) {
+  std::string s = name != nullptr ? name : "?";
+  free(name);
+  return s;
 }
 
 }  // namespace hydromech::solvers

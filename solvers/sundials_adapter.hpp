@@ -59,6 +59,10 @@ class SundialsWorkspace {
 
 /// Collects SUNDIALS error messages so that failures are reported by our own
 /// exception rather than printed to stderr.
+/// The name of a SUNDIALS return flag, from the module's *GetReturnFlagName (which returns
+/// a string the caller must free): OwnedFlagName(IDAGetReturnFlagName(flag)).
+std::string OwnedFlagName(char* name);
+
 void CaptureSundialsError(int error_code, const char* module, const char* function, char* msg, void* user_data);
 
 }  // namespace hydromech::solvers

@@ -58,18 +58,12 @@ class Ida {
 
 void Check(int flag, const char* what, const Ida& ida) {
   if (flag < 0) {
-    throw core::SolverError(std::string(what) + " failed: " + IDAGetReturnFlagName(flag) +
+    throw core::SolverError(std::string(what) + " failed: " + OwnedFlagName(IDAGetReturnFlagName(flag)) +
                             (ida.error().empty() ? "" : " (" + ida.error() + ")"));
   }
 }
 
-// IDAGetReturnFlagName returns a string the caller must free.
-std::string FlagName(int flag) {
-  char* name = IDAGetReturnFlagName(flag);
-  std::string s = name != nullptr ? name : "?";
-  free(name);
-  return s;
-}
+std::string FlagName(int flag) { return OwnedFlagName(IDAGetReturnFlagName(flag)); }
 
 struct EventRecord {
   double t;
@@ -143,7 +137,7 @@ class TransientRun {
   const core::Network& net_;
   const SimulationOptions& o_;
   const OutputFn& output_;
-  const ProgressFn& progress_;
+  ProgressFn progress_;  // a copy: callers pass nullptr, a temporary
   SolverStats stats_;
   core::Discrete discrete_;
   std::optional<core::ReducedDae> dae_;
