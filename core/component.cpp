@@ -117,12 +117,13 @@ std::vector<int> ChosenSets(const Declaration& decl, const Alternatives& g, cons
     if (chosen.size() == 1) missing = absent;
   }
   if (chosen.size() > 1) {
-    throw InputError(path + ".params." + g.sets[chosen[0]][0] + ": give " + DescribeAll(decl, g) + ", not both " +
-                     Describe(decl, g.sets[chosen[0]]) + " and " + Describe(decl, g.sets[chosen[1]]));
+    throw ParameterError(path, g.sets[chosen[0]][0],
+                         "give " + DescribeAll(decl, g) + ", not both " + Describe(decl, g.sets[chosen[0]]) + " and " +
+                             Describe(decl, g.sets[chosen[1]]));
   }
   if (!missing.empty()) {
-    throw InputError(path + ".params." + missing[0] + ": needed together with " + Describe(decl, g.sets[chosen[0]]) +
-                     " (give " + DescribeAll(decl, g) + ")");
+    throw ParameterError(path, missing[0],
+                         "needed together with " + Describe(decl, g.sets[chosen[0]]) + " (give " + DescribeAll(decl, g) + ")");
   }
   return chosen;
 }
@@ -137,7 +138,7 @@ bool NamesAPort(const Declaration& decl, const Alternatives& g) {
 }
 
 void CheckNone(const Declaration& decl, const Alternatives& g, const std::string& path) {
-  if (g.required) throw InputError(path + ".params." + g.sets[0][0] + ": give " + DescribeAll(decl, g));
+  if (g.required) throw ParameterError(path, g.sets[0][0], "give " + DescribeAll(decl, g));
 }
 
 }  // namespace
@@ -258,7 +259,7 @@ bool Parameters::Given(const std::string& name) const {
 }
 
 void Parameters::Fail(const std::string& name, const std::string& message) const {
-  throw InputError(path_ + ".params." + name + ": " + message);
+  throw ParameterError(path_, name, message);
 }
 
 void Registry::Insert(const Declaration& decl, Factory create) {

@@ -38,6 +38,11 @@ struct Discrete {
 /// A table parameter: rows of numbers ([[t, v], ...]).
 using Table = std::vector<std::vector<double>>;
 
+/// The bad-input error of one parameter: "<path>.params.<name>: <message>".
+inline InputError ParameterError(const std::string& path, const std::string& name, const std::string& message) {
+  return InputError(path + ".params." + name + ": " + message);
+}
+
 /// Parameter values of one instance, resolved to SI by the loader.
 class Parameters {
  public:
@@ -374,7 +379,7 @@ class ComponentBase {
   /// Internal variables whose number depends on parameters (modal lines).
   /// An InputError naming the parameter: "components.s.params.signs: <message>".
   [[noreturn]] void FailParameter(const ParamDecl& d, const std::string& message) const {
-    throw InputError(path_ + ".params." + d.name + ": " + message);
+    throw ParameterError(path_, d.name, message);
   }
   VarId AddVariable(VarDecl v) {
     vars_.push_back(std::move(v));

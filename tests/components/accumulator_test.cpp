@@ -18,21 +18,11 @@ namespace {
 constexpr double kAtm = 101325.0;
 
 using hydraulic::Accumulator;
+using testing::ExpectRejected;
 using testing::MakeComponent;
 
 double ChargingCurve(double p, double v_t, double p_pre, double n) {
   return v_t * (1.0 - std::pow((p_pre + kAtm) / (p + kAtm), 1.0 / n));
-}
-
-// A parameter set the component rejects, with a message naming the JSON path.
-template <typename C>
-void ExpectRejected(const core::GivenValues& v, const std::string& message) {
-  try {
-    MakeComponent<C>(v);
-    ADD_FAILURE() << "accepted; expected " << message;
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
 }
 
 TEST(Accumulator, ChargingCurveIsPolytropic) {

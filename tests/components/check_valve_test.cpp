@@ -13,21 +13,11 @@
 namespace hydromech {
 namespace {
 
+using testing::ExpectRejected;
 using testing::MakeComponent;
 using testing::Residual;
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
-
-// A parameter set the component rejects, with a message naming the JSON path.
-template <typename C>
-void ExpectRejected(const core::GivenValues& v, const std::string& message) {
-  try {
-    MakeComponent<C>(v);
-    ADD_FAILURE() << "accepted; expected " << message;
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
-}
 
 TEST(CheckValve, OpensAboveCrackingAndOnlyLeaksInReverse) {
   const double a_max = 2e-5, a_leak = 2e-11;

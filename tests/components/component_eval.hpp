@@ -1,6 +1,8 @@
 #pragma once
 // Evaluating one component outside a network: construct it from parameter
 // values (SI) and read its residual slots at given locals.
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -19,6 +21,17 @@ C MakeComponent(const core::GivenValues& values, const core::Fluid& fluid = core
     if (core::IsPhysical(C::kDeclaration.ports[p].domain)) c.SetConnected(p, true);
   }
   return c;
+}
+
+/// A parameter set the component rejects, with a message naming the JSON path.
+template <typename C>
+void ExpectRejected(const core::GivenValues& v, const std::string& message) {
+  try {
+    MakeComponent<C>(v);
+    ADD_FAILURE() << "accepted; expected " << message;
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
 }
 
 /// The residual slots at locals y and y' (missing trailing entries are zero).

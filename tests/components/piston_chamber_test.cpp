@@ -12,21 +12,11 @@
 namespace hydromech {
 namespace {
 
+using testing::ExpectRejected;
 using testing::MakeComponent;
 using testing::Residual;
 
 constexpr double kA = 74.6e-4;  // table 4.2
-
-// A parameter set the component rejects, with a message naming the JSON path.
-template <typename C>
-void ExpectRejected(const core::GivenValues& v, const std::string& message) {
-  try {
-    MakeComponent<C>(v);
-    ADD_FAILURE() << "accepted; expected " << message;
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
-}
 
 TEST(Piston, ForceDirectionAndPowerBalance) {
   for (double direction : {-1.0, 1.0}) {

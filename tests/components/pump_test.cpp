@@ -17,6 +17,8 @@
 namespace hydromech {
 namespace {
 
+using testing::ExpectRejected;
+
 std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -24,17 +26,6 @@ std::string Num(double v) {
 }
 
 double Q(double dp, double area) { return hydraulic::OrificeFlow(dp, area, 876.0, 876.0 * 46e-6, 0.611, 0.137); }
-
-// A parameter set the component rejects, with a message naming the JSON path.
-template <typename C>
-void ExpectRejected(const core::GivenValues& v, const std::string& message) {
-  try {
-    testing::MakeComponent<C>(v);
-    ADD_FAILURE() << "accepted; expected " << message;
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
-}
 
 constexpr double kQmax = 40.0 / 60000.0, kPset = 150e5, kBand = 10e5;
 

@@ -23,6 +23,7 @@ namespace hydromech {
 namespace {
 
 using hydraulic::OrificeFlow;
+using testing::ExpectRejected;
 using testing::MakeComponent;
 using testing::Residual;
 
@@ -37,17 +38,6 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-// A parameter set the component rejects, with a message naming the JSON path.
-template <typename C>
-void ExpectRejected(const core::GivenValues& v, const std::string& message) {
-  try {
-    MakeComponent<C>(v);
-    ADD_FAILURE() << "accepted; expected " << message;
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
 }
 
 TEST(ReliefValve, StaticCharacteristicIsTheLinearAreaLaw) {
