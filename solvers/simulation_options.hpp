@@ -67,7 +67,7 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
       {"low_order_after_events", "--low-order-after-events", "s",
        "after each event BDF order <= 2 this long, times sqrt(rtol/1e-4) below rtol 1e-4 (default 20 ms, 0: off)",
        K::kReal, B::kNonNegative, &O::low_order_after_events},
-      {"init", "--init", "", "steady (the steady state at t0) or given (the start values)", K::kInit},
+      {"init", "--init", "", "steady (the steady state at t0, or the steady motion at the start velocities) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
        nullptr, &O::reduce},
   };

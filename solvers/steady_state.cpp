@@ -17,13 +17,13 @@ namespace {
 struct SteadyData {
   const SundialsWorkspace* ws;
   double t;
-  std::vector<double> zeros;
+  std::vector<double> yp;  // y'_0: zero, or the start velocities of a steady motion
   const core::Discrete* modes;
 };
 
 int KinResidual(N_Vector u, N_Vector f, void* user) {
   auto* d = static_cast<SteadyData*>(user);
-  d->ws->network().Residual(d->t, N_VGetArrayPointer(u), d->zeros.data(), N_VGetArrayPointer(f), d->modes);
+  d->ws->network().Residual(d->t, N_VGetArrayPointer(u), d->yp.data(), N_VGetArrayPointer(f), d->modes);
   for (sunindextype i = 0, n = N_VGetLength(f); i < n; ++i) {
     if (!std::isfinite(N_VGetArrayPointer(f)[i])) return 1;  // recoverable: line search backs off
   }
@@ -32,16 +32,17 @@ int KinResidual(N_Vector u, N_Vector f, void* user) {
 
 int KinJacobian(N_Vector u, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector) {
   auto* d = static_cast<SteadyData*>(user);
-  d->ws->FillJacobian(J, d->t, N_VGetArrayPointer(u), d->zeros.data(), 1.0, 0.0);
+  d->ws->FillJacobian(J, d->t, N_VGetArrayPointer(u), d->yp.data(), 1.0, 0.0);
   return 0;
 }
 
 // Row scales: each equation divided by the largest |dF_r/dy_j| * nominal_j, so
 // a flow balance in m^3/s and a force balance in N weigh alike.
-std::vector<double> RowScales(const core::Network& net, double t, const std::vector<double>& y) {
+std::vector<double> RowScales(const core::Network& net, double t, const std::vector<double>& y,
+                              const std::vector<double>& yp) {
   const int n = net.size();
-  std::vector<double> zeros(n, 0.0), vals(net.nnz()), scale(n, 0.0);
-  net.Jacobian(t, y.data(), zeros.data(), 1.0, 0.0, vals.data());
+  std::vector<double> vals(net.nnz()), scale(n, 0.0);
+  net.Jacobian(t, y.data(), yp.data(), 1.0, 0.0, vals.data());
   for (int j = 0; j < n; ++j) {
     for (auto k = net.col_ptr()[j]; k < net.col_ptr()[j + 1]; ++k) {
       const auto r = net.row_index()[k];
@@ -60,12 +61,12 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   const int n = net.size();
   SundialsWorkspace ws(net);
   ws.SetDiscrete(modes);
-  SteadyData data{&ws, t, std::vector<double>(n, 0.0), modes};
+  SteadyData data{&ws, t, options.yp ? *options.yp : std::vector<double>(n, 0.0), modes};
   N_Vector u = ws.NewVector();
   N_Vector uscale = ws.NewVector();
   N_Vector fscale = ws.NewVector();
   std::copy(y.begin(), y.end(), N_VGetArrayPointer(u));
-  const std::vector<double> rows = RowScales(net, t, y);
+  const std::vector<double> rows = RowScales(net, t, y, data.yp);
   for (int j = 0; j < n; ++j) {
     N_VGetArrayPointer(uscale)[j] = 1.0 / net.nominal()[j];
     N_VGetArrayPointer(fscale)[j] = rows[j];
@@ -96,7 +97,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   KINFree(&kin);
   if (flag < 0) {
     std::vector<double> f(n);
-    net.Residual(t, y.data(), data.zeros.data(), f.data(), modes);
+    net.Residual(t, y.data(), data.yp.data(), f.data(), modes);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(),

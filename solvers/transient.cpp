@@ -666,17 +666,16 @@ SolverStats TransientRun::Run() {
 // Newton on the branches the start values select, flipping the modes its solution
 // leaves, until every held mode holds there (an active-set iteration: no kink inside a
 // Newton solve, which is what makes a saturated PI loop or a valve at its limit fail).
-bool ActiveSetSteadyState(const core::Network& net, double t0, std::vector<double>& y) {
+bool ActiveSetSteadyState(const core::Network& net, double t0, std::vector<double>& y, const std::vector<double>& yp) {
   const int m = net.num_modes();
   if (m == 0) return false;  // nothing the free Newton did not already try
-  const std::vector<double> yp(net.size(), 0.0);
   core::Discrete d;
   d.modes = net.InitialModes(t0, y.data(), yp.data());
   std::vector<double> g(m);
   std::unique_ptr<bool[]> crossed(new bool[m]);
   for (int round = 0; round < kMaxSettleRounds; ++round) {
     try {
-      SolveSteadyState(net, t0, y, {&d, false});
+      SolveSteadyState(net, t0, y, {&d, false, &yp});
     } catch (const core::SolverError&) {
       return false;
     }
@@ -720,27 +719,27 @@ void InitialState(const core::Network& net, const SimulationOptions& options, st
   const int n = net.size();
   y.assign(n, 0.0);
   yp.assign(n, 0.0);
-  net.Start(y.data(), yp.data());
+  net.Start(y.data(), yp.data());  // y' of the start: zero, or the velocities of a steady motion
   if (options.init != InitMode::kSteady) return;
-  std::fill(yp.begin(), yp.end(), 0.0);
+  const bool moving = std::any_of(yp.begin(), yp.end(), [](double v) { return v != 0.0; });
   const std::vector<double> start = y;
   try {
-    const SteadyStateStats s = SolveSteadyState(net, options.t0, y);
+    const SteadyStateStats s = SolveSteadyState(net, options.t0, y, {nullptr, false, &yp});
     if (stats) stats->steady_iterations = s.iterations;
     return;
   } catch (const core::SolverError& newton) {
     // Newton from the start values failed: with uncapped steps, on held branches, else
-    // let the network settle by itself, then polish.
+    // let the network settle by itself (only a state of rest can), then polish.
     y = start;
     try {
-      SolveSteadyState(net, options.t0, y, {nullptr, true});
+      SolveSteadyState(net, options.t0, y, {nullptr, true, &yp});
       return;
     } catch (const core::SolverError&) {
     }
     y = start;
-    if (ActiveSetSteadyState(net, options.t0, y)) return;
+    if (ActiveSetSteadyState(net, options.t0, y, yp)) return;
     y = start;
-    if (!PseudoTransient(net, options, y)) throw;
+    if (moving || !PseudoTransient(net, options, y)) throw;
     try {
       const SteadyStateStats s = SolveSteadyState(net, options.t0, y);
       if (stats) stats->steady_iterations = s.iterations;

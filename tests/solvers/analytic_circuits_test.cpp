@@ -81,6 +81,35 @@ TEST(AnalyticCircuits, DampedMassSpring) {
 }
 
 // Steady orifice flow against the printed form of (3.99).
+// "init": "steady" with a start velocity is a steady motion: a 1 t carriage driven at
+// 2 m/s by a position-referenced drive (P on the position error to a ramp, D on the speed)
+// against a 500 N drag. F(t0, y, y'_0) = 0 with y'_0 the start velocity: no start-up
+// transient, the tracking error is the drag over kp, and the motion stays uniform.
+constexpr const char* kDriven = R"({
+  "components": {
+    "m": {"type": "mechanical.Mass", "params": {"m": "1000 kg", "v0": "2 m/s"}},
+    "drag": {"type": "mechanical.ForceSource", "params": {"F": "-500 N"}},
+    "drive": {"type": "mechanical.ForceSource"},
+    "pos": {"type": "sensor.Position"},
+    "ref": {"type": "signal.Ramp", "params": {"height": 200, "duration": "100 s", "t_start": "-50 s", "offset": -100}},
+    "pid": {"type": "signal.PID", "params": {"kp": 1e4, "kd": 2e4, "Tf": "10 ms"}}
+  },
+  "connections": [["m.flange", "drag.flange", "drive.flange", "pos.flange"],
+                  ["ref.y", "pid.r"], ["pos.s", "pid.m"], ["pid.y", "drive.F_in"]],
+  "simulation": {"t_end": "5 s", "rtol": 1e-8, "atol": 1e-8, "output_interval": "0.5 s", "init": "steady"},
+  "outputs": ["m.flange.s", "m.v", "pid.y"]
+})";
+
+TEST(SteadyMotion, StartVelocityIsHeldWithoutStartUpTransient) {
+  const auto net = Load(kDriven);
+  const auto tr = testing::Simulate(net, OptionsOf(net));
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    EXPECT_NEAR(tr[1][i], 2.0, 1e-7) << "t = " << tr.t[i];
+    EXPECT_NEAR(tr[2][i], 500.0, 1e-3) << "t = " << tr.t[i];                      // the drive balances the drag
+    EXPECT_NEAR(tr[0][i], 2.0 * tr.t[i] - 500.0 / 1e4, 1e-7) << "t = " << tr.t[i];  // ref(t) - F/kp
+  }
+}
+
 TEST(AnalyticCircuits, SteadyOrificeFlowMatchesEquation399) {
   const auto net = Load(R"({
     "fluids": {"oil": {"rho": 876, "nu": "46 cSt"}},
