@@ -53,12 +53,13 @@ add_library(hydromech_netlists STATIC
   netlists/catalog.cpp
   netlists/expression.cpp
   netlists/json_access.cpp
-  netlists/loader.cpp)
+  netlists/loader.cpp
+  netlists/metric_specs.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
 file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)
 add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
-target_link_libraries(hydromech_solvers PUBLIC hydromech_core Eigen3::Eigen
+target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists Eigen3::Eigen
   ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
   ${SUNDIALS_NVECSERIAL} ${KLU_LIBRARY} ${BTF_LIBRARY})
 if(SUNDIALS_GENERIC)

@@ -164,4 +164,13 @@ Json ParseJson(const std::string& text, const std::string& source) {
   }
 }
 
+void CheckKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : obj.items()) {
+    if (allowed.count(key)) continue;
+    std::string names;
+    for (const std::string& a : allowed) names += " " + a;
+    throw InputError(Member(path, key) + ": unknown key (expected one of:" + names + ")");
+  }
+}
+
 }  // namespace hydromech::netlists

@@ -7,6 +7,7 @@
 // nlohmann-json stays in netlists/: include this header from netlists/*.cpp and tests only.
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 namespace hydromech::netlists {
@@ -47,6 +48,9 @@ std::string OptionalString(const Json& obj, const std::string& key, const std::s
 /// obj[key] as an object when present, else an empty object.
 const Json& OptionalObject(const Json& obj, const std::string& key, const std::string& path,
                     const std::string& what = "an object");
+
+/// Throws "<path>.<key>: unknown key (expected one of: ...)" for a key outside allowed.
+void CheckKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed);
 
 /// A list of connections [["a.p", "b.q"], ...]: each a non-empty array of strings.
 void CheckConnectionList(const Json& conns, const std::string& path);

@@ -11,6 +11,7 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "netlists/expression.hpp"
+#include "netlists/metric_specs.hpp"
 #include "netlists/json_access.hpp"
 
 namespace hydromech::netlists {
@@ -25,14 +26,6 @@ std::string FormatNumber(double v) {
   return s.str();
 }
 
-void CheckKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {
-  for (const auto& [key, value] : obj.items()) {
-    if (allowed.count(key)) continue;
-    std::string names;
-    for (const std::string& a : allowed) names += " " + a;
-    throw InputError(Member(path, key) + ": unknown key (expected one of:" + names + ")");
-  }
-}
 
 /// A scope of named parameter values (netlist level, or one subcircuit instance).
 class Scope {
@@ -43,6 +36,7 @@ class Scope {
     return parent_ ? parent_->Find(name) : std::nullopt;
   }
   void Set(const std::string& name, core::Quantity q) { values_[name] = q; }
+  const std::map<std::string, core::Quantity>& values() const { return values_; }
 
  private:
   const Scope* parent_;
@@ -597,10 +591,10 @@ Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsL
   Json merged = LoadBase(root, base_dir, chain, where);
   merged.erase("extends");
   merged.erase("disconnect");
-  for (const char* key : {"name", "description", "notes", "outputs"}) {
+  for (const char* key : {"name", "description", "notes", "outputs", "report"}) {
     if (root.contains(key)) merged[key] = root[key];
   }
-  for (const char* key : {"parameters", "fluids", "subcircuits", "simulation"}) {
+  for (const char* key : {"parameters", "fluids", "subcircuits", "simulation", "metrics"}) {
     if (!root.contains(key)) continue;
     Json& target = merged[key];
     if (target.is_null()) target = Json::object();
@@ -785,7 +779,8 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   Json root = ParseJson(text, source);
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
   CheckKeys(root, "", {"name", "description", "version", "extends", "disconnect", "parameters", "fluids",
-                       "subcircuits", "components", "connections", "simulation", "outputs", "notes"});
+                       "subcircuits", "components", "connections", "simulation", "outputs", "notes", "metrics",
+                       "report"});
   std::vector<ExtendsLink> chain{LinkOf(source)};
   root = ResolveExtends(std::move(root), base_dir, chain);
   ApplyOverrides(root, overrides);
@@ -804,6 +799,9 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   out.simulation = LoadSimulation(root, top);
   out.outputs = LoadOutputs(root, top, *out.network);
   for (size_t i = 0; i < out.outputs.size(); ++i) out.probes.push_back(ProbeOf(out.outputs[i].variable, *out.network, b, i));
+  out.parameters = top.values();
+  out.metrics = LoadMetricSpecs(root);
+  out.report = LoadReportSpec(root);
   return out;
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 // Netlist format v1 (docs/netlist-format.md): JSON -> component instances,
 // nodes and a Network. nlohmann-json stays in this layer.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/network.hpp"
 #include "core/registry.hpp"
+#include "solvers/report.hpp"              // header only: metric and report specs
 #include "solvers/simulation_options.hpp"  // header only: the settings table
 
 namespace hydromech::netlists {
@@ -32,6 +34,9 @@ struct LoadedNetlist {
   solvers::SimulationOptions simulation;
   std::vector<OutputSpec> outputs;
   std::vector<core::Network::Probe> probes;  // one per output
+  std::map<std::string, core::Quantity> parameters;  // the netlist's parameters after overrides, SI
+  std::vector<solvers::MetricSpec> metrics;           // "metrics" (docs/report.md)
+  solvers::ReportSpec report;                         // "report"
 };
 
 /// Throws core::InputError with the JSON path of the offending value.

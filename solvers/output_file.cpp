@@ -3,7 +3,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -31,6 +36,67 @@ void AtomicFile::Commit() {
     std::remove(tmp_.c_str());
     throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
   }
+}
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+CsvTable ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError("cannot read " + path + ": " + std::strerror(errno));
+  std::string line;
+  if (!std::getline(in, line)) throw core::InputError(path + ": empty file");
+  CsvTable csv;
+  std::stringstream header(line);
+  std::string cell;
+  for (int k = 0; std::getline(header, cell, ','); ++k) {
+    if (k == 0 && cell != "time") throw core::InputError(path + ":1: the first column must be \"time\", got \"" + cell + "\"");
+    if (k > 0) csv.names.push_back(cell);
+  }
+  csv.columns.assign(csv.names.size(), {});
+  for (long row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    std::stringstream cells(line);
+    std::vector<double> v;
+    while (std::getline(cells, cell, ',')) {
+      char* end = nullptr;
+      v.push_back(std::strtod(cell.c_str(), &end));
+      if (end == cell.c_str() || *end != '\0') {
+        throw core::InputError(path + ":" + std::to_string(row) + ": not a number: \"" + cell + "\"");
+      }
+    }
+    if (v.size() != csv.names.size() + 1) {
+      throw core::InputError(path + ":" + std::to_string(row) + ": " + std::to_string(v.size()) + " values, the header has " +
+                             std::to_string(csv.names.size() + 1));
+    }
+    if (!csv.t.empty() && v[0] < csv.t.back()) throw core::InputError(path + ":" + std::to_string(row) + ": time goes back");
+    csv.t.push_back(v[0]);
+    for (size_t k = 0; k < csv.names.size(); ++k) csv.columns[k].push_back(v[k + 1]);
+  }
+  if (csv.t.size() < 2) throw core::InputError(path + ": fewer than two rows of results");
+  return csv;
 }
 
 }  // namespace hydromech::solvers

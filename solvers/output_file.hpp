@@ -3,6 +3,7 @@
 // beside the target and renamed on Commit(); removed if never committed.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace hydromech::solvers {
 
@@ -21,5 +22,18 @@ class AtomicFile {
   std::string path_, tmp_;
   std::FILE* file_ = nullptr;
 };
+
+/// Reads a result CSV as hydromech writes it (a header "time,name,...", then numbers)
+/// into times and columns; throws core::InputError naming the file and line.
+struct CsvTable {
+  std::vector<std::string> names;  // after "time"
+  std::vector<double> t;
+  std::vector<std::vector<double>> columns;
+};
+CsvTable ReadCsv(const std::string& path);
+
+/// JSON text of a string (escaped) and of a number (null when not finite).
+std::string JsonString(const std::string& s);
+std::string JsonNumber(double v);
 
 }  // namespace hydromech::solvers

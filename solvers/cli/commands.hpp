@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "netlists/loader.hpp"
+#include "solvers/output_file.hpp"
 #include "solvers/transient.hpp"
 
 namespace hydromech::cli {
@@ -22,9 +23,8 @@ solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const S
 double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit);
 std::vector<std::string> SplitList(const std::string& s);
 
-/// JSON text of a string (escaped) and of a number (null when not finite).
-std::string JsonString(const std::string& s);
-std::string JsonNumber(double v);
+using solvers::JsonNumber;  // solvers/output_file.hpp
+using solvers::JsonString;
 
 struct RunArguments {
   std::string netlist;
@@ -35,6 +35,9 @@ struct RunArguments {
   std::string stats_json;
   bool quiet = false;
   bool help = false;
+  bool report = false;   // --report (or the report command): metrics, report files
+  bool check = false;    // --check: exit code 4 when a limit fails
+  std::string from_csv;  // --from RESULT.csv: report on an earlier result
 };
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);

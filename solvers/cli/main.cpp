@@ -2,7 +2,8 @@
 //   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...]
 //                 [--stats-json FILE] [--quiet] [simulation flags: solvers/simulation_options.hpp]
 //   hydromech components [--json | --markdown]
-// Exit codes: 0 success, 2 bad input, 3 solver failure, 1 internal error.
+//   hydromech report NETLIST [run options] [--from RESULT.csv] [--check]   (docs/report.md)
+// Exit codes: 0 success, 2 bad input, 3 solver failure, 4 a limit failed (--check), 1 internal error.
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,7 +21,9 @@
 #include "netlists/catalog.hpp"
 #include "netlists/loader.hpp"
 #include "solvers/cli/commands.hpp"
+#include "solvers/metrics.hpp"
 #include "solvers/output_file.hpp"
+#include "solvers/report.hpp"
 #include "solvers/transient.hpp"
 
 namespace hydromech::cli {
@@ -31,6 +34,10 @@ std::string Usage() {
   return "usage:\n"
          "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...] [--stats-json FILE]\n"
          "                [--quiet] [SIMULATION FLAGS]\n"
+         "  hydromech report NETLIST [-o OUT.csv] [--from RESULT.csv] [--check] [--set NAME=VALUE]... [SIMULATION FLAGS]\n"
+         "                (or run --report): the netlist's \"metrics\" checked against their limits ->\n"
+         "                OUT.report.json, OUT.report.md, OUT.png; --from: of an earlier result, without simulating;\n"
+         "                --check: exit code 4 when a limit fails\n"
          "  hydromech components [--json | --markdown]\n"
          "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
          "                [SIMULATION FLAGS]\n"
@@ -38,7 +45,7 @@ std::string Usage() {
          "                [--frequencies F1,F2,...] [--plot bode.png] [--title T] [--at steady|T] [--set ...]\n"
          "                [SIMULATION FLAGS]\n"
          "simulation flags (over the netlist's \"simulation\" block; values in units, e.g. 250ms):\n" +
-         solvers::SimulationFlagsHelp() + "exit codes: 0 success, 2 bad input, 3 solver failure\n";
+         solvers::SimulationFlagsHelp() + "exit codes: 0 success, 2 bad input, 3 solver failure, 4 a limit failed (report --check)\n";
 }
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
@@ -101,35 +108,57 @@ Columns SelectColumns(const netlists::LoadedNetlist& net, const std::string& sel
   return c;
 }
 
-int Run(const std::vector<std::string>& args) {
-  const RunArguments a = ParseRunArguments(args);
-  if (a.help) {
-    std::fputs(Usage().c_str(), stdout);
-    return 0;
+std::string StatsLine(const solvers::SolverStats& s) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%d unknowns, %ld steps, %ld events, %ld recoveries, wall time %.3f s", s.unknowns,
+                s.steps, s.events, s.recoveries, s.wall_seconds);
+  return buf;
+}
+
+void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
+                const solvers::SolverStats& stats, const std::string& out_path) {
+  std::fprintf(stderr,
+               "%s: t = %g..%g s, %d unknowns integrated (%d settled by the reduction), %ld nonzeros\n"
+               "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
+               "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
+               "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld, low-order dwells %ld\n"
+               "  wall time %.4f s\nwrote %s\n",
+               net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.eliminated, stats.nonzeros, stats.steps,
+               stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
+               stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
+               stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
+  if (!stats.settled.empty()) {
+    std::string list;
+    for (const std::string& s : stats.settled) list += (list.empty() ? "" : ", ") + s;
+    std::fprintf(stderr, "settled by the reduction: %s\n", list.c_str());
   }
-  netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
-  const solvers::SimulationOptions opt = WithFlags(net.simulation, a.settings);
+}
 
-  const Columns columns = SelectColumns(net, a.outputs);
-  const std::vector<std::string>& names = columns.names;
-  const std::vector<core::Network::Probe>& probes = columns.probes;
-  const std::vector<double>& scales = columns.scales;
-
-  const std::string out_path =
-      a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
+/// Simulates into the CSV at out_path (written only when the run succeeds); keeps the
+/// columns in `keep` when given (for the report).
+solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
+                                   const Columns& columns, const std::string& out_path, bool quiet,
+                                   solvers::Series* keep) {
   solvers::AtomicFile csv(out_path);
   std::fprintf(csv.get(), "time");
-  for (const std::string& n : names) std::fprintf(csv.get(), ",%s", n.c_str());
+  for (const std::string& n : columns.names) std::fprintf(csv.get(), ",%s", n.c_str());
   std::fprintf(csv.get(), "\n");
+  if (keep) {
+    keep->names = columns.names;
+    keep->columns.assign(columns.names.size(), {});
+  }
   const core::Network& network = *net.network;
   const auto write = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
     std::fprintf(csv.get(), "%.10g", t);
-    for (size_t k = 0; k < probes.size(); ++k) {
-      std::fprintf(csv.get(), ",%.12g", scales[k] * network.Evaluate(probes[k], t, y, yp, &d));
+    if (keep) keep->t.push_back(t);
+    for (size_t k = 0; k < columns.probes.size(); ++k) {
+      const double v = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
+      std::fprintf(csv.get(), ",%.12g", v);
+      if (keep) keep->columns[k].push_back(v);
     }
     std::fprintf(csv.get(), "\n");
   };
-  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
+  const bool tty = !quiet && ::isatty(STDERR_FILENO);
   double last_shown = -1.0;
   const auto progress = [&](double t) {
     const int pct = static_cast<int>(100.0 * (t - opt.t0) / (opt.t_end - opt.t0));
@@ -147,25 +176,66 @@ int Run(const std::vector<std::string>& args) {
   if (tty) std::fprintf(stderr, "\r\033[K");
   for (const std::string& w : stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   csv.Commit();
-  if (!a.quiet) {
-    std::fprintf(stderr,
-                 "%s: t = %g..%g s, %d unknowns integrated (%d settled by the reduction), %ld nonzeros\n"
-                 "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
-                 "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
-                 "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld, low-order dwells %ld\n"
-                 "  wall time %.4f s\nwrote %s\n",
-                 net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.eliminated, stats.nonzeros, stats.steps,
-                 stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
-                 stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
-                 stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
+  return stats;
+}
+
+/// The result of an earlier run (report --from RESULT.csv) as a series.
+solvers::Series SeriesFromCsv(const std::string& path) {
+  solvers::CsvTable csv = solvers::ReadCsv(path);
+  solvers::Series s;
+  s.t = std::move(csv.t);
+  s.names = std::move(csv.names);
+  s.columns = std::move(csv.columns);
+  return s;
+}
+
+/// The metrics of a run, printed and written as <stem>.report.{json,md} + <stem>.png.
+int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solvers::Series& series,
+           const std::string& csv_path, const std::string& solver_line) {
+  solvers::ReportInput in;
+  in.netlist = a.netlist;
+  in.name = net.name;
+  in.description = net.description;
+  for (const netlists::Override& o : a.overrides) in.overrides.push_back(o.name + "=" + o.value);
+  in.csv = csv_path;
+  in.series = &series;
+  in.spec = &net.report;
+  in.parameters = &net.parameters;
+  in.metrics = solvers::EvaluateMetrics(net.metrics, series, net.parameters);
+  in.solver_summary = solver_line;
+  const std::filesystem::path p(csv_path);
+  const std::string stem = (p.parent_path() / p.stem()).string();
+  const std::vector<std::string> written = solvers::WriteReport(in, stem);
+  std::fprintf(stdout, "%s%s%s\n%s", net.name.c_str(), net.description.empty() ? "" : ": ", net.description.c_str(),
+               solvers::MetricsTable(in.metrics).c_str());
+  for (const std::string& w : written) std::fprintf(stderr, "wrote %s\n", w.c_str());
+  return a.check && !solvers::AllLimitsMet(in.metrics) ? 4 : 0;
+}
+
+int Run(const std::vector<std::string>& args, bool report_command) {
+  RunArguments a = ParseRunArguments(args);
+  a.report |= report_command;
+  if (a.help) {
+    std::fputs(Usage().c_str(), stdout);
+    return 0;
   }
-  if (!a.quiet && !stats.settled.empty()) {
-    std::string list;
-    for (const std::string& s : stats.settled) list += (list.empty() ? "" : ", ") + s;
-    std::fprintf(stderr, "settled by the reduction: %s\n", list.c_str());
+  if (!a.from_csv.empty() && !a.report) throw core::InputError("--from: only with hydromech report or run --report");
+  const netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
+  const solvers::SimulationOptions opt = WithFlags(net.simulation, a.settings);
+  const Columns columns = SelectColumns(net, a.outputs);
+  if (a.report) {
+    if (net.metrics.empty()) throw core::InputError(a.netlist + ": no \"metrics\" to report (docs/report.md)");
+    solvers::CheckMetrics(net.metrics, columns.names, net.parameters, opt.t0, opt.t_end);
+    solvers::CheckReport(net.report, columns.names, net.parameters);
   }
+  if (!a.from_csv.empty()) return Report(a, net, SeriesFromCsv(a.from_csv), a.from_csv, "from an earlier run");
+  const std::string out_path =
+      a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
+  solvers::Series series;
+  const solvers::SolverStats stats = SimulateToCsv(net, opt, columns, out_path, a.quiet, a.report ? &series : nullptr);
+  if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
-  return 0;
+  return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
 }
 
 /// netlists/library of the source tree the binary was built in (build/bin/hydromech).
@@ -213,6 +283,12 @@ RunArguments ParseRunArguments(const std::vector<std::string>& args) {
       a.outputs = value();
     } else if (s == "--stats-json") {
       a.stats_json = value();
+    } else if (s == "--report") {
+      a.report = true;
+    } else if (s == "--check") {
+      a.check = true;
+    } else if (s == "--from") {
+      a.from_csv = value();
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {
@@ -235,7 +311,8 @@ int Main(int argc, char** argv) {
       return args.empty() ? 2 : 0;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (args[0] == "run") return Run(rest);
+    if (args[0] == "run") return Run(rest, false);
+    if (args[0] == "report") return Run(rest, true);
     if (args[0] == "components") return Components(rest);
     if (args[0] == "linearize") return Linearize(rest);
     if (args[0] == "freqresp") return FrequencyResponse(rest);

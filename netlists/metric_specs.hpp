@@ -1,0 +1,17 @@
+#pragma once
+// The "metrics" and "report" blocks of a netlist (docs/report.md) as plain specs; the
+// expressions in them stay text and are evaluated against the parameters after a run.
+#include <string>
+#include <vector>
+
+#include "netlists/json_access.hpp"
+#include "solvers/report.hpp"
+
+namespace hydromech::netlists {
+
+/// "metrics": {name: {"kind": ..., "of": ..., ...}, ...} in order; a null entry (an
+/// "extends" deleting a base's metric) is skipped. Throws core::InputError with the path.
+std::vector<solvers::MetricSpec> LoadMetricSpecs(const Json& root);
+solvers::ReportSpec LoadReportSpec(const Json& root);
+
+}  // namespace hydromech::netlists

@@ -1,0 +1,67 @@
+#pragma once
+// The figures a brake engineer reads from a run (docs/report.md): each metric reduces
+// an output column over a time window (value at t, first crossing of a level, min / max
+// / mean / peak, change, integral) or combines parameters and earlier metrics in an
+// expression, and is checked against limits. The definitions live in the netlist
+// ("metrics": {...}) so that a report, a sweep and a fault campaign compute the same
+// figures. Values are SI inside; `unit` is the display unit and gives the dimension that
+// expressions see.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/units.hpp"
+
+namespace hydromech::solvers {
+
+struct MetricSpec {
+  enum class Kind { kAt, kFinal, kCrossing, kMin, kMax, kMean, kPeak, kChange, kIntegral, kExpression };
+  std::string name;
+  std::string path;  // "metrics.t_touch": where errors point
+  std::string doc;
+  std::string unit = "1";  // display unit; its dimension is the metric's
+  Kind kind = Kind::kAt;
+  std::string of;          // output column (not for kExpression)
+  int derivative = 0;      // 0, 1 or 2: of the column's first or second time derivative
+  int direction = 0;       // crossing: +1 rising, -1 falling, 0 either
+  double scale = 1.0;      // the metric is scale times the reduction (e.g. -1: a deceleration)
+  // Expressions over the netlist's parameters, earlier metrics, t0 and t_end ("" = unset).
+  std::string at;     // kAt: the time
+  std::string from;   // window start (default t0)
+  std::string to;     // window end (default t_end)
+  std::string level;  // kCrossing: the level, in the column's SI unit
+  std::string since;  // kCrossing: the time the result counts from (default: from)
+  std::string value;  // kExpression
+  std::string min, max;  // limits (in the metric's dimension)
+};
+
+/// A run's outputs: times and named columns (the netlist's outputs, SI).
+struct Series {
+  std::vector<double> t;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+  const std::vector<double>* Find(const std::string& name) const;
+};
+
+struct MetricResult {
+  enum class Status { kNoLimit, kPass, kFail, kUndefined };
+  std::string name, doc, unit;
+  double value = 0.0;    // SI; NaN when undefined (a level never crossed)
+  double display = 0.0;  // value in unit
+  double min = 0.0, max = 0.0;  // SI limits; NaN when not given
+  Status status = Status::kNoLimit;
+  std::string note;  // why undefined, or which limit failed
+};
+
+const char* StatusName(MetricResult::Status s);
+
+/// Checks every metric before a run (names of columns, expressions, dimensions) against
+/// placeholder values; throws core::InputError naming the metric's JSON path.
+void CheckMetrics(const std::vector<MetricSpec>& metrics, const std::vector<std::string>& columns,
+                  const std::map<std::string, core::Quantity>& parameters, double t0, double t_end);
+
+/// Evaluates the metrics in order (a metric may use the ones before it).
+std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics, const Series& series,
+                                          const std::map<std::string, core::Quantity>& parameters);
+
+}  // namespace hydromech::solvers
