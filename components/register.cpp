@@ -8,6 +8,7 @@ void RegisterAll(core::Registry& r) {
   RegisterSignal(r);
   RegisterSensor(r);
   RegisterBrake(r);
+  RegisterHoist(r);
 }
 
 const core::Registry& DefaultRegistry() {

@@ -8,6 +8,7 @@ void RegisterMechanical(core::Registry& r);
 void RegisterSignal(core::Registry& r);
 void RegisterSensor(core::Registry& r);
 void RegisterBrake(core::Registry& r);
+void RegisterHoist(core::Registry& r);
 
 /// Every component type of the library.
 void RegisterAll(core::Registry& r);

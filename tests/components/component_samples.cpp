@@ -8,7 +8,7 @@ const SampleMap& ComponentSamples() {
   static const SampleMap kSamples = [] {
     SampleMap all;
     for (SampleMap part : {HydraulicSamples(), LineSamples(), MechanicalSamples(), SignalSamples(),
-                           SensorAndBrakeSamples()}) {
+                           SensorAndBrakeSamples(), HoistSamples()}) {
       for (auto& [type, samples] : part) {
         if (!all.emplace(type, std::move(samples)).second) throw std::logic_error("two sample lists for " + type);
       }

@@ -81,6 +81,7 @@ SampleMap LineSamples();
 SampleMap MechanicalSamples();
 SampleMap SignalSamples();
 SampleMap SensorAndBrakeSamples();
+SampleMap HoistSamples();
 
 /// The entry of component type C: `Samples<hydraulic::Orifice>({Sample().Set(...), ...})`.
 template <typename C>

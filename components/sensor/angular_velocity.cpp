@@ -1,0 +1,1 @@
+#include "components/sensor/angular_velocity.hpp"
