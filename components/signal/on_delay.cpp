@@ -1,0 +1,1 @@
+#include "components/signal/on_delay.hpp"

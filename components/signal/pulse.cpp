@@ -1,0 +1,1 @@
+#include "components/signal/pulse.hpp"

@@ -1,0 +1,1 @@
+#include "components/signal/sr_latch.hpp"
