@@ -4,8 +4,8 @@
 
 namespace hydromech::signal {
 
-/// Logical AND of two or three boolean inputs: the mode `high` is on while all of
-/// u1, u2 (and u3 when connected) is true (> threshold), y = high. Its guard is
+/// Logical AND of two or three boolean inputs: the mode `high` is on while u1, u2 (and
+/// u3 when connected) are all true (> threshold), y = high. Its guard is
 ///   g = min(u1, u2, u3) - threshold   (on while g > 0)
 /// so the output changes only at events, where g crosses zero.
 class And final : public core::Component<And> {
@@ -19,7 +19,7 @@ class And final : public core::Component<And> {
   static inline const core::RealParam kThreshold = logic::kThreshold;
   static inline const core::Declaration kDeclaration{
       .type = "signal.And",
-      .doc = "Logical AND: y = 1 while all of u1, u2 (and u3 when connected) is true (> threshold); "
+      .doc = "Logical AND: y = 1 while u1, u2 (and u3 when connected) are all true (> threshold); "
              "switched at events.",
       .ports = {kU1, kU2, kU3, kY},
       .params = {kThreshold},
