@@ -217,5 +217,33 @@ TEST(LogicRateLimiter, RampsAtTheLimitsAfterSteps) {
   EXPECT_EQ(r.stats.events, 4);  // into and out of each limit
 }
 
+// "init": "steady": every block takes its modes from its start inputs, as if they had been
+// so for ever: a comparator by the middle of its band, a latch with both inputs true reset,
+// a rate limiter at its input, a switch on its control input.
+TEST(LogicStart, ModesFromTheStartInputs) {
+  const auto r = testing::RunLogic(R"(
+      "one": {"type": "signal.Constant", "params": {"k": 1}},
+      "zero": {"type": "signal.Constant", "params": {"k": 0}},
+      "u": {"type": "signal.Constant", "params": {"k": 0.55}},
+      "above": {"type": "signal.Comparator", "params": {"on": 0.7, "off": 0.3}},
+      "below": {"type": "signal.Comparator", "params": {"on": 0.9, "off": 0.3}},
+      "set": {"type": "signal.SRLatch"}, "both": {"type": "signal.SRLatch", "params": {"y0": 1}},
+      "rl": {"type": "signal.RateLimiter", "params": {"rate": 1}},
+      "sw": {"type": "signal.Switch"}, "d": {"type": "signal.Derivative", "params": {"T": 0.01}})",
+                                   R"(["one.y", "set.set", "both.set", "both.reset", "sw.ctrl", "sw.u1"],
+                                      ["zero.y", "set.reset"], ["u.y", "above.u", "below.u", "rl.u", "sw.u2", "d.u"])",
+                                   {"above.y", "below.y", "set.y", "both.y", "rl.y", "sw.y", "d.y"}, {}, 0.1);
+  for (size_t i = 0; i < r.tr.t.size(); ++i) {
+    EXPECT_EQ(r["above.y"][i], 1.0);  // 0.55 > (0.7 + 0.3)/2
+    EXPECT_EQ(r["below.y"][i], 0.0);  // 0.55 < (0.9 + 0.3)/2
+    EXPECT_EQ(r["set.y"][i], 1.0);
+    EXPECT_EQ(r["both.y"][i], 0.0);  // reset dominant, whatever y0
+    EXPECT_NEAR(r["rl.y"][i], 0.55, 1e-12);
+    EXPECT_EQ(r["sw.y"][i], 1.0);
+    EXPECT_NEAR(r["d.y"][i], 0.0, 1e-12);
+  }
+  EXPECT_EQ(r.stats.events, 0);
+}
+
 }  // namespace
 }  // namespace hydromech

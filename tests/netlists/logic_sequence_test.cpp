@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/errors.hpp"
 #include "logic_support.hpp"
 
 namespace hydromech {
@@ -117,6 +118,37 @@ TEST(LogicSequence, PathsOfUnequalDepthGlitchForOneRound) {
                                    {"set.y", "estop.y"}, {{"set.y"}, {"estop.y"}}, 1.0);
   testing::ExpectHigh(r, "set.y", {{0.8, kInf}});
   testing::ExpectHigh(r, "estop.y", {{0.6, kInf}});  // latched by the glitch, not at 0.8
+}
+
+// A chain of n Not blocks behind a step switches at the step, one block per settle round:
+// 11 in a row (the first one flipped by the step itself) are what the 12 rounds of the
+// settle allow; a 12th stops the run with "no consistent mode" (docs/events.md).
+std::string NotChain(int n) {
+  std::string components = R"("u": {"type": "signal.Step", "params": {"t_step": 0.1}})";
+  std::string connections;
+  std::string from = "u.y";
+  for (int i = 0; i < n; ++i) {
+    const std::string name = "n" + std::to_string(i);
+    components += R"(, ")" + name + R"(": {"type": "signal.Not"})";
+    connections += std::string(i > 0 ? ", " : "") + R"([")" + from + R"(", ")" + name + R"(.u"])";
+    from = name + ".y";
+  }
+  return R"({"components": {)" + components + R"(}, "connections": [)" + connections +
+         R"(], "simulation": {"t_end": 0.2, "output_interval": 0.05}, "outputs": [")" + from + R"("]})";
+}
+
+TEST(LogicSequence, ChainsSwitchAtOneInstantUpToElevenBlocks) {
+  const auto net = testing::Load(NotChain(11));
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  EXPECT_EQ(tr[0].front(), 1.0);  // 11 inversions of 0
+  EXPECT_EQ(tr[0].back(), 0.0);   // and of 1
+  const auto longer = testing::Load(NotChain(12));
+  try {
+    testing::Simulate(longer, testing::OptionsOf(longer));
+    ADD_FAILURE() << "a chain of 12 settled";
+  } catch (const core::SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("no consistent mode"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
