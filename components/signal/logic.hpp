@@ -4,7 +4,7 @@
 // outputs change only at events: a mode held through each step and switched where its
 // guard crosses zero; after an event the solver re-evaluates the guards and settles, so
 // a chain of logic blocks switches at one instant (docs/events.md).
-#include <limits>
+#include <initializer_list>
 
 #include "core/component.hpp"
 
@@ -17,8 +17,8 @@ inline const core::RealParam kThreshold =
 /// The 0/1 level of a boolean output.
 inline double Level(bool b) { return b ? 1.0 : 0.0; }
 
-/// A timer's state (signal.OnDelay, signal.Pulse), mode 0 of the block: what it does
-/// after the input's last edge. Mode 1 holds the time the timer started.
+/// A timer's state (signal.OnDelay, signal.Pulse: their mode `state`) since the input's
+/// last edge; their mode `t_start` holds the time the timer started.
 enum TimerState { kIdle = 0, kTiming = 1, kDone = 2 };
 
 /// The timer's state as held, or `free_state` (decided by the input alone) when free.
@@ -50,7 +50,7 @@ inline void OutputPattern(core::Pattern& p, core::SignalOut y, std::initializer_
 /// kThreshold, and supplies
 ///   static T Guard(TimerState s, const T& u, double time_left)   u = input - threshold
 ///   static bool High(TimerState s)                                the output in state s
-/// Free (steady state, a released mode) the state follows the input: done while true.
+/// Free (steady state, a released mode), the state follows the input: done while true.
 template <typename Derived>
 class Timer : public core::Component<Derived> {
  public:
