@@ -60,6 +60,7 @@ constexpr Symbol kSymbols[] = {
     // kg is the SI base unit but takes no prefix; prefixes attach to g ("mg", "kg" via g too).
     {"kg", {}, kMassDim, false},
     {"g", {1.0, 1.0, -3}, kMassDim, true},
+    {"t", {1.0, 1.0, 3}, kMassDim, false},  // tonne (a skip's "25 t"); no prefixes
     {"m", {}, kLengthDim, true},
     {"s", {}, kTimeDim, true},
     {"min", {60.0, 1.0, 0}, kTimeDim, false},
