@@ -32,6 +32,7 @@ Pid::Pid(const core::Parameters& p)
       y_min_(p.Get(kYMin)),
       y_max_(p.Get(kYMax)),
       I0_(p.Get(kI0)),
+      track_time_(std::isfinite(Tt_) ? Tt_ : 1.0),
       integrate_(ki_ != 0.0),
       derivative_(kd_ != 0.0) {
   if (derivative_ && !p.Given(kTf)) p.Fail(kTf, "a derivative part (kd != 0) needs a filter time constant Tf > 0");

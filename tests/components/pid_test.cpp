@@ -58,6 +58,34 @@ TEST(Pid, PiStepResponseOfAFirstOrderLoop) {
   }
 }
 
+// Tracking mode: enable false until 0.3 s. Meanwhile the integral stays at I0 (the
+// steady state starts there: an integrator of a gated error would have none) and the output
+// is kp e + I0; from 0.3 s the PI loop runs, a first-order closed loop from its state then.
+TEST(Pid, EnableInputHoldsTheIntegralAtI0UntilEnabled) {
+  std::string text = Loop(R"({"kp": 1, "ki": )" + Number(1.0 / kTau) + R"(, "I0": 1e6})");
+  text.replace(text.find(R"("src": {)"), 0,
+               R"("en": {"type": "signal.Step", "params": {"height": 1, "t_step": 0.3}}, )");
+  text.replace(text.find(R"(["r.y", "pid.r"])"), 0, R"(["en.y", "pid.enable"], )");
+  text.replace(text.find(R"("t_end": 0.6)"), 12, R"("t_end": 0.8)");
+  const auto net = testing::Load(text);
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  // Before 0.3 s: I = I0; the plant follows the output kp (r - p) + I0 as a first-order lag.
+  for (size_t i = 0; i < tr.t.size() && tr.t[i] < 0.3; ++i) EXPECT_NEAR(tr[2][i], 1e6, 1e-3) << tr.t[i];
+  // Held: p -> (kp r + I0)/(1 + kp) = 30 bar. After, with kp = 1 and ki = kp/tau: z = I - p
+  // decays as z0 exp(-s/tau) and d = p - r = (d0 + z0 s/tau) exp(-s/tau), s = t - 0.3 s,
+  // d0 = z0 = -20 bar: both start from I = I0.
+  size_t k0 = 0;
+  while (tr.t[k0] < 0.3 - 1e-12) ++k0;
+  const double p0 = tr[0][k0];  // 30 bar less the lag's remainder after 7 time constants
+  EXPECT_NEAR(p0, 30e5, 0.05e5);
+  for (size_t i = k0 + 1; i < tr.t.size(); ++i) {
+    const double s = (tr.t[i] - 0.3) / kTau, z0 = 1e6 - p0, d0 = p0 - kStep;
+    EXPECT_NEAR(tr[0][i], kStep + (d0 + z0 * s) * std::exp(-s), 1e-4 * kStep) << tr.t[i];
+    EXPECT_NEAR(tr[2][i] - tr[0][i], z0 * std::exp(-s), 1e-4 * kStep) << tr.t[i];
+  }
+  EXPECT_NEAR(tr[0].back(), kStep, 1e-3 * kStep);
+}
+
 // Output limit 55 bar: the step asks for kp * 50 bar = 150 bar, so the output sits at the
 // limit and the plant follows its open-loop response to 55 bar exactly. Back-calculation
 // keeps the integral bounded; without it (Tt = inf) it winds up and the pressure overshoots.
@@ -140,12 +168,12 @@ TEST(Pid, ParametersAndDefaults) {
   for (const auto& [reals, want] : bad) EXPECT_NE(error(reals).find(want), std::string::npos) << error(reals);
   // Residual: with ki = 0 the integral part is the constant bias I0.
   const signal::Pid p = make({{"kp", 2.0}, {"I0", 0.5}});
-  const double y[5] = {3.0, 1.0, 5.0, 0.7, 1.5}, yp[5] = {};  // r, m, y, I, x_f
-  double f[5];
+  const double y[6] = {3.0, 1.0, 5.0, 0.0, 0.7, 1.5}, yp[6] = {};  // r, m, y, enable (open), I, x_f
+  double f[6];
   p.EvalResidual(0.0, false, nullptr, y, yp, f);
   EXPECT_DOUBLE_EQ(f[2], 5.0 - (2.0 * 2.0 + 0.7));  // output: y - (kp e + I)
-  EXPECT_DOUBLE_EQ(f[3], 0.7 - 0.5);                // I = I0
-  EXPECT_DOUBLE_EQ(f[4], 1.5 - 2.0);                // no derivative part: x_f = e
+  EXPECT_DOUBLE_EQ(f[4], 0.7 - 0.5);                // I = I0
+  EXPECT_DOUBLE_EQ(f[5], 1.5 - 2.0);                // no derivative part: x_f = e
 }
 
 }  // namespace
