@@ -195,6 +195,7 @@ void Network::NameNodes() {
     const bool given = std::isfinite(out_nominal) && out_nominal > 0.0;
     nominal_.push_back(given ? out_nominal : AcrossNominal(dn));
     signal_nominal_given_.push_back(given);
+    if (!IsPhysical(dn)) signal_nodes_.push_back(node);
     eq_names_.push_back(IsPhysical(dn) ? "sum of " + std::string(ThroughName(dn)) + " at node (" + owners + ")"
                                        : "output equation of " + PortName(cn, named.port));
   }

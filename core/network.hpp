@@ -95,6 +95,8 @@ class Network {
   const std::vector<char>& row_has_derivative() const { return row_has_derivative_; }
 
   int num_instances() const { return static_cast<int>(instances_.size()); }
+  /// The unknowns of the signal nodes; each one's row is its producer's output equation.
+  const std::vector<int>& signal_nodes() const { return signal_nodes_; }
   /// The components' termination warnings (line ends whose form does not suit their
   /// termination, spec 1.8.2) at the state y, y' = 0: the operating point, once known.
   std::vector<std::string> TerminationWarnings(const double* y) const;
@@ -143,6 +145,7 @@ class Network {
   std::vector<std::string> var_names_, eq_names_, var_owners_;
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
+  std::vector<int> signal_nodes_;
   std::vector<std::vector<int>> struct_cols_;
   std::vector<char> row_has_derivative_;
   std::vector<Index> col_ptr_, row_index_;

@@ -14,6 +14,9 @@ namespace hydromech::solvers {
 
 namespace {
 
+constexpr int kMaxSignalSweeps = 32;
+constexpr double kRoundOffNorm = 1e-6;  // scaled norm of F accepted after a stalled line search  // deeper than any block chain settles at one instant
+
 struct SteadyData {
   const SundialsWorkspace* ws;
   double t;
@@ -53,6 +56,35 @@ std::vector<double> RowScales(const core::Network& net, double t, const std::vec
   return scale;
 }
 
+// The signal outputs made consistent with the start guess before Newton: each output
+// equation solved for its own output (y_j -= r_j / (dr_j/dy_j)), sweep after sweep, so a
+// chain of blocks passes its start values through (a drive's torque gated by Not(estop)
+// would otherwise start as 0 * torque, and Newton's first Jacobian would miss the torque).
+void PropagateSignals(const core::Network& net, double t, std::vector<double>& y, const std::vector<double>& yp,
+                      const core::Discrete* modes) {
+  const std::vector<int>& nodes = net.signal_nodes();
+  if (nodes.empty()) return;
+  const int n = net.size();
+  std::vector<double> vals(net.nnz()), diag(n, 0.0), f(n);
+  net.Jacobian(t, y.data(), yp.data(), 1.0, 0.0, vals.data(), modes);
+  for (int j : nodes) {
+    for (auto k = net.col_ptr()[j]; k < net.col_ptr()[j + 1]; ++k) {
+      if (net.row_index()[k] == j) diag[j] = vals[k];
+    }
+  }
+  for (int sweep = 0; sweep < kMaxSignalSweeps; ++sweep) {
+    net.Residual(t, y.data(), yp.data(), f.data(), modes);
+    bool moved = false;
+    for (int j : nodes) {
+      if (diag[j] == 0.0 || !std::isfinite(f[j])) continue;
+      const double step = f[j] / diag[j];
+      moved |= std::abs(step) > 1e-12 * (std::abs(y[j]) + net.nominal()[j]);
+      y[j] -= step;
+    }
+    if (!moved) return;
+  }
+}
+
 }  // namespace
 
 SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vector<double>& y,
@@ -65,6 +97,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   N_Vector u = ws.NewVector();
   N_Vector uscale = ws.NewVector();
   N_Vector fscale = ws.NewVector();
+  PropagateSignals(net, t, y, data.yp, modes);
   std::copy(y.begin(), y.end(), N_VGetArrayPointer(u));
   const std::vector<double> rows = RowScales(net, t, y, data.yp);
   for (int j = 0; j < n; ++j) {
@@ -95,7 +128,12 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   KINGetFuncNorm(kin, &stats.residual_norm);
   std::copy(N_VGetArrayPointer(u), N_VGetArrayPointer(u) + n, y.begin());
   KINFree(&kin);
-  if (flag < 0) {
+  // A line search that cannot improve on a point already within round-off of the solution
+  // is a solution (IDA's consistent initialisation polishes it): the flows into a node
+  // between nearly closed valves sum to ~1e-20 m^3/s of round-off, which the row scale
+  // (1 / the largest dq/dp times the pressure nominal) makes ~1e-8, above the 1e-11 asked.
+  const bool at_round_off = flag == KIN_LINESEARCH_NONCONV && stats.residual_norm <= kRoundOffNorm;
+  if (flag < 0 && !at_round_off) {
     std::vector<double> f(n);
     net.Residual(t, y.data(), data.yp.data(), f.data(), modes);
     std::vector<int> order(n);
@@ -105,6 +143,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
     std::ostringstream msg;
     msg << "steady-state initialisation at t = " << t << " s failed (" << OwnedFlagName(KINGetReturnFlagName(flag)) << ")";
     if (!sundials_error.empty()) msg << ": " << sundials_error;
+    msg << "\n  scaled residual norm " << stats.residual_norm << " after " << stats.iterations << " iterations";
     msg << "\n  largest scaled residuals:";
     std::string advice;
     for (int k = 0; k < std::min(n, 5); ++k) {
