@@ -246,7 +246,15 @@ void TransientRun::ConsistentIC(double t, double t_next) {
   // stop) may need a shorter one.
   double h = std::max(1e-9, std::min(1e-3 * (t_next - t), 1e-2 * o_.output_interval));
   int flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
-  for (int retry = 0; flag == IDA_CONV_FAIL && retry < 3; ++retry) {
+  // A line search that backtracks to nothing (many valves and contacts switching at one
+  // instant: the standstill of a four-channel brake) gets the full Newton steps once.
+  if (flag == IDA_LINESEARCH_FAIL) {
+    Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+    Check(IDASetLineSearchOffIC(ida_->get(), SUNTRUE), "IDASetLineSearchOffIC", *ida_);
+    flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
+    Check(IDASetLineSearchOffIC(ida_->get(), SUNFALSE), "IDASetLineSearchOffIC", *ida_);
+  }
+  for (int retry = 0; (flag == IDA_CONV_FAIL || flag == IDA_LINESEARCH_FAIL) && retry < 3; ++retry) {
     h *= 1e-2;
     Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
     flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
