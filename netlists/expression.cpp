@@ -122,7 +122,7 @@ class Parser {
       pos_ += static_cast<size_t>(end - begin);
       core::Quantity q;
       q.si = v;
-      return q;
+      return WithUnit(q);
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t start = pos_;
@@ -133,6 +133,42 @@ class Parser {
       return *q;
     }
     Fail("unexpected '" + std::string(1, c) + "'");
+  }
+
+  /// A number may carry one unit symbol: "0.2 s", "20 bar", "10ms", "2 m^2" (a name after a
+  /// number is a unit, never a parameter: "2*N" multiplies, "2 N" is two newtons).
+  core::Quantity WithUnit(core::Quantity q) {
+    const size_t save = pos_;
+    Skip();
+    const auto unit_char = [&](size_t i) {
+      const auto c = static_cast<unsigned char>(s_[i]);
+      return std::isalpha(c) || c == '%' || c >= 0x80;  // letters, %, and UTF-8 (the micro sign)
+    };
+    size_t end = pos_;
+    while (end < s_.size() && unit_char(end)) ++end;
+    if (end == pos_) {
+      pos_ = save;
+      return q;
+    }
+    if (end < s_.size() && s_[end] == '^') {
+      size_t e = end + 1;
+      if (e < s_.size() && s_[e] == '-') ++e;
+      const size_t digits = e;
+      while (e < s_.size() && std::isdigit(static_cast<unsigned char>(s_[e]))) ++e;
+      if (e > digits) end = e;
+    }
+    const std::string symbol = s_.substr(pos_, end - pos_);
+    core::Unit u;
+    try {
+      u = core::ParseUnit(symbol);
+    } catch (const core::InputError& e) {
+      Fail("unknown unit '" + symbol + "' after a number (a parameter needs '*': 2*N)");
+    }
+    pos_ = end;
+    q.si *= u.scale;
+    q.dim = u.dim;
+    q.has_unit = true;
+    return q;
   }
 
   const std::string& s_;

@@ -1,5 +1,6 @@
 #pragma once
-// Arithmetic on netlist parameters with dimensions: "2*N", "PS*0.82", "(Do-Di)/2".
+// Arithmetic on netlist parameters with dimensions: "2*N", "PS*0.82", "(Do-Di)/2",
+// "t_estop + 0.2 s" (a number may carry one unit symbol; a name after a number is a unit).
 #include <functional>
 #include <optional>
 #include <string>

@@ -37,11 +37,27 @@ class Scope {
   }
   void Set(const std::string& name, core::Quantity q) { values_[name] = q; }
   const std::map<std::string, core::Quantity>& values() const { return values_; }
+  /// Text parameters ("seal_friction": "tanh"): a component's text parameter may name one.
+  std::optional<std::string> FindText(const std::string& name) const {
+    if (auto it = texts_.find(name); it != texts_.end()) return it->second;
+    return parent_ ? parent_->FindText(name) : std::nullopt;
+  }
+  void SetText(const std::string& name, const std::string& text) { texts_[name] = text; }
 
  private:
   const Scope* parent_;
   std::map<std::string, core::Quantity> values_;
+  std::map<std::string, std::string> texts_;
 };
+
+/// A word such as "tanh" or "stick-slip" (letters, digits, '_' and '-', starting with a letter):
+/// the form a text parameter's value takes.
+bool IsWord(const Json& v) {
+  if (!v.is_string()) return false;
+  const std::string& s = v.get_ref<const std::string&>();
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
+}
 
 /// A quantity string ("145 bar") or an expression over parameters ("PS*0.82").
 core::Quantity EvaluateString(const std::string& s, const std::string& path, const Scope& scope) {
@@ -264,7 +280,11 @@ struct Builder {
       switch (d->kind) {
         case core::ParamKind::kReal:
         case core::ParamKind::kInteger: given.reals[pname] = RealValue(pval, ppath, scope, d->unit); break;
-        case core::ParamKind::kText: given.texts[pname] = ExpectString(pval, ppath); break;
+        case core::ParamKind::kText: {
+          const std::string text = ExpectString(pval, ppath);
+          given.texts[pname] = scope.FindText(text).value_or(text);  // a text parameter's name, or the text
+          break;
+        }
         case core::ParamKind::kTable: given.tables[pname] = TableValue(pval, ppath, scope); break;
       }
     }
@@ -292,6 +312,20 @@ struct Builder {
                      " levels (" + shown + ")");
   }
 
+  /// A subcircuit parameter whose default is a word that is neither a quantity nor a
+  /// parameter's name ("friction_model": "stick-slip") is a text parameter.
+  static bool IsTextDefault(const Json& v, const Scope& scope) {
+    if (!IsWord(v)) return false;
+    const std::string& s = v.get_ref<const std::string&>();
+    if (scope.Find(s) || scope.FindText(s)) return false;
+    try {
+      core::ParseQuantity(s);
+      return false;
+    } catch (const InputError&) {
+      return true;
+    }
+  }
+
   void AddSubcircuit(const Json& def, const std::string& type, const Json& params, const std::string& cpath,
                      const std::string& full, const Scope& parent_scope, double count, const std::string& fluid) {
     EnterSubcircuit(type, cpath);
@@ -307,10 +341,19 @@ struct Builder {
         throw InputError(cpath + ".params." + pname + ": subcircuit " + type + " has no parameter '" + pname +
                          "' (it has:" + names + ")");
       }
+      if (IsTextDefault(defaults[pname], scope)) {
+        const std::string text = ExpectString(pval, cpath + ".params." + pname, "a text (the default is one)");
+        scope.SetText(pname, parent_scope.FindText(text).value_or(text));
+        continue;
+      }
       scope.Set(pname, EvaluateValue(pval, cpath + ".params." + pname, parent_scope));
     }
     for (const auto& [pname, pval] : defaults.items()) {
       if (params.contains(pname)) continue;
+      if (IsTextDefault(pval, scope)) {
+        scope.SetText(pname, pval.get<std::string>());
+        continue;
+      }
       scope.Set(pname, EvaluateValue(pval, sp + ".parameters." + pname, scope));
     }
     AddCircuit(def, sp + "(" + full + ")", full + ".", scope, count, fluid);
@@ -611,7 +654,18 @@ Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsL
 
 void LoadParameters(const Json& root, Scope& top) {
   const Json& params = OptionalObject(root, "parameters", "", "an object {name: value}");
-  for (const auto& [name, value] : params.items()) top.Set(name, EvaluateValue(value, "parameters." + name, top));
+  for (const auto& [name, value] : params.items()) {
+    // A word that is neither a quantity nor a parameter's name is a text parameter ("seal_friction": "tanh").
+    if (IsWord(value) && !top.Find(value.get<std::string>()) && !top.FindText(value.get<std::string>())) {
+      try {
+        core::ParseQuantity(value.get<std::string>());
+      } catch (const InputError&) {
+        top.SetText(name, value.get<std::string>());
+        continue;
+      }
+    }
+    top.Set(name, EvaluateValue(value, "parameters." + name, top));
+  }
 }
 
 void LoadFluids(const Json& root, const Scope& top, std::map<std::string, core::Fluid>& fluids) {
@@ -640,7 +694,8 @@ void LoadSubcircuits(const Json& root, const std::string& base_dir, std::map<std
 
 /// Nodes: the connections, with the exposed ports of subcircuits resolved to their inner port.
 /// A port in two connections of a subcircuit boundary merges them; at one level it is an error
-/// (the network reports it). Connections that share a port reached through an exposed port merge.
+/// (the network reports it). Connections that share a port merge when one of them reaches it
+/// through an exposed port (a subcircuit's "T" joined outside to the ports "T" meets inside).
 std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
   std::vector<core::ConnectionSpec> conns;
   for (const auto& [ports, path] : b.connections) {
@@ -649,30 +704,43 @@ std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
     for (size_t k = 0; k < ports.size(); ++k) spec.ports.push_back(b.Resolve(ports[k], Element(path, k)));
     conns.push_back(std::move(spec));
   }
-  std::vector<core::ConnectionSpec> merged;
-  std::map<std::pair<int, int>, size_t> owner;
+  // Union-find over the connections: two that share a port some connection names through
+  // an exposed port are one node; a port shared otherwise stays for the network to report.
+  std::set<std::pair<int, int>> via_exposed;
   for (size_t c = 0; c < conns.size(); ++c) {
-    core::ConnectionSpec& spec = conns[c];
-    std::optional<size_t> target;
-    for (const core::PortRef& r : spec.ports) {
-      auto it = owner.find({r.instance, r.port});
-      if (it != owner.end()) target = it->second;
+    const std::vector<std::string>& raw = b.connections[c].first;
+    for (size_t k = 0; k < raw.size(); ++k) {
+      if (b.ResolveExposed(raw[k]) != raw[k]) via_exposed.insert({conns[c].ports[k].instance, conns[c].ports[k].port});
     }
-    bool through_exposed = false;
-    for (const std::string& raw : b.connections[c].first) through_exposed |= target && b.ResolveExposed(raw) != raw;
-    if (target && through_exposed) {
-      for (const core::PortRef& r : spec.ports) {
-        bool dup = false;
-        for (const core::PortRef& q : merged[*target].ports) dup |= q.instance == r.instance && q.port == r.port;
-        if (!dup) {
-          merged[*target].ports.push_back(r);
-          owner[{r.instance, r.port}] = *target;
-        }
-      }
+  }
+  std::vector<size_t> parent(conns.size());
+  for (size_t c = 0; c < conns.size(); ++c) parent[c] = c;
+  const auto root = [&](size_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  std::map<std::pair<int, int>, size_t> first_at;
+  for (size_t c = 0; c < conns.size(); ++c) {
+    for (const core::PortRef& r : conns[c].ports) {
+      const auto key = std::pair{r.instance, r.port};
+      const auto [it, fresh] = first_at.emplace(key, c);
+      if (!fresh && via_exposed.count(key)) parent[root(c)] = root(it->second);
+    }
+  }
+  std::vector<core::ConnectionSpec> merged;
+  std::map<size_t, size_t> slot;  // root connection -> index in merged
+  for (size_t c = 0; c < conns.size(); ++c) {
+    const auto [it, fresh] = slot.emplace(root(c), merged.size());
+    if (fresh) {
+      merged.push_back(std::move(conns[c]));
       continue;
     }
-    for (const core::PortRef& r : spec.ports) owner[{r.instance, r.port}] = merged.size();
-    merged.push_back(std::move(spec));
+    core::ConnectionSpec& node = merged[it->second];
+    for (const core::PortRef& r : conns[c].ports) {
+      bool dup = false;
+      for (const core::PortRef& q : node.ports) dup |= q.instance == r.instance && q.port == r.port;
+      if (!dup || !via_exposed.count({r.instance, r.port})) node.ports.push_back(r);
+    }
   }
   return merged;
 }

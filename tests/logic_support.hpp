@@ -103,7 +103,9 @@ inline void ExpectHigh(const LogicRun& r, const std::string& signal, const std::
       near_switch |= std::abs(t - h.from) < 1e-6 || std::abs(t - h.to) < 1e-6;
       inside |= t >= h.from && t < h.to;
     }
-    if (!near_switch) EXPECT_EQ(y[i], inside ? 1.0 : 0.0) << signal << " at t = " << t;
+    if (!near_switch) {
+      EXPECT_EQ(y[i], inside ? 1.0 : 0.0) << signal << " at t = " << t;
+    }
   }
 }
 

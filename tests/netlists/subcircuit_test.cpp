@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
+#include "netlists/expression.hpp"
 #include "test_support.hpp"
 
 namespace hydromech {
@@ -54,6 +55,65 @@ TEST(Subcircuit, CountEqualsSeparateInstancesAndFlatNetlist) {
   EXPECT_GT(c[0].back(), 5e5);  // it did charge
 }
 
+// An exposed port that is also connected inside its subcircuit (the return line "T" of a
+// power unit and of each brake channel) joins one node when the instances are joined
+// outside, however many: the chain src -> b1 -> (b1.out = b2.out) must be one node.
+TEST(Subcircuit, ExposedPortsConnectedInsideAndOutsideMerge) {
+  const char* sub = R"(
+  "subcircuits": {"lib.Tee": {
+    "ports": {"in": "r.a", "out": "r.b"},
+    "parameters": {"G": 1e-11},
+    "components": {"r": {"type": "hydraulic.LaminarRestriction", "params": {"G": "G"}},
+                   "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}},
+    "connections": [["r.b", "vol.a"]]}},
+  )";
+  const auto net = testing::Load(std::string("{") + sub + R"(
+    "components": {"src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}},
+                   "b1": {"type": "lib.Tee"}, "b2": {"type": "lib.Tee"}, "b3": {"type": "lib.Tee"}},
+    "connections": [["src.a", "b1.in", "b2.in", "b3.in"], ["b1.out", "b2.out", "b3.out"]],
+    "outputs": ["b1.vol.a.p", "b3.vol.a.p"],)" + kTail + "}");
+  EXPECT_EQ(net.network->size(), 3);  // the source node, the joined outlet node, the source's flow
+  const auto tr = testing::Simulate(net, testing::OptionsOf(net));
+  for (size_t i = 0; i < tr.t.size(); ++i) EXPECT_DOUBLE_EQ(tr[0][i], tr[1][i]);
+}
+
+// A subcircuit parameter whose default is a word is a text parameter: its components'
+// text parameters may name it, an instance may set it (literally or by a netlist text
+// parameter), and a number for it is rejected.
+TEST(Subcircuit, TextParametersPassThrough) {
+  const std::string sub = R"(
+  "subcircuits": {"lib.Ramp": {
+    "ports": {"y": "tab.y"},
+    "parameters": {"mode": "hold", "y1": 1},
+    "components": {"tab": {"type": "signal.Table", "params": {"interpolation": "mode", "points": [[0, 0], [1, "y1"]]}}},
+    "connections": []}},
+  )";
+  const auto text = [&](const std::string& instances) {
+    return std::string("{") + sub + R"("parameters": {"interp": "linear"}, "components": {)" + instances +
+           R"(, "g": {"type": "signal.Gain", "params": {"k": 1}}}, "connections": [["a.y", "g.u"]],
+           "simulation": {"t_end": 1, "output_interval": 0.5}, "outputs": ["a.y"]})";
+  };
+  const auto held = testing::Load(text(R"("a": {"type": "lib.Ramp"})"));
+  EXPECT_DOUBLE_EQ(testing::Simulate(held, testing::OptionsOf(held))[0][1], 0.0);  // hold: 0 until t = 1
+  const auto linear = testing::Load(text(R"("a": {"type": "lib.Ramp", "params": {"mode": "interp"}})"));
+  EXPECT_DOUBLE_EQ(testing::Simulate(linear, testing::OptionsOf(linear))[0][1], 0.5);
+  const auto literal = testing::Load(text(R"("a": {"type": "lib.Ramp", "params": {"mode": "linear"}})"));
+  EXPECT_DOUBLE_EQ(testing::Simulate(literal, testing::OptionsOf(literal))[0][1], 0.5);
+  try {
+    testing::Load(text(R"("a": {"type": "lib.Ramp", "params": {"mode": 3}})"));
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.a.params.mode: expected a text (the default is one)"),
+              std::string::npos) << e.what();
+  }
+  try {
+    testing::Load(text(R"("a": {"type": "lib.Ramp", "params": {"mode": "cubic"}})"));
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("interpolation"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Subcircuit, UnknownSubcircuitParameterIsNamed) {
   try {
     testing::Load(std::string("{") + kSub + R"(
@@ -80,6 +140,31 @@ TEST(Expressions, ParametersWithDimensions) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("parameters.x:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("adds area [m^2] and pressure [Pa]"), std::string::npos) << e.what();
+  }
+}
+
+// A number in an expression may carry one unit symbol; a name after a number is a unit.
+TEST(Expressions, NumbersWithUnits) {
+  const auto eval = [](const std::string& text) {
+    return netlists::EvaluateExpression(text, [](const std::string& n) -> std::optional<core::Quantity> {
+      if (n == "t_estop") return core::ParseQuantity("5 s");
+      if (n == "N") return core::ParseQuantity("4");
+      return std::nullopt;
+    });
+  };
+  EXPECT_DOUBLE_EQ(eval("t_estop + 0.2 s").si, 5.2);
+  EXPECT_DOUBLE_EQ(eval("t_estop - 200ms").si, 4.8);
+  EXPECT_DOUBLE_EQ(eval("2*N").si, 8.0);                    // a parameter after '*'
+  EXPECT_DOUBLE_EQ(eval("2 N").si, 2.0);                    // two newtons
+  EXPECT_TRUE(eval("2 N").dim == core::ParseUnit("N").dim);
+  EXPECT_DOUBLE_EQ(eval("3 mm^2 * 2").si, 6e-6);            // the exponent belongs to the unit
+  EXPECT_DOUBLE_EQ(eval("(20 bar - 5 bar)/1 bar").si, 15.0);
+  EXPECT_THROW(eval("t_estop + 0.2 s + 1 bar"), core::InputError);  // adds time and pressure
+  try {
+    eval("1 furlong");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown unit 'furlong'"), std::string::npos) << e.what();
   }
 }
 
