@@ -27,8 +27,8 @@ void Pulley::DeclarePattern(core::Pattern& p) const {
   p.Only(kSide1, {kT1});
   p.Only(kSide2, {kT2});
   p.Only(kW, {kW, kHub});
-  p.Only(kT1, {kSide1, kW});
-  p.Only(kT2, {kSide2, kW});
+  p.Only(kT1, {kSide1, kW, kHub});
+  p.Only(kT2, {kSide2, kW, kHub});
   p.Only(kT1Out, {kT1Out, kT1});
   p.Only(kT2Out, {kT2Out, kT2});
   p.Only(kMargin, {kMargin, kT1, kT2});

@@ -10,14 +10,18 @@ namespace hydromech::hoist {
 /// ropes' ends at the rim (side1 goes down when phi grows, +s = down):
 ///   w = dphi/dt
 ///   J dw/dt = (torques on hub) + r (T1 - T2)       through(hub) = J dw/dt - r (T1 - T2)
-///   ds_side1/dt = r w,  ds_side2/dt = -r w         (T1, T2: their constraint forces)
+///   ds_side1/dt = r w - d1/tau_k,  d1 = s_side1 - r (phi - phi0)   (T1, T2: the constraint
+///   ds_side2/dt = -r w - d2/tau_k, d2 = s_side2 + r (phi - phi0)    forces; tau_k = 1 s)
 ///   through(side1) = T1, through(side2) = T2       (the ropes pull the rim down)
 ///   margin = exp(mu_r alpha) - T_high / T_low      (Euler-Eytelwein; traction.hpp floors
 ///                                                   T_low at T_floor: slack -> very negative)
 /// The kinematics s_side1 = r (phi - phi0), s_side2 = -r (phi - phi0) are imposed on the
 /// velocities, from the start values phi = phi0, s_side = 0 (which Start gives): a rope's
 /// damping and end mass read ds/dt at the rim, and a position constraint there would make
-/// the DAE index 3. A mass rigidly on the rim (the rope on the tread) belongs in J as r^2 m.
+/// the DAE index 3. The drift terms d/tau_k vanish on the exact solution (d = 0 from the
+/// start values) and only pull round-off back; they also pin the rim positions where only
+/// their velocities would be known: the steady motion of "init": "steady" (y' given) would
+/// leave them free. A mass rigidly on the rim (the rope on the tread) belongs in J as r^2 m.
 class Pulley final : public core::Component<Pulley> {
  public:
   static constexpr core::RotationalPort kHub{0, "hub", "motor torque and brake discs"};
@@ -60,8 +64,9 @@ class Pulley final : public core::Component<Pulley> {
     eq.torque(kHub) = J_ * x.var_dot(kW) - r_ * (t1 - t2);
     eq.force(kSide1) = t1;
     eq.force(kSide2) = t2;
-    eq.internal(kT1) = x.s_dot(kSide1) - r_ * w;
-    eq.internal(kT2) = x.s_dot(kSide2) + r_ * w;
+    const T turned = r_ * (x.phi(kHub) - phi0_);
+    eq.internal(kT1) = x.s_dot(kSide1) - r_ * w + (x.s(kSide1) - turned) / kDriftTime;
+    eq.internal(kT2) = x.s_dot(kSide2) + r_ * w + (x.s(kSide2) + turned) / kDriftTime;
     eq.output(kT1Out) = x.out(kT1Out) - t1;
     eq.output(kT2Out) = x.out(kT2Out) - t2;
     eq.output(kMargin) = x.out(kMargin) - SlipMargin(t1, t2, euler_, t_floor_);
@@ -70,6 +75,8 @@ class Pulley final : public core::Component<Pulley> {
   void Start(core::StartValues& s) const override;
   void DeclarePattern(core::Pattern& p) const override;
   double OutputNominal(int port) const override { return port == kT1Out.index || port == kT2Out.index ? 1e5 : 1.0; }
+
+  static constexpr double kDriftTime = 1.0;  // tau_k [s]
 
   /// exp(mu_r alpha), the largest tension ratio the tread holds.
   double euler() const { return euler_; }
