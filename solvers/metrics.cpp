@@ -143,6 +143,9 @@ double Reduce(const MetricSpec& m, const Series& s, const Names& names, std::str
   }
   std::vector<double> x = *s.Find(m.of);
   for (int k = 0; k < m.derivative; ++k) x = Differentiate(s.t, x);
+  if (m.kind != Kind::kCrossing) {
+    for (double& v : x) v *= m.scale;  // a deceleration's max is the max of -dv/dt
+  }
   if (m.kind == Kind::kFinal) return x.back();
   if (m.kind == Kind::kAt) {
     const core::Dimension time = TimeDimension();
@@ -251,7 +254,8 @@ std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics
     r.name = m.name;
     r.doc = m.doc;
     r.unit = m.unit;
-    r.value = m.scale * Reduce(m, series, names, r.note);
+    r.value = Reduce(m, series, names, r.note);
+    if (m.kind == Kind::kCrossing || m.kind == Kind::kExpression) r.value *= m.scale;
     r.display = r.value / DisplayScale(m.unit);
     Judge(m, names, r);
     names.Set(m.name, {r.value, core::ParseUnit(m.unit).dim, true});

@@ -24,7 +24,8 @@ struct MetricSpec {
   std::string of;          // output column (not for kExpression)
   int derivative = 0;      // 0, 1 or 2: of the column's first or second time derivative
   int direction = 0;       // crossing: +1 rising, -1 falling, 0 either
-  double scale = 1.0;      // the metric is scale times the reduction (e.g. -1: a deceleration)
+  double scale = 1.0;      // the column is multiplied first (-1: a deceleration from a speed); a
+                           // crossing's or an expression's result is multiplied
   // Expressions over the netlist's parameters, earlier metrics, t0 and t_end ("" = unset).
   std::string at;     // kAt: the time
   std::string from;   // window start (default t0)

@@ -75,6 +75,9 @@ TEST(Metrics, EveryKindOnAKnownStop) {
   m.push_back(Spec("ratio", Kind::kExpression, "", "1"));
   m.back().value = "distance / (v_max^2 / (2 * a_mean))";
   m.push_back(Spec("F_final", Kind::kFinal, "F", "kN"));
+  m.push_back(Spec("decel_peak", Kind::kMax, "v", "m/s^2"));  // the max of -dv/dt, not -(max of dv/dt)
+  m.back().derivative = 1;
+  m.back().scale = -1.0;
   const std::vector<MetricResult> r = solvers::EvaluateMetrics(m, Stop(), Params());
   EXPECT_NEAR(r[0].value, (12.0 - 0.01) / 1.5, 1e-6);  // the crossing between samples, interpolated
   EXPECT_NEAR(r[1].value, 1.5, 1e-9);
@@ -89,6 +92,7 @@ TEST(Metrics, EveryKindOnAKnownStop) {
   EXPECT_NEAR(r[7].display, 1001.0, 1e-6);  // in ms
   EXPECT_NEAR(r[8].value, 1.0, 1e-4);
   EXPECT_NEAR(r[9].display, 9.0, 1e-12);
+  EXPECT_NEAR(r[10].value, 1.5, 1e-9);
   EXPECT_FALSE(solvers::AllLimitsMet(r));
 }
 
