@@ -23,6 +23,7 @@ struct StickSlip {
   core::ModeId state{0, "state"};
   core::ModeId anchor{1, "anchor"};
   static constexpr double kEntryMargin = 1e-6;
+  static constexpr double kStickTolerance = 1e-12;  // [m or rad] of deflection
 
   template <typename T>
   T Force(const core::Locals<T>& x, const T& r, const T& v, const T& Fk, const T& Fs, const T& free_force) const {
@@ -33,7 +34,10 @@ struct StickSlip {
       return s * Fk;
     }
     const T f = k * (r - x.Mode(anchor, 0.0)) + d * v;
-    x.Guard(state, Fs - abs(f));
+    // A picometre of stick deflection past the capacity: a contact without capacity (a brake
+    // with no clamping force) entered at rest with f = 0 would otherwise sit on its guard
+    // and flip between stick and slip without end.
+    x.Guard(state, Fs - abs(f) + kStickTolerance * k);
     return f;
   }
   /// Modes at a state: slipping where |v| is above v_rest, else stuck with f = 0.
