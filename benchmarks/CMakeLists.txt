@@ -1,11 +1,16 @@
 # Google Benchmark programs (Debian's libbenchmark-dev) and the robustness suite. Built by
 # default, not run by ctest:
 #   build/bin/bench_reduced_brake
+#   build/bin/bench_plant                         (the whole plant against real time)
 #   build/bin/stress_random --runs 100 --jobs 2   (a plain program, issue 9 item 6)
 add_executable(bench_reduced_brake reduced_brake_benchmark.cpp)
 target_link_libraries(bench_reduced_brake PRIVATE hydromech_reference hydromech_solvers hydromech_netlists
                       hydromech_components benchmark::benchmark)
 target_compile_definitions(bench_reduced_brake PRIVATE HYDROMECH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(bench_plant plant_benchmark.cpp)
+target_link_libraries(bench_plant PRIVATE hydromech_solvers hydromech_netlists hydromech_components benchmark::benchmark)
+target_compile_definitions(bench_plant PRIVATE HYDROMECH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 find_package(Threads REQUIRED)
 add_executable(stress_random stress_random.cpp)

@@ -141,7 +141,12 @@ double Reduce(const MetricSpec& m, const Series& s, const Names& names, std::str
     const core::Dimension dim = core::ParseUnit(m.unit).dim;
     return Field(m, "value", m.value, names, &dim);
   }
-  std::vector<double> x = *s.Find(m.of);
+  const std::vector<double>* column = s.Find(m.of);
+  if (column == nullptr) {  // CheckMetrics rejects this before a run; a caller that skipped it gets NaN
+    note = "no output named " + m.of;
+    return kNaN;
+  }
+  std::vector<double> x = *column;
   for (int k = 0; k < m.derivative; ++k) x = Differentiate(s.t, x);
   if (m.kind != Kind::kCrossing) {
     for (double& v : x) v *= m.scale;  // a deceleration's max is the max of -dv/dt
