@@ -8,7 +8,8 @@
 #   hoisting              the same while hoisting it
 #   lowering_rigid        the lowering stop with rigid ropes (plant.RigidHoist)
 #   channel_applied       channel 1's CCU fails: its brake applies fully at the stop, the others regulate
-#   channel_not_applying  channel 1 fails to apply (stays released), the other three regulate
+#   channel_not_applying  channel 1 fails to apply (stays released), the other three regulate; the pump
+#                         keeps running (with it coasting down the run fails: docs/plant.md, known problems)
 #   unregulated           deceleration control off: relief valve 9's level after the prime application
 #   holding_2x, holding_3x                 static holding at standstill with 2x / 3x the payload
 #   holding_2x_one_lost, holding_3x_one_lost  the same with channel 1's brakes lost (mu1 = 0: no torque)
@@ -27,7 +28,7 @@ case $scenario in
   hoisting) args=("$plant" --set dir=-1) ;;
   lowering_rigid) args=(netlists/plant/mine_hoist_rigid.json) ;;
   channel_applied) args=("$plant" --set ccu1.stuck_applied=1) ;;
-  channel_not_applying) args=("$plant" --set ccu1.stuck_released=1) ;;
+  channel_not_applying) args=("$plant" --set ccu1.stuck_released=1 --set pump_stop=0) ;;
   unregulated) args=("$plant" --set decel=0 --t-end 16s) ;;
   holding_2x) args=("$holding" --set k_payload=2) ;;
   holding_3x) args=("$holding" --set k_payload=3) ;;
