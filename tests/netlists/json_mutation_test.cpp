@@ -10,13 +10,16 @@
 // file becomes each of the 9 substitutions in turn: 17 files, about 1400 values, 12600
 // loads, about 12 s on one core in a Release build. A subcircuit file (netlists/library)
 // is mutated inside the first netlist that uses it: its definition replaces the file name
-// in that netlist's "subcircuits".
+// in that netlist's "subcircuits". The plant's files (netlists/plant/) are sampled: 40 values
+// each, seeded by the file's name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <random>
 #include <sstream>
 #include <typeinfo>
 
@@ -127,6 +130,17 @@ bool LoadOne(const Host& host, const Json& mutated, const std::string& what, Out
   return false;
 }
 
+/// The whole plant (netlists/plant/: a 300-unknown network per load, its subcircuit files
+/// mutated inside it) gets a seeded sample of kPlantSample values per file instead of all of
+/// them: every value would be 6000 plant loads, minutes under the sanitizers.
+constexpr size_t kPlantSample = 40;
+void SampleLargePlant(const fs::path& file, std::vector<Json::json_pointer>& pointers) {
+  if (file.parent_path().filename() != "plant" || pointers.size() <= kPlantSample) return;
+  std::mt19937 rng(static_cast<unsigned>(std::hash<std::string>{}(file.filename().string())));
+  std::shuffle(pointers.begin(), pointers.end(), rng);
+  pointers.resize(kPlantSample);
+}
+
 TEST(JsonMutation, EveryValueOfEveryNetlistAsAnotherTypeIsAnInputErrorOrLoads) {
   const auto start = std::chrono::steady_clock::now();
   const std::vector<fs::path> files = NetlistFiles();
@@ -139,6 +153,7 @@ TEST(JsonMutation, EveryValueOfEveryNetlistAsAnotherTypeIsAnInputErrorOrLoads) {
     EXPECT_TRUE(LoadOne(host, original, file.string() + " (unchanged)", out)) << file << ": " << out.last_error;
     std::vector<Json::json_pointer> pointers;
     CollectPointers(original, Json::json_pointer(), pointers);
+    SampleLargePlant(file, pointers);
     for (const Json::json_pointer& ptr : pointers) {
       for (const auto& [name, value] : subs) {
         Json mutated = original;
