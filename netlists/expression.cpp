@@ -183,4 +183,12 @@ core::Quantity EvaluateExpression(const std::string& text, const NameLookup& loo
   return Parser(text, lookup).Parse();
 }
 
+core::Quantity EvaluateQuantityOrExpression(const std::string& text, const NameLookup& lookup) {
+  try {
+    return core::ParseQuantity(text);
+  } catch (const core::InputError&) {
+    return EvaluateExpression(text, lookup);
+  }
+}
+
 }  // namespace hydromech::netlists

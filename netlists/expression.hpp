@@ -17,4 +17,7 @@ using NameLookup = std::function<std::optional<core::Quantity>(const std::string
 /// message without location (the caller prefixes the JSON path).
 core::Quantity EvaluateExpression(const std::string& text, const NameLookup& lookup);
 
+/// A quantity string ("1 kN", "0.5") or else an expression over the names ("t_estop + 0.2 s").
+core::Quantity EvaluateQuantityOrExpression(const std::string& text, const NameLookup& lookup);
+
 }  // namespace hydromech::netlists

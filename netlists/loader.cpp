@@ -59,6 +59,20 @@ bool IsWord(const Json& v) {
   return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
+/// A text parameter's value: a word that is neither a quantity nor a parameter's name
+/// ("seal_friction": "tanh"; in a subcircuit, its default decides).
+bool IsTextValue(const Json& v, const Scope& scope) {
+  if (!IsWord(v)) return false;
+  const std::string& s = v.get_ref<const std::string&>();
+  if (scope.Find(s) || scope.FindText(s)) return false;
+  try {
+    core::ParseQuantity(s);
+    return false;
+  } catch (const InputError&) {
+    return true;
+  }
+}
+
 /// A quantity string ("145 bar") or an expression over parameters ("PS*0.82").
 core::Quantity EvaluateString(const std::string& s, const std::string& path, const Scope& scope) {
   try {
@@ -312,20 +326,6 @@ struct Builder {
                      " levels (" + shown + ")");
   }
 
-  /// A subcircuit parameter whose default is a word that is neither a quantity nor a
-  /// parameter's name ("friction_model": "stick-slip") is a text parameter.
-  static bool IsTextDefault(const Json& v, const Scope& scope) {
-    if (!IsWord(v)) return false;
-    const std::string& s = v.get_ref<const std::string&>();
-    if (scope.Find(s) || scope.FindText(s)) return false;
-    try {
-      core::ParseQuantity(s);
-      return false;
-    } catch (const InputError&) {
-      return true;
-    }
-  }
-
   void AddSubcircuit(const Json& def, const std::string& type, const Json& params, const std::string& cpath,
                      const std::string& full, const Scope& parent_scope, double count, const std::string& fluid) {
     EnterSubcircuit(type, cpath);
@@ -341,7 +341,7 @@ struct Builder {
         throw InputError(cpath + ".params." + pname + ": subcircuit " + type + " has no parameter '" + pname +
                          "' (it has:" + names + ")");
       }
-      if (IsTextDefault(defaults[pname], scope)) {
+      if (IsTextValue(defaults[pname], scope)) {
         const std::string text = ExpectString(pval, cpath + ".params." + pname, "a text (the default is one)");
         scope.SetText(pname, parent_scope.FindText(text).value_or(text));
         continue;
@@ -350,7 +350,7 @@ struct Builder {
     }
     for (const auto& [pname, pval] : defaults.items()) {
       if (params.contains(pname)) continue;
-      if (IsTextDefault(pval, scope)) {
+      if (IsTextValue(pval, scope)) {
         scope.SetText(pname, pval.get<std::string>());
         continue;
       }
@@ -655,14 +655,9 @@ Json ResolveExtends(Json root, const std::string& base_dir, std::vector<ExtendsL
 void LoadParameters(const Json& root, Scope& top) {
   const Json& params = OptionalObject(root, "parameters", "", "an object {name: value}");
   for (const auto& [name, value] : params.items()) {
-    // A word that is neither a quantity nor a parameter's name is a text parameter ("seal_friction": "tanh").
-    if (IsWord(value) && !top.Find(value.get<std::string>()) && !top.FindText(value.get<std::string>())) {
-      try {
-        core::ParseQuantity(value.get<std::string>());
-      } catch (const InputError&) {
-        top.SetText(name, value.get<std::string>());
-        continue;
-      }
+    if (IsTextValue(value, top)) {  // "seal_friction": "tanh"
+      top.SetText(name, value.get<std::string>());
+      continue;
     }
     top.Set(name, EvaluateValue(value, "parameters." + name, top));
   }

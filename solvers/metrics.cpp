@@ -39,21 +39,12 @@ class Names {
   std::map<std::string, core::Quantity> own_;
 };
 
-/// A quantity ("1 kN"), a number, or an expression over the names ("t_estop + 0.2").
-core::Quantity Evaluate(const std::string& text, const Names& names) {
-  try {
-    return core::ParseQuantity(text);
-  } catch (const core::InputError&) {
-    return netlists::EvaluateExpression(text, [&](const std::string& n) { return names.Find(n); });
-  }
-}
-
 /// The field's SI value, checked against a dimension (a bare number is SI of any dimension).
 double Field(const MetricSpec& m, const char* key, const std::string& text, const Names& names,
              const core::Dimension* dim) {
   core::Quantity q;
   try {
-    q = Evaluate(text, names);
+    q = netlists::EvaluateQuantityOrExpression(text, [&](const std::string& n) { return names.Find(n); });
   } catch (const core::InputError& e) {
     throw core::InputError(m.path + "." + key + ": " + e.what());
   }

@@ -63,12 +63,12 @@ std::string JsonNumber(double v) {
   return buf;
 }
 
-CsvTable ReadCsv(const std::string& path) {
+Series ReadCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw core::InputError("cannot read " + path + ": " + std::strerror(errno));
   std::string line;
   if (!std::getline(in, line)) throw core::InputError(path + ": empty file");
-  CsvTable csv;
+  Series csv;
   std::stringstream header(line);
   std::string cell;
   for (int k = 0; std::getline(header, cell, ','); ++k) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "solvers/metrics.hpp"  // Series
+
 namespace hydromech::solvers {
 
 class AtomicFile {
@@ -24,13 +26,8 @@ class AtomicFile {
 };
 
 /// Reads a result CSV as hydromech writes it (a header "time,name,...", then numbers)
-/// into times and columns; throws core::InputError naming the file and line.
-struct CsvTable {
-  std::vector<std::string> names;  // after "time"
-  std::vector<double> t;
-  std::vector<std::vector<double>> columns;
-};
-CsvTable ReadCsv(const std::string& path);
+/// into times and named columns; throws core::InputError naming the file and line.
+Series ReadCsv(const std::string& path);
 
 /// JSON text of a string (escaped) and of a number (null when not finite).
 std::string JsonString(const std::string& s);

@@ -28,15 +28,11 @@ std::string Format(double v) {
 double TimeOf(const std::string& text, const std::map<std::string, core::Quantity>& parameters,
               const std::string& path) {
   try {
-    core::Quantity q;
-    try {
-      q = core::ParseQuantity(text);
-    } catch (const core::InputError&) {
-      q = netlists::EvaluateExpression(text, [&](const std::string& n) -> std::optional<core::Quantity> {
-        const auto it = parameters.find(n);
-        return it == parameters.end() ? std::nullopt : std::optional(it->second);
-      });
-    }
+    const core::Quantity q =
+        netlists::EvaluateQuantityOrExpression(text, [&](const std::string& n) -> std::optional<core::Quantity> {
+          const auto it = parameters.find(n);
+          return it == parameters.end() ? std::nullopt : std::optional(it->second);
+        });
     return core::ToSi(q, core::ParseUnit("s"), text);
   } catch (const core::InputError& e) {
     throw core::InputError(path + ": " + e.what());

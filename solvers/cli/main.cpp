@@ -179,16 +179,6 @@ solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const sol
   return stats;
 }
 
-/// The result of an earlier run (report --from RESULT.csv) as a series.
-solvers::Series SeriesFromCsv(const std::string& path) {
-  solvers::CsvTable csv = solvers::ReadCsv(path);
-  solvers::Series s;
-  s.t = std::move(csv.t);
-  s.names = std::move(csv.names);
-  s.columns = std::move(csv.columns);
-  return s;
-}
-
 /// The metrics of a run, printed and written as <stem>.report.{json,md} + <stem>.png.
 int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solvers::Series& series,
            const std::string& csv_path, const std::string& solver_line) {
@@ -228,7 +218,7 @@ int Run(const std::vector<std::string>& args, bool report_command) {
     solvers::CheckMetrics(net.metrics, columns.names, net.parameters, opt.t0, opt.t_end);
     solvers::CheckReport(net.report, columns.names, net.parameters);
   }
-  if (!a.from_csv.empty()) return Report(a, net, SeriesFromCsv(a.from_csv), a.from_csv, "from an earlier run");
+  if (!a.from_csv.empty()) return Report(a, net, solvers::ReadCsv(a.from_csv), a.from_csv, "from an earlier run");
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
   solvers::Series series;
