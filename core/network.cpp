@@ -191,6 +191,7 @@ void Network::NameNodes() {
     const Domain dn = cn.declaration().ports[named.port].domain;
     var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
     var_owners_.push_back("node " + owners);
+    var_units_.push_back(IsPhysical(dn) ? AcrossUnit(dn) : "");
     const double out_nominal = IsPhysical(dn) ? std::nan("") : cn.OutputNominal(named.port);
     const bool given = std::isfinite(out_nominal) && out_nominal > 0.0;
     nominal_.push_back(given ? out_nominal : AcrossNominal(dn));
@@ -232,6 +233,7 @@ void Network::MapLocals() {
       m.weight.push_back(1.0);
       var_names_.push_back(c.name() + "." + v.name);
       var_owners_.push_back("component " + c.name());
+      var_units_.push_back(v.unit == "1" ? "1" : v.unit);
       nominal_.push_back(v.nominal);
       eq_names_.push_back(c.name() + ": equation of " + v.name);
     }
@@ -752,6 +754,57 @@ double Network::Evaluate(const Probe& probe, double t, const double* y, const do
     }
   }
   return 0.0;
+}
+
+namespace {
+std::string PerSecond(const std::string& unit) {
+  if (unit.empty()) return "1/s";
+  if (unit == "1") return "1/s";
+  return unit + "/s";
+}
+}  // namespace
+
+std::string Network::ProbeUnit(const Probe& probe) const {
+  switch (probe.kind) {
+    case Probe::kVariable: return var_units_[probe.index];
+    case Probe::kDerivative: return var_units_[probe.index].empty() ? "" : PerSecond(var_units_[probe.index]);
+    case Probe::kThrough: return ThroughUnit(instances_[probe.index].component->declaration().ports[probe.port].domain);
+  }
+  return "";
+}
+
+std::vector<Network::ProbeEntry> Network::ListProbes() const {
+  std::vector<ProbeEntry> out;
+  const auto derivative = [&](int j, const std::string& name, const std::string& doc) {
+    if (j >= 0 && differential_[j] != 0.0) {
+      out.push_back({"der(" + name + ")", ProbeUnit(Probe{Probe::kDerivative, j, -1}), "derivative", "d/dt of " + doc});
+    }
+  };
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    for (int p = 0; p < c.num_ports(); ++p) {
+      const PortDecl& pd = c.declaration().ports[p];
+      const int j = maps_[i].var[p];
+      if (j < 0) continue;  // an unconnected optional input
+      const std::string port = c.name() + "." + pd.name;
+      if (!IsPhysical(pd.domain)) {
+        out.push_back({port, "", "signal", pd.doc});
+        continue;
+      }
+      const std::string across = port + "." + AcrossName(pd.domain);
+      out.push_back({across, AcrossUnit(pd.domain), "across", "node " + var_names_[j] + ": " + pd.doc});
+      out.push_back({port + "." + ThroughName(pd.domain), ThroughUnit(pd.domain), "through",
+                     std::string(ThroughName(pd.domain)) + " into " + port});
+      derivative(j, across, across);
+    }
+    for (int k = 0; k < c.num_vars(); ++k) {
+      const VarDecl& v = c.vars()[k];
+      const int j = maps_[i].var[c.num_ports() + k];
+      out.push_back({c.name() + "." + v.name, var_units_[j], "internal", v.doc});
+      derivative(j, c.name() + "." + v.name, v.doc);
+    }
+  }
+  return out;
 }
 
 std::string Network::mode_name(int k) const {

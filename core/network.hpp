@@ -88,6 +88,17 @@ class Network {
   Probe FindProbe(const std::string& name, bool derivative = false) const;
   double Evaluate(const Probe& probe, double t, const double* y, const double* yp,
                   const Discrete* d = nullptr) const;
+  /// The SI unit of a probe's value: "Pa", "m^3/s", "m/s" for the derivative of a position;
+  /// "" for a signal (a signal's unit is what the netlist makes of it).
+  std::string ProbeUnit(const Probe& probe) const;
+  /// One name FindProbe accepts, with its SI unit ("" for a signal) and what it is.
+  struct ProbeEntry {
+    std::string name, unit, kind, doc;  // kind: "across", "through", "signal", "internal", "derivative"
+  };
+  /// Every probe name, instance by instance: each connected port's across value (or signal),
+  /// each physical port's through value, each internal variable, and "der(NAME)" of every
+  /// variable whose derivative enters the DAE.
+  std::vector<ProbeEntry> ListProbes() const;
 
   /// Sampled structure (see ProbeStructure): rows of each column where dF/dy or
   /// dF/dy' was nonzero, and whether a row depends on any y'.
@@ -142,7 +153,7 @@ class Network {
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
-  std::vector<std::string> var_names_, eq_names_, var_owners_;
+  std::vector<std::string> var_names_, eq_names_, var_owners_, var_units_;
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
   std::vector<int> signal_nodes_;

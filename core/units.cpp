@@ -419,6 +419,16 @@ double ToSi(const Quantity& q, const Unit& target, std::string_view original_tex
   throw InputError(message);
 }
 
+double DisplayScale(std::string_view display, std::string_view si) {
+  const Unit d = ParseUnit(display);
+  if (si.empty()) return d.scale;
+  Quantity one;
+  one.si = d.scale;
+  one.dim = d.dim;
+  one.has_unit = true;
+  return ToSi(one, ParseUnit(si), display);
+}
+
 std::string DescribeDimension(const Dimension& dim) {
   for (const NamedDimension& named : kNamedDimensions) {
     if (named.dim == dim) return std::string(named.description);

@@ -39,6 +39,12 @@ Quantity ParseQuantity(std::string_view text);
 /// difference of one in the rad exponent converts cycles to radians (Hz -> rad/s: x 2 pi).
 double ToSi(const Quantity& q, const Unit& target, std::string_view original_text = {});
 
+/// The SI value of one `display` unit for a value whose SI unit is `si` ("bar" for "Pa":
+/// 1e5); a value in SI divided by it reads in the display unit. `si` empty (a signal, whose
+/// unit the framework does not know): the display unit's own SI scale. Throws InputError
+/// on an unknown unit or a dimension mismatch.
+double DisplayScale(std::string_view display, std::string_view si);
+
 /// "pressure [Pa]", "volume flow [m^3/s]", "[kg m^-1 s^-2]" for a dimension without a common name.
 std::string DescribeDimension(const Dimension& dim);
 

@@ -15,7 +15,7 @@ $hm run netlists/brake_channel.json -o "$csv" --quiet "$@"
 bar() { awk "BEGIN{printf \"%.1f\", $1*1e-5}"; }
 rest=$(scripts/csv_metrics.sh at "$csv" p_supply 0.9)
 # Lowest supply pressure and largest servo flow during the first release (1..4 s).
-read -r pmin tmin qmax < <(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+read -r pmin tmin qmax < <(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { sub(/ \[.*\]$/, "", $i); c[$i] = i }; next }
   $1 >= 1 && $1 <= 4 { if (m == "" || $c["p_supply"] < m) { m = $c["p_supply"]; t = $1 }
                        if ($c["q_servo"] > q) q = $c["q_servo"] }
   END { print m, t, q }' "$csv")

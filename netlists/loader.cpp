@@ -772,7 +772,12 @@ std::vector<OutputSpec> LoadOutputs(const Json& root, const Scope& top, const co
     for (const std::string& v : network.variable_names()) outputs.push_back({v, v});
     return outputs;
   }
-  ExpectArray(*o, "outputs");
+  if (o->is_string() && o->get<std::string>() == "all") {
+    for (const std::string& v : network.variable_names()) outputs.push_back({v, v});
+    return outputs;
+  }
+  if (!o->is_array()) throw InputError("outputs: expected \"all\" or an array of output names");
+  if (o->empty()) throw InputError("outputs: empty (leave it out or write \"all\" for every unknown)");
   for (size_t i = 0; i < o->size(); ++i) {
     const Json& item = (*o)[i];
     const std::string op = Element("outputs", i);
@@ -781,12 +786,13 @@ std::vector<OutputSpec> LoadOutputs(const Json& root, const Scope& top, const co
     if (item.is_string()) {
       spec.name = spec.variable = item.get<std::string>();
     } else if (var != nullptr && var->is_string()) {
-      CheckKeys(item, op, {"name", "var", "scale", "doc"});
+      CheckKeys(item, op, {"name", "var", "scale", "unit", "doc"});
       spec.variable = var->get<std::string>();
       if (const Json* scale = Find(item, "scale")) spec.scale = RealValue(*scale, op + ".scale", top, "");
       spec.name = OptionalString(item, "name", op, spec.variable);
+      spec.unit = OptionalString(item, "unit", op, "");
     } else {
-      throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\", \"scale\": factor}");
+      throw InputError(op + ": expected \"instance.variable\" or {\"name\": alias, \"var\": \"instance.variable\", \"scale\": factor, \"unit\": \"bar\"}");
     }
     outputs.push_back(spec);
   }
@@ -818,6 +824,18 @@ core::Network::Probe ProbeOf(const std::string& var, const core::Network& networ
 }
 
 }  // namespace
+
+void ApplyDisplayUnit(OutputSpec& spec, const std::string& si_unit, const std::string& where) {
+  if (spec.unit.empty() || spec.unit == si_unit) {
+    spec.unit = si_unit;
+    return;
+  }
+  try {
+    spec.scale /= core::DisplayScale(spec.unit, si_unit);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + spec.variable + " is in " + (si_unit.empty() ? "?" : si_unit) + ": " + e.what());
+  }
+}
 
 core::Network::Probe FindOutputProbe(const core::Network& network, const std::string& name) {
   const auto [body, der] = SplitDerivative(name);
@@ -861,7 +879,10 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes));
   out.simulation = LoadSimulation(root, top);
   out.outputs = LoadOutputs(root, top, *out.network);
-  for (size_t i = 0; i < out.outputs.size(); ++i) out.probes.push_back(ProbeOf(out.outputs[i].variable, *out.network, b, i));
+  for (size_t i = 0; i < out.outputs.size(); ++i) {
+    out.probes.push_back(ProbeOf(out.outputs[i].variable, *out.network, b, i));
+    ApplyDisplayUnit(out.outputs[i], out.network->ProbeUnit(out.probes.back()), Element("outputs", i) + ".unit");
+  }
   out.parameters = top.values();
   out.metrics = LoadMetricSpecs(root);
   out.report = LoadReportSpec(root);

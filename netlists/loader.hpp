@@ -24,7 +24,8 @@ struct Override {
 struct OutputSpec {
   std::string name;      // column header (alias or the variable)
   std::string variable;  // what FindProbe resolves
-  double scale = 1.0;    // column = scale * value (a sign flip, or a unit for plotting)
+  double scale = 1.0;    // column = scale * value (SI): a sign flip, a count, 1 / the display unit
+  std::string unit;      // the column's unit: "unit" of the netlist (display) or the probe's SI unit
 };
 
 struct LoadedNetlist {
@@ -48,6 +49,11 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
 /// An output name as netlists and the CLI write it: a probe name (core::Network::FindProbe)
 /// or "der(NAME)", its time derivative. Throws core::InputError naming the unknown part.
 core::Network::Probe FindOutputProbe(const core::Network& network, const std::string& name);
+
+/// Converts the column to spec.unit (a display unit of the probe's SI unit `si_unit`: "bar"
+/// for "Pa") by dividing spec.scale; sets spec.unit to si_unit when none is given. Throws
+/// InputError naming `where` on a unit of another dimension.
+void ApplyDisplayUnit(OutputSpec& spec, const std::string& si_unit, const std::string& where);
 
 /// Parses "NAME=VALUE" of the CLI.
 Override ParseOverride(const std::string& arg);

@@ -12,7 +12,7 @@ set -euo pipefail
 cmd=$1 csv=$2
 shift 2
 col() {
-  head -1 "$csv" | tr ',' '\n' | grep -nx -- "$1" | cut -d: -f1 | grep . ||
+  head -1 "$csv" | sed 's/ \[[^],]*\]//g' | tr ',' '\n' | grep -nx -- "$1" | cut -d: -f1 | grep . ||
     { echo "csv_metrics: no column '$1' in $csv" >&2; exit 2; }
 }
 case $cmd in

@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
     *) cols+=("$1"); shift ;;
   esac
 done
-header=$(head -1 "$in")
+header=$(head -1 "$in" | sed 's/ \[[^],]*\]//g')  # names without their "[unit]"
 index_of() {
   local i=1
   IFS=, read -ra names <<<"$header"

@@ -138,6 +138,9 @@ double Reduce(const MetricSpec& m, const Series& s, const Names& names, std::str
     return kNaN;
   }
   std::vector<double> x = *column;
+  if (const double si = s.SiScale(m.of); si != 1.0) {
+    for (double& v : x) v *= si;
+  }
   for (int k = 0; k < m.derivative; ++k) x = Differentiate(s.t, x);
   if (m.kind != Kind::kCrossing) {
     for (double& v : x) v *= m.scale;  // a deceleration's max is the max of -dv/dt
@@ -220,6 +223,17 @@ void CheckSpec(const MetricSpec& m, const std::vector<std::string>& columns) {
 const std::vector<double>* Series::Find(const std::string& name) const {
   const auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? nullptr : &columns[static_cast<size_t>(it - names.begin())];
+}
+
+double Series::SiScale(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  const size_t k = static_cast<size_t>(it - names.begin());
+  if (it == names.end() || k >= units.size() || units[k].empty()) return 1.0;
+  try {
+    return core::ParseUnit(units[k]).scale;
+  } catch (const core::InputError&) {
+    return 1.0;  // a unit the reader does not know: taken as SI
+  }
 }
 
 const char* StatusName(MetricResult::Status s) {

@@ -41,7 +41,10 @@ struct Series {
   std::vector<double> t;
   std::vector<std::string> names;
   std::vector<std::vector<double>> columns;
+  std::vector<std::string> units;  // per column: its unit ("" unknown: a signal); empty vector: all SI
   const std::vector<double>* Find(const std::string& name) const;
+  /// The SI value of one unit of the column `name` (1e5 for a column in bar; 1 when SI or unknown).
+  double SiScale(const std::string& name) const;
 };
 
 struct MetricResult {

@@ -63,6 +63,12 @@ std::string JsonNumber(double v) {
   return buf;
 }
 
+std::pair<std::string, std::string> SplitHeaderCell(const std::string& cell) {
+  const size_t open = cell.rfind(" [");
+  if (open == std::string::npos || cell.empty() || cell.back() != ']') return {cell, ""};
+  return {cell.substr(0, open), cell.substr(open + 2, cell.size() - open - 3)};
+}
+
 Series ReadCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw core::InputError("cannot read " + path + ": " + std::strerror(errno));
@@ -72,8 +78,9 @@ Series ReadCsv(const std::string& path) {
   std::stringstream header(line);
   std::string cell;
   for (int k = 0; std::getline(header, cell, ','); ++k) {
-    if (k == 0 && cell != "time") throw core::InputError(path + ":1: the first column must be \"time\", got \"" + cell + "\"");
-    if (k > 0) csv.names.push_back(cell);
+    const auto [name, unit] = SplitHeaderCell(cell);
+    if (k == 0 && name != "time") throw core::InputError(path + ":1: the first column must be \"time\", got \"" + cell + "\"");
+    if (k > 0) csv.names.push_back(name), csv.units.push_back(unit);
   }
   csv.columns.assign(csv.names.size(), {});
   for (long row = 2; std::getline(in, line); ++row) {

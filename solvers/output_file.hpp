@@ -3,6 +3,7 @@
 // beside the target and renamed on Commit(); removed if never committed.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solvers/metrics.hpp"  // Series
@@ -25,9 +26,12 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
 };
 
-/// Reads a result CSV as hydromech writes it (a header "time,name,...", then numbers)
-/// into times and named columns; throws core::InputError naming the file and line.
+/// Reads a result CSV as hydromech writes it (a header "time [s],name [unit],...", then
+/// numbers) into times, named columns and their units; a header cell without "[unit]" has no
+/// unit. Throws core::InputError naming the file and line.
 Series ReadCsv(const std::string& path);
+/// "p_brake [Pa]" -> ("p_brake", "Pa"); "u" -> ("u", "").
+std::pair<std::string, std::string> SplitHeaderCell(const std::string& cell);
 
 /// JSON text of a string (escaped) and of a number (null when not finite).
 std::string JsonString(const std::string& s);

@@ -74,38 +74,53 @@ void WriteStatsJson(const std::string& path, const std::string& netlist, const s
   js.Commit();
 }
 
-/// The CSV's columns: the netlist's outputs, or the --output selection (aliases or variables).
+/// The result's columns: the netlist's outputs, or the --output selection (aliases or
+/// variables, each optionally NAME:UNIT in a display unit), each with its unit.
 struct Columns {
-  std::vector<std::string> names;
+  std::vector<std::string> names, units;
   std::vector<core::Network::Probe> probes;
   std::vector<double> scales;
-  void Add(const std::string& name, const core::Network::Probe& probe, double scale) {
-    names.push_back(name);
+  void Add(const netlists::OutputSpec& spec, const core::Network::Probe& probe) {
+    names.push_back(spec.name);
+    units.push_back(spec.unit);
     probes.push_back(probe);
-    scales.push_back(scale);
+    scales.push_back(spec.scale);
   }
 };
 
 Columns SelectColumns(const netlists::LoadedNetlist& net, const std::string& selection) {
   Columns c;
   if (selection.empty()) {
-    for (size_t i = 0; i < net.outputs.size(); ++i) c.Add(net.outputs[i].name, net.probes[i], net.outputs[i].scale);
+    for (size_t i = 0; i < net.outputs.size(); ++i) c.Add(net.outputs[i], net.probes[i]);
     return c;
   }
-  for (const std::string& want : SplitList(selection)) {
+  for (const std::string& item : SplitList(selection)) {
+    const size_t colon = item.rfind(':');
+    const std::string want = item.substr(0, colon);
+    const std::string unit = colon == std::string::npos ? "" : item.substr(colon + 1);
     const auto alias = std::find_if(net.outputs.begin(), net.outputs.end(), [&](const auto& o) { return o.name == want; });
-    if (alias != net.outputs.end()) {
-      const size_t i = static_cast<size_t>(alias - net.outputs.begin());
-      c.Add(want, net.probes[i], alias->scale);
-      continue;
-    }
     try {
-      c.Add(want, netlists::FindOutputProbe(*net.network, want), 1.0);
+      netlists::OutputSpec spec{want, want, 1.0, unit};
+      core::Network::Probe probe;
+      if (alias != net.outputs.end()) {
+        probe = net.probes[static_cast<size_t>(alias - net.outputs.begin())];
+        spec = *alias;
+        if (!unit.empty()) spec.scale *= core::DisplayScale(alias->unit, net.network->ProbeUnit(probe)), spec.unit = unit;
+      } else {
+        probe = netlists::FindOutputProbe(*net.network, want);
+      }
+      netlists::ApplyDisplayUnit(spec, net.network->ProbeUnit(probe), "--output " + item);
+      c.Add(spec, probe);
     } catch (const core::InputError& e) {
       throw core::InputError(std::string("--output: ") + e.what());
     }
   }
   return c;
+}
+
+/// "name [unit]": the result's header cell (docs/netlist-format.md, "Results"); no unit, no brackets.
+std::string HeaderCell(const std::string& name, const std::string& unit) {
+  return unit.empty() ? name : name + " [" + unit + "]";
 }
 
 std::string StatsLine(const solvers::SolverStats& s) {
@@ -140,11 +155,14 @@ solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const sol
                                    const Columns& columns, const std::string& out_path, bool quiet,
                                    solvers::Series* keep) {
   solvers::AtomicFile csv(out_path);
-  std::fprintf(csv.get(), "time");
-  for (const std::string& n : columns.names) std::fprintf(csv.get(), ",%s", n.c_str());
+  std::fprintf(csv.get(), "time [s]");
+  for (size_t k = 0; k < columns.names.size(); ++k) {
+    std::fprintf(csv.get(), ",%s", HeaderCell(columns.names[k], columns.units[k]).c_str());
+  }
   std::fprintf(csv.get(), "\n");
   if (keep) {
     keep->names = columns.names;
+    keep->units = columns.units;
     keep->columns.assign(columns.names.size(), {});
   }
   const core::Network& network = *net.network;

@@ -178,7 +178,7 @@ TEST(Cli, RunWritesCsvWithHeaderAndSetOverrides) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::string header;
   const auto rows = testing::ReadCsv(dir.path() + "/out.csv", &header);
-  EXPECT_EQ(header, "time,p");
+  EXPECT_EQ(header, "time [s],p [Pa]");
   ASSERT_EQ(rows.size(), 11u);
   EXPECT_NEAR(rows.back()[1], 20e5, 1e3);  // tau = 56 ms: charged to the overridden 20 bar
   EXPECT_TRUE(std::filesystem::exists(dir.path() + "/stats.json"));
@@ -238,13 +238,60 @@ TEST(Cli, OutputSelectionAndInitOverride) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::string header;
   auto rows = testing::ReadCsv(dir.path() + "/a.csv", &header);
-  EXPECT_EQ(header, "time,r.a.q,p");
+  EXPECT_EQ(header, "time [s],r.a.q [m^3/s],p [Pa]");
   EXPECT_EQ(rows.size(), 5u);
   EXPECT_NEAR(rows[0][1], 1e-11 * 10e5, 1e-12);  // given: p0 = 0, full flow at t = 0
   r = testing::RunCli("run t.json -o b.csv --init steady --quiet", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   rows = testing::ReadCsv(dir.path() + "/b.csv");
   EXPECT_NEAR(rows[0][1], 10e5, 1.0);  // steady: the volume starts at the source pressure
+}
+
+// Display units: the netlist's "unit" and --output NAME:UNIT convert the column and name it
+// in the header; a unit of another dimension is bad input naming where it was given.
+TEST(Cli, DisplayUnitsConvertTheColumnAndLabelTheHeader) {
+  testing::TempDir dir;
+  dir.Write("t.json", ChargeThroughRestriction(R"x("simulation": {"t_end": 0.1, "output_interval": 0.05, "init": "given"},
+      "outputs": [{"name": "p", "var": "vol.a.p", "unit": "bar"}, "r.a.q", "der(vol.a.p)"])x"));
+  auto r = testing::RunCli("run t.json -o a.csv --quiet", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  auto rows = testing::ReadCsv(dir.path() + "/a.csv", &header);
+  EXPECT_EQ(header, "time [s],p [bar],r.a.q [m^3/s],der(vol.a.p) [Pa/s]");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NEAR(rows[0][2], 1e-11 * 10e5, 1e-12);  // given: p0 = 0, full flow at t = 0
+  const double p_bar = rows.back()[1];
+  r = testing::RunCli("run t.json -o b.csv --quiet --output p:kPa,r.a.q:L/min,vol.a.p", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  rows = testing::ReadCsv(dir.path() + "/b.csv", &header);
+  EXPECT_EQ(header, "time [s],p [kPa],r.a.q [L/min],vol.a.p [Pa]");
+  EXPECT_NEAR(rows.back()[1], 100.0 * p_bar, 1e-6 * 100.0 * p_bar);
+  EXPECT_NEAR(rows.back()[3], 1e5 * p_bar, 1e-6 * 1e5 * p_bar);
+  EXPECT_NEAR(rows[0][2], 1e-11 * 10e5 * 60e3, 1e-6);
+  r = testing::RunCli("run t.json -o c.csv --quiet --output vol.a.p:mm", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--output vol.a.p:mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expected pressure"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/c.csv"));
+  dir.Write("u.json", ChargeThroughRestriction(R"("simulation": {"t_end": 0.1, "init": "given"},
+      "outputs": [{"name": "p", "var": "vol.a.p", "unit": "m"}])"));
+  r = testing::RunCli("run u.json -o c.csv --quiet", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("outputs[0].unit"), std::string::npos) << r.out;
+}
+
+TEST(Cli, OutputsAllListsEveryUnknownAndAnEmptyListIsBadInput) {
+  testing::TempDir dir;
+  dir.Write("all.json", ChargeThroughRestriction(R"("simulation": {"t_end": 0.1, "init": "given"}, "outputs": "all")"));
+  auto r = testing::RunCli("run all.json -o a.csv --quiet", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  testing::ReadCsv(dir.path() + "/a.csv", &header);
+  EXPECT_EQ(header, "time [s],src.a.p [Pa],r.b.p [Pa],src.q [m^3/s]");  // the nodes by their first port
+  dir.Write("none.json", ChargeThroughRestriction(R"("simulation": {"t_end": 0.1, "init": "given"}, "outputs": [])"));
+  r = testing::RunCli("run none.json -o b.csv --quiet", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("outputs: empty"), std::string::npos) << r.out;
 }
 
 }  // namespace
