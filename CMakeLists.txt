@@ -54,7 +54,8 @@ add_library(hydromech_netlists STATIC
   netlists/expression.cpp
   netlists/json_access.cpp
   netlists/loader.cpp
-  netlists/metric_specs.cpp)
+  netlists/metric_specs.cpp
+  netlists/result_columns.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
 file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "netlists/loader.hpp"
+#include "netlists/result_columns.hpp"
 #include "solvers/output_file.hpp"
 #include "solvers/transient.hpp"
 
@@ -21,7 +22,7 @@ solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const S
 
 /// A quantity argument in SI (`--t-end 250ms`, `--f-min 0.1Hz`); errors name the flag.
 double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit);
-std::vector<std::string> SplitList(const std::string& s);
+using netlists::SplitList;  // netlists/result_columns.hpp
 
 using solvers::JsonNumber;  // solvers/output_file.hpp
 using solvers::JsonString;

@@ -18,16 +18,6 @@ double ParseQuantityArgument(const std::string& flag, const std::string& text, c
   }
 }
 
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, SimulationFlags& flags) {
   const solvers::SimulationOption* o = solvers::FindSimulationFlag(args[i]);
   if (o == nullptr) return false;

@@ -20,6 +20,7 @@
 #include "core/units.hpp"
 #include "netlists/catalog.hpp"
 #include "netlists/loader.hpp"
+#include "netlists/result_columns.hpp"
 #include "solvers/cli/commands.hpp"
 #include "solvers/metrics.hpp"
 #include "solvers/output_file.hpp"
@@ -74,50 +75,6 @@ void WriteStatsJson(const std::string& path, const std::string& netlist, const s
   js.Commit();
 }
 
-/// The result's columns: the netlist's outputs, or the --output selection (aliases or
-/// variables, each optionally NAME:UNIT in a display unit), each with its unit.
-struct Columns {
-  std::vector<std::string> names, units;
-  std::vector<core::Network::Probe> probes;
-  std::vector<double> scales;
-  void Add(const netlists::OutputSpec& spec, const core::Network::Probe& probe) {
-    names.push_back(spec.name);
-    units.push_back(spec.unit);
-    probes.push_back(probe);
-    scales.push_back(spec.scale);
-  }
-};
-
-Columns SelectColumns(const netlists::LoadedNetlist& net, const std::string& selection) {
-  Columns c;
-  if (selection.empty()) {
-    for (size_t i = 0; i < net.outputs.size(); ++i) c.Add(net.outputs[i], net.probes[i]);
-    return c;
-  }
-  for (const std::string& item : SplitList(selection)) {
-    const size_t colon = item.rfind(':');
-    const std::string want = item.substr(0, colon);
-    const std::string unit = colon == std::string::npos ? "" : item.substr(colon + 1);
-    const auto alias = std::find_if(net.outputs.begin(), net.outputs.end(), [&](const auto& o) { return o.name == want; });
-    try {
-      netlists::OutputSpec spec{want, want, 1.0, unit};
-      core::Network::Probe probe;
-      if (alias != net.outputs.end()) {
-        probe = net.probes[static_cast<size_t>(alias - net.outputs.begin())];
-        spec = *alias;
-        if (!unit.empty()) spec.scale *= core::DisplayScale(alias->unit, net.network->ProbeUnit(probe)), spec.unit = unit;
-      } else {
-        probe = netlists::FindOutputProbe(*net.network, want);
-      }
-      netlists::ApplyDisplayUnit(spec, net.network->ProbeUnit(probe), "--output " + item);
-      c.Add(spec, probe);
-    } catch (const core::InputError& e) {
-      throw core::InputError(std::string("--output: ") + e.what());
-    }
-  }
-  return c;
-}
-
 /// "name [unit]": the result's header cell (docs/netlist-format.md, "Results"); no unit, no brackets.
 std::string HeaderCell(const std::string& name, const std::string& unit) {
   return unit.empty() ? name : name + " [" + unit + "]";
@@ -152,7 +109,7 @@ void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOpt
 /// Simulates into the CSV at out_path (written only when the run succeeds); keeps the
 /// columns in `keep` when given (for the report).
 solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
-                                   const Columns& columns, const std::string& out_path, bool quiet,
+                                   const netlists::ResultColumns& columns, const std::string& out_path, bool quiet,
                                    solvers::Series* keep) {
   solvers::AtomicFile csv(out_path);
   std::fprintf(csv.get(), "time [s]");
@@ -230,7 +187,7 @@ int Run(const std::vector<std::string>& args, bool report_command) {
   if (!a.from_csv.empty() && !a.report) throw core::InputError("--from: only with hydromech report or run --report");
   const netlists::LoadedNetlist net = netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry());
   const solvers::SimulationOptions opt = WithFlags(net.simulation, a.settings);
-  const Columns columns = SelectColumns(net, a.outputs);
+  const netlists::ResultColumns columns = netlists::SelectColumns(net, a.outputs);
   if (a.report) {
     if (net.metrics.empty()) throw core::InputError(a.netlist + ": no \"metrics\" to report (docs/report.md)");
     solvers::CheckMetrics(net.metrics, columns.names, net.parameters, opt.t0, opt.t_end);
