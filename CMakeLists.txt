@@ -41,6 +41,7 @@ add_library(hydromech_core STATIC
   core/component.cpp
   core/network.cpp
   core/reduction.cpp
+  core/suggest.cpp
   core/units.cpp)
 target_include_directories(hydromech_core PUBLIC ${CMAKE_SOURCE_DIR} ${KLU_INCLUDE_DIR})
 target_link_libraries(hydromech_core PUBLIC ${BTF_LIBRARY})

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/registry.hpp"
+#include "core/suggest.hpp"
 
 namespace hydromech::core {
 
@@ -306,9 +307,10 @@ Parameters BuildParameters(const Declaration& decl, const std::string& instance,
   const auto check_known = [&](const std::string& name) {
     if (known(name)) return;
     std::string names;
-    for (const ParamDecl& d : decl.params) names += " " + d.name;
-    throw InputError(path + ".params." + name + ": " + decl.type + " has no parameter '" + name +
-                     "' (it has:" + names + ")");
+    std::vector<std::string> candidates;
+    for (const ParamDecl& d : decl.params) names += " " + d.name, candidates.push_back(d.name);
+    throw InputError(path + ".params." + name + ": " + decl.type + " has no parameter '" + name + "'" +
+                     DidYouMean(name, candidates) + " (it has:" + names + ")");
   };
   for (const auto& [name, v] : given.reals) check_known(name);
   for (const auto& [name, v] : given.texts) check_known(name);

@@ -1,5 +1,7 @@
 #include "core/network.hpp"
 
+#include "core/suggest.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -705,7 +707,13 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
     if (first == std::string::npos) {
       throw InputError("output '" + name + "': expected instance.port, instance.port.<p|q|s|f|...> or instance.variable");
     }
-    throw InputError("output '" + name + "': no component instance named '" + name.substr(0, first) + "'");
+    std::vector<std::string> known;
+    for (const InstanceSpec& spec : instances_) known.push_back(spec.component->name());
+    throw InputError("output '" + name + "': no component instance named '" + name.substr(0, first) + "'" +
+                     [&] {  // a plain instance, else a dotted one inside a subcircuit
+                       const std::string plain = DidYouMean(name.substr(0, first), known);
+                       return plain.empty() ? DidYouMean(name.substr(0, name.rfind('.')), known) : plain;
+                     }());
   }
   const std::string inst_name = name.substr(0, dot);
   std::string rest = name.substr(dot + 1);
@@ -728,7 +736,8 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
     }
     throw InputError("output '" + name + "': port " + pd.name + " has '" + AcrossName(pd.domain) + "'" +
                      (IsPhysical(pd.domain) ? std::string(" and '") + ThroughName(pd.domain) + "'" : std::string()) +
-                     ", not '" + sub + "'");
+                     ", not '" + sub + "'" +
+                     DidYouMean(sub, {AcrossName(pd.domain), IsPhysical(pd.domain) ? ThroughName(pd.domain) : ""}));
   }
   for (int k = 0; k < c.num_vars(); ++k) {
     if (c.vars()[k].name == rest && sub.empty()) {
@@ -736,10 +745,11 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
     }
   }
   std::string known;
-  for (const PortDecl& pd : c.declaration().ports) known += " " + pd.name;
-  for (const VarDecl& v : c.vars()) known += " " + v.name;
+  std::vector<std::string> names;
+  for (const PortDecl& pd : c.declaration().ports) known += " " + pd.name, names.push_back(pd.name);
+  for (const VarDecl& v : c.vars()) known += " " + v.name, names.push_back(v.name);
   throw InputError("output '" + name + "': " + c.declaration().type + " '" + inst_name + "' has no port or variable '" +
-                   rest + "' (it has:" + known + ")");
+                   rest + "'" + DidYouMean(rest, names) + " (it has:" + known + ")");
 }
 
 double Network::Evaluate(const Probe& probe, double t, const double* y, const double* yp, const Discrete* d) const {

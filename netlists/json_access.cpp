@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/suggest.hpp"
 
 namespace hydromech::netlists {
 
@@ -169,7 +170,9 @@ void CheckKeys(const Json& obj, const std::string& path, const std::set<std::str
     if (allowed.count(key)) continue;
     std::string names;
     for (const std::string& a : allowed) names += " " + a;
-    throw InputError(Member(path, key) + ": unknown key (expected one of:" + names + ")");
+    throw InputError(Member(path, key) + ": unknown key" +
+                     core::DidYouMean(key, std::vector<std::string>(allowed.begin(), allowed.end())) +
+                     " (expected one of:" + names + ")");
   }
 }
 

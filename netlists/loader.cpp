@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/suggest.hpp"
 #include "core/units.hpp"
 #include "netlists/expression.hpp"
 #include "netlists/metric_specs.hpp"
@@ -248,7 +249,11 @@ struct Builder {
     }
     const core::Registry::Entry* entry = registry.Find(type);
     if (entry == nullptr) {
-      throw InputError(cpath + ".type: unknown component type \"" + type + "\" (hydromech components lists the types)");
+      std::vector<std::string> known;
+      for (const auto& [name, e] : registry.entries()) known.push_back(name);
+      for (const auto& [name, def] : subcircuits) known.push_back(name);
+      throw InputError(cpath + ".type: unknown component type \"" + type + "\"" + core::DidYouMean(type, known) +
+                       " (hydromech components lists the types)");
     }
     if (instances.size() >= kMaxInstances) {
       throw InputError(cpath + ": more than " + std::to_string(kMaxInstances) +
@@ -337,9 +342,10 @@ struct Builder {
     for (const auto& [pname, pval] : params.items()) {
       if (!defaults.contains(pname)) {
         std::string names;
-        for (const auto& [k, v] : defaults.items()) names += " " + k;
-        throw InputError(cpath + ".params." + pname + ": subcircuit " + type + " has no parameter '" + pname +
-                         "' (it has:" + names + ")");
+        std::vector<std::string> known;
+        for (const auto& [k, v] : defaults.items()) names += " " + k, known.push_back(k);
+        throw InputError(cpath + ".params." + pname + ": subcircuit " + type + " has no parameter '" + pname + "'" +
+                         core::DidYouMean(pname, known) + " (it has:" + names + ")");
       }
       if (IsTextValue(defaults[pname], scope)) {
         const std::string text = ExpectString(pval, cpath + ".params." + pname, "a text (the default is one)");
@@ -381,17 +387,20 @@ struct Builder {
     auto it = instance_index.find(inst);
     if (it == instance_index.end()) {
       std::string names;
-      for (const auto& [k, v] : instance_index) names += (names.empty() ? "" : ", ") + k;
-      throw InputError(path + ": no component named '" + inst + "' (components: " + names + ")");
+      std::vector<std::string> known;
+      for (const auto& [k, v] : instance_index) names += (names.empty() ? "" : ", ") + k, known.push_back(k);
+      throw InputError(path + ": no component named '" + inst + "'" + core::DidYouMean(inst, known) +
+                       " (components: " + names + ")");
     }
     const core::ComponentBase& c = *instances[it->second].component;
     for (int p = 0; p < c.num_ports(); ++p) {
       if (c.declaration().ports[p].name == port) return core::PortRef{it->second, p};
     }
     std::string names;
-    for (const core::PortDecl& pd : c.declaration().ports) names += " " + pd.name;
-    throw InputError(path + ": " + c.declaration().type + " '" + inst + "' has no port '" + port + "' (ports:" + names +
-                     ")");
+    std::vector<std::string> known;
+    for (const core::PortDecl& pd : c.declaration().ports) names += " " + pd.name, known.push_back(pd.name);
+    throw InputError(path + ": " + c.declaration().type + " '" + inst + "' has no port '" + port + "'" +
+                     core::DidYouMean(port, known) + " (ports:" + names + ")");
   }
 };
 
@@ -432,18 +441,25 @@ void ApplyOverrides(Json& root, const std::vector<Override>& overrides) {
     if (dot == std::string::npos) {
       if (params == nullptr || Find(*params, o.name) == nullptr) {
         std::string names;
+        std::vector<std::string> known;
         if (params != nullptr && params->is_object()) {
-          for (const auto& [k, v] : params->items()) names += " " + k;
+          for (const auto& [k, v] : params->items()) names += " " + k, known.push_back(k);
         }
-        throw InputError(where + ": the netlist has no parameter '" + o.name + "' (parameters:" + names +
-                         "; a component parameter is instance.name)");
+        throw InputError(where + ": the netlist has no parameter '" + o.name + "'" + core::DidYouMean(o.name, known) +
+                         " (parameters:" + names + "; a component parameter is instance.name)");
       }
       root["parameters"][o.name] = value;
       continue;
     }
     const std::string inst = o.name.substr(0, dot), param = o.name.substr(dot + 1);
     const Json* comps = Find(root, "components");
-    if (comps == nullptr || Find(*comps, inst) == nullptr) throw InputError(where + ": no component named '" + inst + "'");
+    if (comps == nullptr || Find(*comps, inst) == nullptr) {
+      std::vector<std::string> known;
+      if (comps != nullptr && comps->is_object()) {
+        for (const auto& [k, v] : comps->items()) known.push_back(k);
+      }
+      throw InputError(where + ": no component named '" + inst + "'" + core::DidYouMean(inst, known));
+    }
     Json& comp = root["components"][inst];
     ExpectObject(comp, where + ": components." + inst, "an object with \"type\"");
     if (param == "count") {

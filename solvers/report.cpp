@@ -1,5 +1,7 @@
 #include "solvers/report.hpp"
 
+#include "solvers/plot.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -80,38 +82,31 @@ void WriteJson(const ReportInput& in, const std::string& path) {
   f.Commit();
 }
 
-std::string GnuplotQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-/// The gnuplot script of the plots: one panel each, columns scaled to their display units.
-std::string PlotScript(const ReportInput& in, const std::string& png) {
+/// The figure of the report's plots: one panel each, columns in their display units.
+Figure ReportFigure(const ReportInput& in) {
   const ReportSpec& spec = *in.spec;
-  std::ostringstream g;
-  g << "set terminal pngcairo size 1000," << 60 + 260 * spec.plots.size() << " font 'sans,10' noenhanced\n"
-    << "set output " << GnuplotQuote(png) << "\nset datafile separator ','\nset grid\nset key left top\n"
-    << "set multiplot layout " << spec.plots.size() << ",1 title " << GnuplotQuote(spec.title.empty() ? in.name : spec.title)
-    << "\nset xlabel 'time [s]'\n";
+  Figure fig;
+  fig.title = spec.title.empty() ? in.name : spec.title;
+  fig.xlabel = "time [s]";
   for (size_t p = 0; p < spec.plots.size(); ++p) {
     const PlotSpec& plot = spec.plots[p];
     const std::string where = "report.plots[" + std::to_string(p) + "]";
-    const double from = plot.from.empty() ? in.series->t.front() : TimeOf(plot.from, *in.parameters, where + ".from");
-    const double to = plot.to.empty() ? in.series->t.back() : TimeOf(plot.to, *in.parameters, where + ".to");
-    g << "set title " << GnuplotQuote(plot.title) << "\nset xrange [" << from << ":" << to << "]\nplot ";
-    for (size_t k = 0; k < plot.y.size(); ++k) {
-      const auto& [column, unit] = plot.y[k];
+    Panel panel;
+    panel.title = plot.title;
+    panel.x_from = plot.from.empty() ? in.series->t.front() : TimeOf(plot.from, *in.parameters, where + ".from");
+    panel.x_to = plot.to.empty() ? in.series->t.back() : TimeOf(plot.to, *in.parameters, where + ".to");
+    std::vector<std::string> names;
+    for (const auto& [column, unit] : plot.y) {
       size_t index = 0;
       while (index < in.series->names.size() && in.series->names[index] != column) ++index;
-      const double scale = core::ParseUnit(unit).scale;
-      g << (k ? ", " : "") << GnuplotQuote(in.csv) << " using 1:($" << index + 2 << "/" << scale
-        << ") skip 1 with lines lw 1.5 title " << GnuplotQuote(column + " [" + unit + "]");
+      const double divide = core::ParseUnit(unit).scale / in.series->SiScale(column);
+      panel.curves.push_back({in.csv, 1, static_cast<int>(index) + 2, 1.0, divide, column + " [" + unit + "]"});
+      names.push_back(column);
     }
-    g << "\n";
+    panel.ylabel = plot.y.empty() ? "" : AxisLabel(names, plot.y.front().second);
+    fig.panels.push_back(panel);
   }
-  g << "unset multiplot\n";
-  return g.str();
+  return fig;
 }
 
 /// Runs gnuplot on the script; "" on success, else why not.
@@ -120,7 +115,7 @@ std::string Plot(const ReportInput& in, const std::string& stem) {
   const std::string script = stem + ".gp", png = stem + ".png";
   {
     AtomicFile f(script);
-    std::fputs(PlotScript(in, png).c_str(), f.get());
+    std::fputs(GnuplotScript(ReportFigure(in), png).c_str(), f.get());
     f.Commit();
   }
   const std::string cmd = "gnuplot " + GnuplotQuote(script) + " 2>/dev/null";

@@ -41,7 +41,12 @@ struct RunArguments {
   std::string from_csv;  // --from RESULT.csv: report on an earlier result
 };
 
-RunArguments ParseRunArguments(const std::vector<std::string>& args);
+RunArguments ParseRunArguments(const std::vector<std::string>& args, bool report = false);
+
+/// hydromech check / vars (solvers/cli/inspect_commands.cpp) and plot (plot_command.cpp).
+int Check(const std::vector<std::string>& args);
+int Vars(const std::vector<std::string>& args);
+int Plot(const std::vector<std::string>& args);
 
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);

@@ -21,8 +21,10 @@
 #include "core/units.hpp"
 #include "netlists/loader.hpp"
 #include "solvers/cli/commands.hpp"
+#include "solvers/cli/options.hpp"
 #include "solvers/linear_analysis.hpp"
 #include "solvers/output_file.hpp"
+#include "solvers/plot.hpp"
 
 namespace hydromech::cli {
 
@@ -31,6 +33,7 @@ namespace {
 struct LinearArguments {
   std::string netlist;
   std::string input, output;
+  std::string input_unit, output_unit;  // display units: --input u.y:% --output p:bar
   std::string at = "steady";
   std::string out_file;
   std::string plot, title;
@@ -42,59 +45,74 @@ struct LinearArguments {
   int max_pole_states = 3000;
 };
 
-LinearArguments ParseArguments(const std::string& command, const std::vector<std::string>& args) {
-  LinearArguments a;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
-      return args[++i];
-    };
-    if (TakeSimulationFlag(args, i, a.settings)) {
-      continue;
-    } else if (s == "--input") {
-      a.input = value();
-    } else if (s == "--output") {
-      a.output = value();
-    } else if (s == "--at") {
-      a.at = value();
-    } else if (s == "-o" || s == "--out") {
-      a.out_file = value();
-    } else if (s == "--set") {
-      a.overrides.push_back(netlists::ParseOverride(value()));
-    } else if (command == "freqresp" && s == "--f-min") {
-      a.f_min = ParseQuantityArgument(s, value(), "Hz");
-    } else if (command == "freqresp" && s == "--f-max") {
-      a.f_max = ParseQuantityArgument(s, value(), "Hz");
-    } else if (command == "freqresp" && s == "--frequencies") {
-      std::stringstream in(value());
-      std::string item;
-      while (std::getline(in, item, ',')) {
-        const double f = ParseQuantityArgument(s, item, "Hz");
-        if (!(f > 0.0)) throw core::InputError("--frequencies: " + item + " is not a positive frequency");
-        a.f_list.push_back(f);
-      }
-    } else if (command == "freqresp" && s == "--points") {
-      const double v = ParseQuantityArgument(s, value(), "1");
-      if (!(v >= 2.0) || v != std::floor(v) || v > 1e6) throw core::InputError("--points: expected a whole number >= 2");
-      a.points = static_cast<int>(v);
-    } else if (command == "freqresp" && s == "--plot") {
-      a.plot = value();
-    } else if (command == "freqresp" && s == "--title") {
-      a.title = value();
-    } else if (command == "linearize" && s == "--max-pole-states") {
-      const double v = ParseQuantityArgument(s, value(), "1");
-      if (!(v >= 0.0) || v != std::floor(v)) throw core::InputError("--max-pole-states: expected a whole number");
-      a.max_pole_states = static_cast<int>(v);
-    } else if (!s.empty() && s[0] == '-') {
-      throw core::InputError(command + ": unknown option " + s);
-    } else if (a.netlist.empty()) {
-      a.netlist = s;
-    } else {
-      throw core::InputError(command + ": unexpected argument " + s + " (one netlist)");
+int WholeNumber(const std::string& flag, const std::string& text, double min) {
+  const double v = ParseQuantityArgument(flag, text, "1");
+  if (!(v >= min) || v != std::floor(v) || v > 1e9) {
+    throw core::InputError(flag + ": expected a whole number >= " + std::to_string(static_cast<int>(min)));
+  }
+  return static_cast<int>(v);
+}
+
+const CommandSpec<LinearArguments>& LinearSpec(const std::string& command) {
+  using A = LinearArguments;
+  using O = CliOption<A>;
+  const std::vector<O> common = {
+      {{"--input"}, "NAME[:UNIT]", "a signal (u.y, or the signal input it drives) or an affine parameter (src.p)",
+       [](A& a, const std::string& v) { a.input = v; }},
+      {{"--output"}, "NAME[:UNIT]", "an output alias or a probe (hydromech vars)", [](A& a, const std::string& v) { a.output = v; }},
+      {{"--at"}, "steady|T", "the operating point: the steady state (default) or the state of a run at time T",
+       [](A& a, const std::string& v) { a.at = v; }},
+      {{"--set"}, "NAME=VALUE", "a netlist or component parameter, as for run; repeatable",
+       [](A& a, const std::string& v) { a.overrides.push_back(netlists::ParseOverride(v)); }},
+  };
+  std::vector<O> lin = common, fr = common;
+  lin.push_back({{"-o", "--out"}, "OUT.json", "the descriptor system and its poles (default stdout)",
+                 [](A& a, const std::string& v) { a.out_file = v; }});
+  lin.push_back({{"--max-pole-states"}, "N", "no poles above N states (default 3000)",
+                 [](A& a, const std::string& v) { a.max_pole_states = WholeNumber("--max-pole-states", v, 0); }});
+  fr.push_back({{"-o", "--out"}, "bode.csv", "the response: f, magnitude, dB, phase, real, imag (units in the header)",
+                [](A& a, const std::string& v) { a.out_file = v; }});
+  fr.push_back({{"--f-min"}, "F", "lowest frequency (0.1Hz)", [](A& a, const std::string& v) { a.f_min = ParseQuantityArgument("--f-min", v, "Hz"); }});
+  fr.push_back({{"--f-max"}, "F", "highest frequency", [](A& a, const std::string& v) { a.f_max = ParseQuantityArgument("--f-max", v, "Hz"); }});
+  fr.push_back({{"--points"}, "N", "log-spaced frequencies (default 400)",
+                [](A& a, const std::string& v) { a.points = WholeNumber("--points", v, 2); }});
+  fr.push_back({{"--frequencies"}, "F1,F2,...", "these frequencies instead", [](A& a, const std::string& v) {
+                  for (const std::string& item : SplitList(v)) {
+                    const double f = ParseQuantityArgument("--frequencies", item, "Hz");
+                    if (!(f > 0.0)) throw core::InputError("--frequencies: " + item + " is not a positive frequency");
+                    a.f_list.push_back(f);
+                  }
+                }});
+  fr.push_back({{"--plot"}, "bode.png", "magnitude and phase against log f (gnuplot)", [](A& a, const std::string& v) { a.plot = v; }});
+  fr.push_back({{"--title"}, "TEXT", "the plot's title", [](A& a, const std::string& v) { a.title = v; }});
+  static const CommandSpec<A> linearize{"linearize", "NETLIST --input NAME --output NAME [options]",
+                                        "the descriptor system E dx/dt = A x + B u, y = C x + C_dot dx/dt + D u at an "
+                                        "operating point, and its poles (docs/linear-analysis.md)",
+                                        lin, true, ""};
+  static const CommandSpec<A> freqresp{"freqresp", "NETLIST --input NAME[:UNIT] --output NAME[:UNIT] --f-min F --f-max F -o bode.csv",
+                                       "the frequency response of the linearised system; the magnitude is in the output's "
+                                       "unit per unit of the input (display units with NAME:UNIT, e.g. --output p:bar "
+                                       "--input u.y:%)",
+                                       fr, true, ""};
+  return command == "linearize" ? linearize : freqresp;
+}
+
+/// nullopt-like: false when --help was asked (printed).
+bool ParseArguments(const std::string& command, const std::vector<std::string>& args, LinearArguments& a) {
+  std::vector<std::string> positionals;
+  if (!ParseCommand(LinearSpec(command), args, a, positionals, &a.settings)) {
+    std::fputs(CommandHelp(LinearSpec(command)).c_str(), stdout);
+    return false;
+  }
+  if (positionals.size() > 1) throw core::InputError(command + ": unexpected argument " + positionals[1] + " (one netlist)");
+  if (!positionals.empty()) a.netlist = positionals[0];
+  if (a.netlist.empty()) throw core::InputError(command + ": missing NETLIST");
+  for (auto [name, unit] : {std::pair{&a.input, &a.input_unit}, std::pair{&a.output, &a.output_unit}}) {
+    if (const size_t colon = name->rfind(':'); colon != std::string::npos) {
+      *unit = name->substr(colon + 1);
+      *name = name->substr(0, colon);
     }
   }
-  if (a.netlist.empty()) throw core::InputError(command + ": missing NETLIST");
   if (a.input.empty()) throw core::InputError(command + ": missing --input NAME (a signal such as u.y, or src.p)");
   if (a.output.empty()) throw core::InputError(command + ": missing --output NAME (an output alias or a probe)");
   if (command == "freqresp") {
@@ -105,7 +123,7 @@ LinearArguments ParseArguments(const std::string& command, const std::vector<std
     }
     if (a.out_file.empty()) throw core::InputError("freqresp: missing -o bode.csv");
   }
-  return a;
+  return true;
 }
 
 /// The linearised system with one input and one output, as the CLI names them.
@@ -114,12 +132,15 @@ struct Model {
   solvers::DescriptorSystem sys;
   std::string input_kind;  // "signal" or "parameter"
   std::string operating_point;
+  std::string input_unit, output_unit;  // SI (input: a parameter's declared unit, "" for a signal)
+  core::Network::Probe output_probe{};
 };
 
 /// The output row: an alias of the netlist (with its scale) or a probe.
 struct OutputChoice {
   core::Network::Probe probe{};
   double scale = 1.0;
+  std::string unit;    // of the output row as scaled: the alias's unit or the probe's SI unit
   bool alias = false;  // a netlist output: the same probe in a reloaded netlist
 };
 
@@ -127,11 +148,12 @@ OutputChoice AddOutput(Model& m, const LinearArguments& a) {
   const core::Network& net = *m.net.network;
   OutputChoice o;
   for (size_t i = 0; i < m.net.outputs.size() && !o.alias; ++i) {
-    if (m.net.outputs[i].name == a.output) o = {m.net.probes[i], m.net.outputs[i].scale, true};
+    if (m.net.outputs[i].name == a.output) o = {m.net.probes[i], m.net.outputs[i].scale, m.net.outputs[i].unit, true};
   }
   if (!o.alias) {
     try {
       o.probe = netlists::FindOutputProbe(net, a.output);
+      o.unit = net.ProbeUnit(o.probe);
     } catch (const core::InputError& e) {
       throw core::InputError(std::string("--output: ") + e.what());
     }
@@ -214,6 +236,8 @@ Model Build(const LinearArguments& a) {
   for (const std::string& w : net.TerminationWarnings(y.data())) std::fprintf(stderr, "warning: %s\n", w.c_str());
   m.sys = solvers::Linearize(net, t, y, yp);
   const OutputChoice o = AddOutput(m, a);
+  m.output_unit = o.unit;
+  m.output_probe = o.probe;
   // Input: a signal, else a parameter entering affinely.
   std::vector<double> b;
   if (solvers::SignalInputColumn(net, a.input, m.sys, b)) {
@@ -221,6 +245,10 @@ Model Build(const LinearArguments& a) {
   } else {
     b = ParameterInputColumn(m, a, o, t, y, yp);
     m.input_kind = "parameter";
+    const size_t dot = a.input.rfind('.');
+    for (const core::ParamDecl& d : net.component(net.FindInstance(a.input.substr(0, dot))).declaration().params) {
+      if (d.name == a.input.substr(dot + 1)) m.input_unit = d.unit == "1" ? "" : d.unit;
+    }
   }
   m.sys.B.push_back(b);
   m.sys.input_names.push_back(a.input);
@@ -239,7 +267,8 @@ void WriteTriplets(std::FILE* f, const char* name, int rows, int cols,
 }  // namespace
 
 int Linearize(const std::vector<std::string>& args) {
-  const LinearArguments a = ParseArguments("linearize", args);
+  LinearArguments a;
+  if (!ParseArguments("linearize", args, a)) return 0;
   const Model m = Build(a);
   const solvers::DescriptorSystem& s = m.sys;
   const core::Network& net = *m.net.network;
@@ -303,17 +332,69 @@ int Linearize(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
+/// The gain's unit and its factor from SI: output per input, each in its display unit if given.
+struct GainUnit {
+  std::string text;     // "bar per 1 % of u.y", "Pa per unit of u.y"
+  double factor = 1.0;  // G(display) = factor G(SI)
+};
+
+GainUnit DisplayGain(const Model& m, const LinearArguments& a) {
+  GainUnit g;
+  std::string out = m.output_unit;
+  if (!a.output_unit.empty()) {
+    const std::string si = m.net.network->ProbeUnit(m.output_probe);
+    try {
+      g.factor /= core::DisplayScale(a.output_unit, si) / (out.empty() || out == si ? 1.0 : core::DisplayScale(out, si));
+    } catch (const core::InputError& e) {
+      throw core::InputError("--output " + a.output + ":" + a.output_unit + ": " + e.what());
+    }
+    out = a.output_unit;
+  }
+  std::string in = m.input_unit;
+  if (!a.input_unit.empty()) {
+    try {
+      g.factor *= core::DisplayScale(a.input_unit, m.input_unit);
+    } catch (const core::InputError& e) {
+      throw core::InputError("--input " + a.input + ":" + a.input_unit + ": " + e.what());
+    }
+    in = a.input_unit;
+  }
+  g.text = (out.empty() ? "unit of " + a.output : out) + " per " + (in.empty() ? "unit of " : "1 " + in + " of ") + a.input;
+  return g;
+}
+
+void PlotBode(const LinearArguments& a, const GainUnit& gain) {
+  solvers::Figure fig;
+  fig.title = a.title.empty() ? a.input + " -> " + a.output : a.title;
+  fig.xlabel = "f [Hz]";
+  fig.logx = true;
+  fig.panel_height = 360;
+  fig.panels.push_back({"", "magnitude [dB re 1 " + gain.text + "]", {{a.out_file, 1, 3, 1.0, 1.0, "magnitude"}}});
+  fig.panels.push_back({"", "phase [deg]", {{a.out_file, 1, 4, 1.0, 1.0, "phase"}}});
+  const std::string failed = solvers::DrawFigure(fig, a.plot);
+  if (!failed.empty()) throw core::SolverError("--plot: " + failed);
+  std::fprintf(stderr, "wrote %s\n", a.plot.c_str());
+}
+
+}  // namespace
+
 int FrequencyResponse(const std::vector<std::string>& args) {
-  const LinearArguments a = ParseArguments("freqresp", args);
+  LinearArguments a;
+  if (!ParseArguments("freqresp", args, a)) return 0;
   const Model m = Build(a);
+  const GainUnit gain = DisplayGain(m, a);
   const std::vector<double> f = a.f_list.empty() ? solvers::LogFrequencies(*a.f_min, *a.f_max, a.points) : a.f_list;
   const auto G = solvers::FrequencyResponse(m.sys, f);
   std::vector<solvers::Complex> g;
-  for (const auto& gf : G) g.push_back(gf[0][0]);
+  for (const auto& gf : G) g.push_back(gain.factor * gf[0][0]);
   const std::vector<double> phase = solvers::UnwrappedPhaseDeg(g);
   {
     solvers::AtomicFile csv(a.out_file);
-    std::fprintf(csv.get(), "f_Hz,magnitude,magnitude_dB,phase_deg,real,imag\n");
+    const std::string u = gain.text;
+    std::fprintf(csv.get(), "f_Hz [Hz],magnitude [%s],magnitude_dB [dB re 1 %s],phase_deg [deg],real [%s],imag [%s]\n",
+                 u.c_str(), u.c_str(), u.c_str(), u.c_str());
     for (size_t i = 0; i < f.size(); ++i) {
       const double mag = std::abs(g[i]);
       std::fprintf(csv.get(), "%.10g,%.12g,%.12g,%.10g,%.12g,%.12g\n", f[i], mag, 20.0 * std::log10(mag), phase[i],
@@ -324,25 +405,7 @@ int FrequencyResponse(const std::vector<std::string>& args) {
   std::fprintf(stderr, "%s: %s -> %s at %s, %d states, %zu frequencies %g..%g Hz; wrote %s\n", m.net.name.c_str(),
                a.input.c_str(), a.output.c_str(), m.operating_point.c_str(), m.sys.n, f.size(), f.front(), f.back(),
                a.out_file.c_str());
-  if (!a.plot.empty()) {
-    const std::string title = a.title.empty() ? a.input + " -> " + a.output : a.title;
-    std::string script;
-    script += "set terminal pngcairo size 1000,800 font 'sans,10' noenhanced\n";
-    script += "set output '" + a.plot + ".tmp'\n";
-    script += "set datafile separator ','\nset grid\nset logscale x\nset key off\n";
-    script += "set multiplot layout 2,1 title '" + title + "'\n";
-    script += "set ylabel 'magnitude [dB]'\nplot '" + a.out_file + "' every ::1 using 1:3 with lines lw 1.5\n";
-    script += "set ylabel 'phase [deg]'\nset xlabel 'f [Hz]'\nplot '" + a.out_file +
-              "' every ::1 using 1:4 with lines lw 1.5\n";
-    script += "unset multiplot\n";
-    std::FILE* gp = ::popen("gnuplot 2>&1", "w");
-    if (gp == nullptr) throw core::SolverError("--plot: cannot run gnuplot");
-    std::fputs(script.c_str(), gp);
-    const int status = ::pclose(gp);
-    if (status != 0) throw std::runtime_error("--plot: gnuplot failed (is gnuplot installed?)");
-    std::filesystem::rename(a.plot + ".tmp", a.plot);
-    std::fprintf(stderr, "wrote %s\n", a.plot.c_str());
-  }
+  if (!a.plot.empty()) PlotBode(a, gain);
   return 0;
 }
 

@@ -22,6 +22,8 @@
 #include "netlists/loader.hpp"
 #include "netlists/result_columns.hpp"
 #include "solvers/cli/commands.hpp"
+#include "solvers/cli/options.hpp"
+#include "core/suggest.hpp"
 #include "solvers/metrics.hpp"
 #include "solvers/output_file.hpp"
 #include "solvers/report.hpp"
@@ -29,25 +31,9 @@
 
 namespace hydromech::cli {
 
-namespace {
+const CommandSpec<RunArguments>& RunSpec(bool report);
 
-std::string Usage() {
-  return "usage:\n"
-         "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...] [--stats-json FILE]\n"
-         "                [--quiet] [SIMULATION FLAGS]\n"
-         "  hydromech report NETLIST [-o OUT.csv] [--from RESULT.csv] [--check] [--set NAME=VALUE]... [SIMULATION FLAGS]\n"
-         "                (or run --report): the netlist's \"metrics\" checked against their limits ->\n"
-         "                OUT.report.json, OUT.report.md, OUT.png; --from: of an earlier result, without simulating;\n"
-         "                --check: exit code 4 when a limit fails\n"
-         "  hydromech components [--json | --markdown]\n"
-         "  hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]\n"
-         "                [SIMULATION FLAGS]\n"
-         "  hydromech freqresp NETLIST --input NAME --output NAME --f-min F --f-max F [--points N] -o bode.csv\n"
-         "                [--frequencies F1,F2,...] [--plot bode.png] [--title T] [--at steady|T] [--set ...]\n"
-         "                [SIMULATION FLAGS]\n"
-         "simulation flags (over the netlist's \"simulation\" block; values in units, e.g. 250ms):\n" +
-         solvers::SimulationFlagsHelp() + "exit codes: 0 success, 2 bad input, 3 solver failure, 4 a limit failed (report --check)\n";
-}
+namespace {
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
   const std::pair<const char*, double> fields[] = {
@@ -178,10 +164,10 @@ int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solv
 }
 
 int Run(const std::vector<std::string>& args, bool report_command) {
-  RunArguments a = ParseRunArguments(args);
+  RunArguments a = ParseRunArguments(args, report_command);
   a.report |= report_command;
   if (a.help) {
-    std::fputs(Usage().c_str(), stdout);
+    std::fputs(CommandHelp(RunSpec(report_command)).c_str(), stdout);
     return 0;
   }
   if (!a.from_csv.empty() && !a.report) throw core::InputError("--from: only with hydromech report or run --report");
@@ -220,6 +206,9 @@ int Components(const std::vector<std::string>& args) {
     std::cout << netlists::CatalogJson(DefaultRegistry(), lib);
   } else if (args.size() == 1 && args[0] == "--markdown") {
     std::cout << netlists::CatalogMarkdown(DefaultRegistry(), lib);
+  } else if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << "usage: hydromech components [--json | --markdown]\n  every component type and library subcircuit: "
+                 "ports, parameters (SI units, defaults, bounds), docs\n";
   } else {
     throw core::InputError("components: unexpected argument " + args[0] + " (expected --json or --markdown)");
   }
@@ -228,44 +217,72 @@ int Components(const std::vector<std::string>& args) {
 
 }  // namespace
 
-RunArguments ParseRunArguments(const std::vector<std::string>& args) {
+const CommandSpec<RunArguments>& RunSpec(bool report) {
+  using A = RunArguments;
+  static const std::vector<CliOption<A>> options = {
+      {{"-o", "--out"}, "FILE", "the result file (default NETLIST's name .csv)", [](A& a, const std::string& v) { a.output_file = v; }},
+      {{"--set"}, "NAME=VALUE", "a netlist parameter (PS=150bar) or a component's (valve.x0=0.1mm); repeatable",
+       [](A& a, const std::string& v) { a.overrides.push_back(netlists::ParseOverride(v)); }},
+      {{"--output"}, "A,B:UNIT,...", "the columns: output aliases or probes (hydromech vars), each NAME or NAME:UNIT",
+       [](A& a, const std::string& v) {
+         if (v.empty()) throw core::InputError("--output: empty (name the columns, or leave --output out)");
+         a.outputs = v;
+       }},
+      {{"--stats-json"}, "FILE", "the solver statistics as JSON", [](A& a, const std::string& v) { a.stats_json = v; }},
+      {{"--report"}, "", "also the report of the netlist's \"metrics\" (docs/report.md)", [](A& a, const std::string&) { a.report = true; }},
+      {{"--check"}, "", "with the report: exit code 4 when a limit fails", [](A& a, const std::string&) { a.check = true; }},
+      {{"--from"}, "RESULT.csv", "the report of an earlier result, without simulating", [](A& a, const std::string& v) { a.from_csv = v; }},
+      {{"-q", "--quiet"}, "", "no progress and no statistics on stderr", [](A& a, const std::string&) { a.quiet = true; }},
+  };
+  static const CommandSpec<A> run{"run", "NETLIST [options]", "simulates the netlist and writes its outputs (CSV: name [unit] header)",
+                                  options, true, ""};
+  static const CommandSpec<A> rep{"report", "NETLIST [options]",
+                                  "the netlist's \"metrics\" checked against their limits -> OUT.report.json, OUT.report.md, OUT.png",
+                                  options, true, ""};
+  return report ? rep : run;
+}
+
+RunArguments ParseRunArguments(const std::vector<std::string>& args, bool report) {
   RunArguments a;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw core::InputError(s + ": expects a value");
-      return args[++i];
-    };
-    if (TakeSimulationFlag(args, i, a.settings)) {
-      continue;
-    } else if (s == "-h" || s == "--help") {
-      a.help = true;
-    } else if (s == "-o" || s == "--out") {
-      a.output_file = value();
-    } else if (s == "--set") {
-      a.overrides.push_back(netlists::ParseOverride(value()));
-    } else if (s == "--output") {
-      a.outputs = value();
-    } else if (s == "--stats-json") {
-      a.stats_json = value();
-    } else if (s == "--report") {
-      a.report = true;
-    } else if (s == "--check") {
-      a.check = true;
-    } else if (s == "--from") {
-      a.from_csv = value();
-    } else if (s == "--quiet" || s == "-q") {
-      a.quiet = true;
-    } else if (!s.empty() && s[0] == '-') {
-      throw core::InputError("unknown option " + s);
-    } else if (a.netlist.empty()) {
-      a.netlist = s;
-    } else {
-      throw core::InputError("unexpected argument " + s + " (one netlist per run)");
-    }
-  }
-  if (a.netlist.empty() && !a.help) throw core::InputError("run: missing NETLIST");
+  std::vector<std::string> positionals;
+  const CommandSpec<RunArguments>& spec = RunSpec(report);
+  a.help = !ParseCommand(spec, args, a, positionals, &a.settings);
+  if (a.help) return a;
+  if (positionals.empty()) throw core::InputError(spec.name + ": missing NETLIST (hydromech " + spec.name + " --help)");
+  if (positionals.size() > 1) throw core::InputError("unexpected argument " + positionals[1] + " (one netlist per run)");
+  a.netlist = positionals[0];
   return a;
+}
+
+/// The commands, in the order `hydromech --help` lists them.
+struct Command {
+  const char* name;
+  const char* synopsis;
+  int (*run)(const std::vector<std::string>&);
+};
+
+int RunCommand(const std::vector<std::string>& args) { return Run(args, false); }
+int ReportCommand(const std::vector<std::string>& args) { return Run(args, true); }
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {
+      {"run", "NETLIST [-o OUT.csv|.h5|.mat] [--set NAME=VALUE]... [--output a,b:bar,...] [SIMULATION FLAGS]", RunCommand},
+      {"report", "NETLIST [--from RESULT.csv] [--check] [run options]: the metrics against their limits", ReportCommand},
+      {"check", "NETLIST [--set ...]: load, structural and index checks, unknowns, warnings; no simulation", Check},
+      {"vars", "NETLIST [--set ...] [--json]: every output name with its unit and kind", Vars},
+      {"plot", "RESULT.csv... --y NAME[:UNIT][+NAME...] ... [--x NAME[:UNIT]] [-o OUT.png]: gnuplot PNG", Plot},
+      {"components", "[--json | --markdown]: every component type, its ports and parameters", Components},
+      {"linearize", "NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json]: E, A, B, C, D, poles", Linearize},
+      {"freqresp", "NETLIST --input NAME --output NAME[:UNIT] --f-min F --f-max F -o bode.csv [--plot bode.png]",
+       FrequencyResponse},
+  };
+  return commands;
+}
+
+std::string Usage() {
+  std::string out = "usage: hydromech COMMAND ... (hydromech COMMAND --help for its options)\n";
+  for (const Command& c : Commands()) out += std::string("  hydromech ") + c.name + " " + c.synopsis + "\n";
+  return out + "exit codes: 0 success, 2 bad input, 3 solver failure, 4 a limit failed (report --check), 1 internal error\n";
 }
 
 int Main(int argc, char** argv) {
@@ -276,12 +293,12 @@ int Main(int argc, char** argv) {
       return args.empty() ? 2 : 0;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (args[0] == "run") return Run(rest, false);
-    if (args[0] == "report") return Run(rest, true);
-    if (args[0] == "components") return Components(rest);
-    if (args[0] == "linearize") return Linearize(rest);
-    if (args[0] == "freqresp") return FrequencyResponse(rest);
-    throw core::InputError("unknown command " + args[0] + "\n" + Usage());
+    std::vector<std::string> names;
+    for (const Command& c : Commands()) {
+      if (args[0] == c.name) return c.run(rest);
+      names.push_back(c.name);
+    }
+    throw core::InputError("unknown command " + args[0] + core::DidYouMean(args[0], names) + "\n" + Usage());
   } catch (const core::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

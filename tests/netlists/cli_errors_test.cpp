@@ -48,7 +48,7 @@ std::vector<BadNetlist> Cases() {
                                    R"(["src.a", "r.a"], ["r.b", "vol.a"])"),
        "components.vol.params.V: missing required parameter"},
       {"unknown_port", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.c", "vol.a"])"),
-       "connections[1][0]: hydraulic.LaminarRestriction 'r' has no port 'c' (ports: a b)"},
+       "connections[1][0]: hydraulic.LaminarRestriction 'r' has no port 'c' (did you mean 'a' or 'b'?) (ports: a b)"},
       {"unknown_instance", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "volume.a"])"),
        "connections[1][1]: no component named 'volume'"},
       {"port_connected_twice", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"], ["vol.a", "r.a"])"),

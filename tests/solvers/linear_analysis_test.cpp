@@ -165,7 +165,8 @@ TEST(FreqrespCli, CsvAndPlotMatchTheClosedForm) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::string header;
   const auto rows = testing::ReadCsv(dir.path() + "/bode.csv", &header);
-  EXPECT_EQ(header, "f_Hz,magnitude,magnitude_dB,phase_deg,real,imag");
+  EXPECT_EQ(header, "f_Hz [Hz],magnitude [Pa per unit of u.y],magnitude_dB [dB re 1 Pa per unit of u.y],"
+                    "phase_deg [deg],real [Pa per unit of u.y],imag [Pa per unit of u.y]");
   ASSERT_EQ(rows.size(), 31u);
   EXPECT_DOUBLE_EQ(rows.front()[0], 0.1);
   EXPECT_DOUBLE_EQ(rows.back()[0], 100.0);
@@ -185,6 +186,28 @@ TEST(FreqrespCli, CsvAndPlotMatchTheClosedForm) {
   const auto q = testing::ReadCsv(dir.path() + "/q.csv");
   const Complex s(0.0, 2 * kPi);
   EXPECT_NEAR(q[0][4], (1e-11 * s * kTau / (1.0 + s * kTau)).real(), 1e-20);
+}
+
+// Display units: --output p:bar --input u.y:bar (a pressure set-point signal in Pa) gives
+// the same ratio; --output p:kPa per 1 Pa of signal is 1e-3 of it, the header says so.
+TEST(FreqrespCli, DisplayUnitsScaleTheGainAndNameIt) {
+  TempDir dir;
+  const std::string netlist = dir.Write("rc.json", Rc());
+  auto r = RunCli("freqresp " + netlist + " --input u.y:bar --output p:bar --frequencies 1 -o a.csv", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  auto rows = testing::ReadCsv(dir.path() + "/a.csv", &header);
+  const double want = std::abs(1.0 / (1.0 + Complex(0.0, 2 * kPi * kTau)));
+  EXPECT_NEAR(rows[0][1], want, 1e-9);
+  EXPECT_NE(header.find("magnitude_dB [dB re 1 bar per 1 bar of u.y]"), std::string::npos) << header;
+  r = RunCli("freqresp " + netlist + " --input u.y --output p:kPa --frequencies 1 -o b.csv", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  rows = testing::ReadCsv(dir.path() + "/b.csv", &header);
+  EXPECT_NEAR(rows[0][1], 1e-3 * want, 1e-12);
+  EXPECT_NE(header.find("magnitude [kPa per unit of u.y]"), std::string::npos) << header;
+  r = RunCli("freqresp " + netlist + " --input u.y --output p:mm --frequencies 1 -o c.csv", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--output p:mm"), std::string::npos) << r.out;
 }
 
 TEST(FreqrespCli, ASourceParameterAsInput) {
