@@ -21,8 +21,6 @@ read -r pmin tmin qmax < <(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { sub(/ \[
   END { print m, t, q }' "$csv")
 echo "supply at rest $(bar "$rest") bar; release at 1 s: supply dips to $(bar "$pmin") bar at ${tmin} s" \
   "(servo valve flow up to $(awk "BEGIN{printf \"%.1f\", $qmax*60000}") l/min, pump 12 l/min)"
-scripts/plot_csv.sh "$csv" "$out/$name.png" \
-  "Brake channel, normal operation: p_set, p_brake, p_supply [bar], x_piston [mm], u, q_servo, q_pump [l/min]" \
-  --multi --scale p_set=1e-5 --scale p_brake=1e-5 --scale p_supply=1e-5 --scale x_piston=1e3 \
-  --scale q_servo=60000 --scale q_pump=60000 p_brake p_supply x_piston u q_servo q_pump
+$hm plot "$csv" -o "$out/$name.png" --title "Brake channel, normal operation" \
+  --y p_brake:bar --y p_supply:bar --y x_piston:mm --y u --y q_servo:L/min --y q_pump:L/min
 echo "wrote $csv and $out/$name.png"

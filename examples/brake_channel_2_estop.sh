@@ -23,14 +23,10 @@ t_90=$(scripts/csv_metrics.sh when "$csv" F_clamp above "$(awk "BEGIN{print 0.9*
 awk -v a="$t_touch" -v b="$t_90" -v t0="$t0" -v f="$final" -v p="$p_final" 'BEGIN {
   printf "linings touch the disc %.0f ms after t0; 90 %% of the final clamping force after %.0f ms\n", (a - t0) * 1e3, (b - t0) * 1e3
   printf "final clamping force %.1f kN (all 8 caliper halves), brake pressure %.2f bar\n", f * 1e-3, p * 1e-5 }'
-scripts/plot_csv.sh "$csv" "$out/$name.png" \
-  "$title: p_brake, p_supply [bar], x_piston [mm], F_clamp [kN], q_9, q_10, q_8 [l/min], s_17" --multi \
-  --scale p_brake=1e-5 --scale p_supply=1e-5 --scale x_piston=1e3 --scale F_clamp=1e-3 \
-  --scale q_9=60000 --scale q_10=60000 --scale q_8=60000 p_brake p_supply x_piston F_clamp q_9 q_10 q_8 s_17
+$hm plot "$csv" -o "$out/$name.png" --title "$title" --y p_brake:bar --y p_supply:bar --y x_piston:mm \
+  --y F_clamp:kN --y q_9:L/min --y q_10:L/min --y q_8:L/min --y s_17
 # The first second after t0, where the application happens.
 awk -F, -v t0="$t0" 'NR == 1 || ($1 >= t0 - 0.05 && $1 <= t0 + 0.8)' "$csv" >"$out/${name}_zoom.csv"
-scripts/plot_csv.sh "$out/${name}_zoom.csv" "$out/${name}_zoom.png" \
-  "$title, t0 = $t0 s: p_brake [bar], x_piston [mm], F_clamp [kN], q_9, q_10 [l/min], s_14, s_17" --multi \
-  --scale p_brake=1e-5 --scale x_piston=1e3 --scale F_clamp=1e-3 --scale q_9=60000 --scale q_10=60000 \
-  p_brake x_piston F_clamp q_9 q_10 s_14 s_17
+$hm plot "$out/${name}_zoom.csv" -o "$out/${name}_zoom.png" --title "$title, t0 = $t0 s" --y p_brake:bar \
+  --y x_piston:mm --y F_clamp:kN --y q_9:L/min --y q_10:L/min --y s_14 --y s_17
 echo "wrote $csv, $out/$name.png and $out/${name}_zoom.png"

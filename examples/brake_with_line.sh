@@ -37,7 +37,7 @@ set grid
 set logscale x
 set key left bottom
 set multiplot layout 2,1 title 'Reduced brake system, u -> p_brake at u = 0.02 (p = 72.5 bar): 25 m, 20 mm line (ModalLine, N = 8, QP)'
-set ylabel 'magnitude [dB Pa]'
+set ylabel 'magnitude [dB re 1 Pa per unit of u.y]'
 plot '$out/bode_with_line.csv' every ::1 using 1:3 with lines lw 2 title 'with the line', \
      '$out/bode_without_line.csv' every ::1 using 1:3 with lines lw 1.5 dt 2 title 'without the line (V0 = 4.44 L)', \
      '$out/bode_line_as_volume.csv' every ::1 using 1:3 with lines lw 2 dt 3 title 'line as a volume (V0 + A L = 12.29 L)'

@@ -66,16 +66,13 @@ if [ -f "$s" ] && [ -f "$f" ]; then
       printf "%.1f-%.1f bar: max |x_full - x_simplified| %.1f um (at %.1f bar), |x_rod - x_simplified| %.1f um (at %.1f bar)\n", pt - 1, prf + 1, mx["xm"] * 1e6, at["xm"], mx["rm"] * 1e6, at["rm"]
       printf "above %.1f bar: max |x_full - x_simplified| %.1f um (at %.1f bar), |x_rod - x_simplified| %.1f um (at %.1f bar)\n", prf + 1, mx["xa"] * 1e6, at["xa"], mx["ra"] * 1e6, at["ra"]
     }' "$m"
-  scripts/plot_csv.sh "$m" "$out/full_caliper_static.png" \
-    "Static characteristic 20-145-20 bar: shoe position [mm] against p_brake [bar], simplified (3.144) and 5-mass caliper (fig. 3.34)" \
-    --x p_brake --scale p_brake=1e-5 --scale x_simplified=1e3 --scale x_full=1e3 --scale x_rod_full=1e3 \
-    x_simplified x_full x_rod_full
+  $hm plot "$m" -o "$out/full_caliper_static.png" \
+    --title "Static characteristic 20-145-20 bar, simplified (3.144) and 5-mass caliper (fig. 3.34)" \
+    --x p_brake:bar --y x_simplified:mm+x_full:mm+x_rod_full:mm
   z=$out/full_caliper_static_release.csv
   awk -F, 'NR == 1 || ($1 <= 60 && $2 >= 95e5 && $2 <= 115e5)' "$m" >"$z"
-  scripts/plot_csv.sh "$z" "$out/full_caliper_static_release.png" \
-    "Around the release pressure (up-ramp): positions [mm] against p_brake [bar]" \
-    --x p_brake --scale p_brake=1e-5 --scale x_simplified=1e3 --scale x_full=1e3 --scale x_rod_full=1e3 \
-    --scale x_unit=1e3 x_simplified x_full x_rod_full x_unit
+  $hm plot "$z" -o "$out/full_caliper_static_release.png" --title "Around the release pressure (up-ramp)" \
+    --x p_brake:bar --y x_simplified:mm+x_full:mm+x_rod_full:mm+x_unit:mm
 fi
 
 # 2. Release/apply steps.
@@ -102,11 +99,8 @@ if [ -f "$s" ] && [ -f "$f" ]; then
       "$touch" "$(echo "$fin" | awk '{print $1 * 1e-3}')" \
       "$f90" "$(echo "$p24" | awk '{print $1 * 1e-5}')"
   done
-  scripts/plot_csv.sh "$m" "$out/full_caliper_step.png" \
-    "Release/apply steps: p_brake [bar], shoe position [mm], clamping force [kN], simplified and 5-mass caliper" --multi \
-    --scale p_simplified=1e-5 --scale p_full=1e-5 --scale x_simplified=1e3 --scale x_full=1e3 \
-    --scale x_rod_full=1e3 --scale F_simplified=1e-3 --scale F_full=1e-3 \
-    p_simplified+p_full x_simplified+x_full+x_rod_full F_simplified+F_full
+  $hm plot "$m" -o "$out/full_caliper_step.png" --title "Release/apply steps, simplified and 5-mass caliper" \
+    --y p_simplified:bar+p_full:bar --y x_simplified:mm+x_full:mm+x_rod_full:mm --y F_simplified:kN+F_full:kN
 fi
 echo "wrote $out/full_caliper_*"
 [ $failed = 0 ] || exit 3

@@ -10,7 +10,6 @@ mkdir -p "$out"
 hm=${HYDROMECH:-build/bin/hydromech}
 name=scenario1_open_loop_steps
 $hm run netlists/reduced_brake_system.json -o "$out/$name.csv" --stats-json "$out/$name.stats.json"
-scripts/plot_csv.sh "$out/$name.csv" "$out/$name.png" \
-  "Reduced brake system, open-loop steps: u, p_brake [bar], x_piston [mm], F_clamp [kN]" --multi \
-  --scale p_brake=1e-5 --scale x_piston=1e3 --scale F_clamp=1e-3 u p_brake x_piston F_clamp
+$hm plot "$out/$name.csv" -o "$out/$name.png" --title "Reduced brake system, open-loop steps" \
+  --y u --y p_brake:bar --y x_piston:mm --y F_clamp:kN
 echo "wrote $out/$name.csv and $out/$name.png"

@@ -17,7 +17,7 @@ for w in sine triangle square; do
   for a in "$@"; do sets+=(--set "$a"); done
   $hm run examples/cyclic_$w.json -o "$out/$name.csv" --quiet "${sets[@]}"
   lag=$(scripts/csv_metrics.sh phase "$out/$name.csv" u p_brake "$f" 4)
-  scripts/plot_csv.sh "$out/$name.csv" "$out/$name.png" \
-    "Scenario 2, $w input at $f Hz: p_brake lags u by $lag deg" --multi --scale p_brake=1e-5 u p_brake q_valve
+  $hm plot "$out/$name.csv" -o "$out/$name.png" --title "Scenario 2, $w input at $f Hz: p_brake lags u by $lag deg" \
+    --y u --y p_brake:bar --y q_valve:L/min
   echo "$w: phase lag of p_brake behind u at $f Hz = $lag deg  ($out/$name.csv, $out/$name.png)"
 done

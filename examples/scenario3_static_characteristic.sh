@@ -22,7 +22,6 @@ for case in "nofriction 0" "friction $wr"; do
 done
 paste -d, "$out/scenario3_static_nofriction.csv" <(cut -d, -f2,3 "$out/scenario3_static_friction.csv" |
   sed '1s/.*/p_friction,x_friction/') > "$out/scenario3_static_both.csv"
-scripts/plot_csv.sh "$out/scenario3_static_both.csv" "$out/scenario3_static_characteristic.png" \
-  "Static characteristic: x_piston [mm] against p_brake [bar], without and with disc-spring friction" \
-  --x p_brake --scale p_brake=1e-5 --scale x_piston=1e3 --scale x_friction=1e3 x_piston x_friction
+$hm plot "$out/scenario3_static_both.csv" -o "$out/scenario3_static_characteristic.png" \
+  --title "Static characteristic without and with disc-spring friction" --x p_brake:bar --y x_piston:mm+x_friction:mm
 echo "wrote $out/scenario3_static_*.csv and $out/scenario3_static_characteristic.png"

@@ -15,7 +15,6 @@ for s in "1 6 0 6e6" "6 11 6e6 10e6" "11 16 10e6 2e6"; do
   printf 'step at %4s s, %3.0f -> %3.0f bar: rise time %s s, overshoot %s %%\n' "$1" \
     "$(awk "BEGIN{print $3*1e-5}")" "$(awk "BEGIN{print $4*1e-5}")" "$rise" "$over"
 done
-scripts/plot_csv.sh "$out/$name.csv" "$out/$name.png" \
-  "Scenario 4, PI pressure control: p_set, p_brake [bar], u, x_piston [mm]" --multi \
-  --scale p_set=1e-5 --scale p_brake=1e-5 --scale x_piston=1e3 p_brake u x_piston
+$hm plot "$out/$name.csv" -o "$out/$name.png" --title "Scenario 4, PI pressure control" \
+  --y p_brake:bar --y u --y x_piston:mm
 echo "wrote $out/$name.csv and $out/$name.png"

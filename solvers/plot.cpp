@@ -32,7 +32,7 @@ std::string GnuplotScript(const Figure& f, const std::string& png) {
     << "set xlabel " << GnuplotQuote(f.xlabel) << "\n";
   for (const Panel& p : f.panels) {
     g << "set title " << GnuplotQuote(p.title) << "\nset ylabel " << GnuplotQuote(p.ylabel) << "\n"
-      << (p.logy ? "set logscale y\n" : "unset logscale y\n");
+      << (p.logy ? "set logscale y\n" : "unset logscale y\n") << (p.curves.size() > 1 ? "set key left top\n" : "unset key\n");
     const bool own = p.x_from < p.x_to;
     if (own || f.x_from < f.x_to) {
       g << "set xrange [" << (own ? p.x_from : f.x_from) << ":" << (own ? p.x_to : f.x_to) << "]\n";
