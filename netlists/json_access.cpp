@@ -1,5 +1,7 @@
 #include "netlists/json_access.hpp"
 
+#include <cmath>
+#include <unordered_set>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -83,33 +85,59 @@ void CheckConnectionList(const Json& conns, const std::string& path) {
 
 namespace {
 
-/// Where the parser is: the open arrays and objects, their current key or element index.
-class PathTracker {
+/// Builds the document from the parser's events (nlohmann's SAX interface) in linear time:
+/// a member is appended to its object (ordered_map's own insertion looks for the key first,
+/// which made an object of n members cost n^2: 70 % of loading a 50 000-node netlist), a
+/// repeated key is bad input, and the path of the value being parsed is known for errors.
+class DomBuilder {
  public:
-  explicit PathTracker(const std::string& source) : source_(source) {}
+  explicit DomBuilder(const std::string& source) : source_(source) {}
+  Json& root() { return root_; }
 
-  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start:
-        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
-          throw InputError(source_ + ": " + Path() + ": arrays and objects nested deeper than " +
-                           std::to_string(kMaxJsonDepth) + " levels");
-        }
-        frames_.push_back({event == Json::parse_event_t::array_start, "", 0});
-        break;
-      case Json::parse_event_t::key: frames_.back().key = parsed.get<std::string>(); break;
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        frames_.pop_back();
-        Next();
-        break;
-      case Json::parse_event_t::value: Next(); break;
+  bool null() { return Put(Json(nullptr)); }
+  bool boolean(bool v) { return Put(Json(v)); }
+  bool number_integer(Json::number_integer_t v) { return Put(Json(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return Put(Json(v)); }
+  bool number_float(Json::number_float_t v, const std::string& text) {
+    if (!std::isfinite(v)) {
+      throw InputError(source_ + ": " + Path() + ": number overflow parsing '" + text +
+                       "' (a number must be finite, at most about 1.8e308)");
     }
+    return Put(Json(v));
+  }
+  bool string(std::string& v) { return Put(Json(std::move(v))); }
+  bool binary(Json::binary_t&) { throw InputError(source_ + ": " + Path() + ": binary values are not JSON"); }
+  bool start_object(std::size_t) { return Open(Json(Json::value_t::object), false); }
+  bool start_array(std::size_t) { return Open(Json(Json::value_t::array), true); }
+  bool end_object() { return Close(); }
+  bool end_array() { return Close(); }
+  bool key(std::string& k) {
+    const bool repeated = !frames_.back().keys.insert(k).second;
+    frames_.back().key = std::move(k);
+    if (repeated) throw InputError(source_ + ": " + Path() + ": the key appears twice in its object");
     return true;
   }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    std::string what = e.what();
+    if (e.id == 406) {  // "[json.exception.out_of_range.406] number overflow parsing '1e999'": the path is known
+      throw InputError(source_ + ": " + Path() + ": " + what.substr(what.find("] ") + 2) +
+                       " (a number must be finite, at most about 1.8e308)");
+    }
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < position && i < text_->size(); ++i) {
+      if ((*text_)[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    if (const std::size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    throw InputError(source_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " + what);
+  }
+  void set_text(const std::string& text) { text_ = &text; }
 
-  /// The JSON path of the value being parsed ("" at the top).
+  /// The JSON path of the value being parsed ("(top level)" at the top).
   std::string Path() const {
     std::string p;
     for (const Frame& f : frames_) p = f.array ? Element(p, f.count) : Member(p, f.key);
@@ -118,14 +146,51 @@ class PathTracker {
 
  private:
   struct Frame {
+    Json* value;
     bool array;
     std::string key;
-    std::size_t count;
+    std::size_t count = 0;
+    std::unordered_set<std::string> keys;
   };
-  void Next() {
+  /// Appends v to the open array or object (or makes it the document); returns where it went.
+  Json* Place(Json&& v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& f = frames_.back();
+    if (f.array) {
+      auto& a = f.value->get_ref<Json::array_t&>();
+      a.push_back(std::move(v));
+      return &a.back();
+    }
+    auto& o = f.value->get_ref<Json::object_t&>();
+    o.emplace_back(f.key, std::move(v));  // the vector's own: no search (keys are checked in key())
+    return &o.back().second;
+  }
+  /// A scalar: placed, and the array's index moves on.
+  bool Put(Json&& v) {
+    Place(std::move(v));
     if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+    return true;
+  }
+  bool Open(Json&& v, bool array) {
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      throw InputError(source_ + ": " + Path() + ": arrays and objects nested deeper than " +
+                       std::to_string(kMaxJsonDepth) + " levels");
+    }
+    Json* placed = Place(std::move(v));  // the parent's index moves on when it closes
+    frames_.push_back({placed, array, "", 0, {}});
+    return true;
+  }
+  bool Close() {
+    frames_.pop_back();
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+    return true;
   }
   const std::string& source_;
+  const std::string* text_ = nullptr;
+  Json root_;
   std::vector<Frame> frames_;
 };
 
@@ -138,31 +203,14 @@ std::string WithoutPrefix(const std::string& what) {
 }  // namespace
 
 Json ParseJson(const std::string& text, const std::string& source) {
-  PathTracker tracker(source);
+  DomBuilder builder(source);
+  builder.set_text(text);
   try {
-    return Json::parse(
-        text, [&](int d, Json::parse_event_t e, Json& j) { return tracker(d, e, j); }, true,
-        /*ignore_comments=*/true);
-  } catch (const Json::parse_error& e) {
-    std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
-    std::string what = e.what();
-    if (const std::size_t p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON: " + what);
-  } catch (const Json::out_of_range& e) {
-    // A number beyond the range of double (1e999): nlohmann reports no position.
-    throw InputError(source + ": " + tracker.Path() + ": " + WithoutPrefix(e.what()) +
-                     " (a number must be finite, at most about 1.8e308)");
+    Json::sax_parse(text, &builder, nlohmann::detail::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);
   } catch (const Json::exception& e) {
     throw InputError(source + ": malformed JSON: " + WithoutPrefix(e.what()));
   }
+  return std::move(builder.root());
 }
 
 void CheckKeys(const Json& obj, const std::string& path, const std::set<std::string>& allowed) {

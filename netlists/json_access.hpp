@@ -19,7 +19,7 @@ inline constexpr int kMaxJsonDepth = 128;          // nested arrays and objects 
 inline constexpr int kMaxSubcircuitDepth = 16;     // a subcircuit instantiating a subcircuit ...
 inline constexpr int kMaxExtendsDepth = 8;         // a netlist extending a netlist ...
 inline constexpr double kMaxCount = 1e6;           // "count" of an instance, and of nested counts together
-inline constexpr std::size_t kMaxInstances = 100000;  // component instances after flattening
+inline constexpr std::size_t kMaxInstances = 1000000;  // component instances after flattening
 
 /// "components" + "fcv8" -> "components.fcv8"; "" + "name" -> "name".
 std::string Member(const std::string& path, const std::string& key);
