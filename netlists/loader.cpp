@@ -875,6 +875,10 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
                               const core::Registry& registry, const std::string& base_dir) {
   Json root = ParseJson(text, source);
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
+  if (root.contains("ports")) {
+    throw InputError(source + ": ports: this is a subcircuit definition, not a netlist: name the file in a netlist's "
+                              "\"subcircuits\" and give a component that type (docs/netlist-format.md)");
+  }
   CheckKeys(root, "", {"name", "description", "version", "extends", "disconnect", "parameters", "fluids",
                        "subcircuits", "components", "connections", "simulation", "outputs", "notes", "metrics",
                        "report"});
