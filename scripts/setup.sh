@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hydromech needs (only those missing) and
-# configures + builds it in ./build. Safe to run again: it does nothing that is done.
+# configures + builds it in ./build (all targets, or the targets given: setup.sh hydromech). Safe to run again: it does nothing that is done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -21,4 +21,7 @@ fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$jobs"
+# Targets given (scripts/run-main.sh: hydromech): only those; else everything (tests, benchmarks).
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build -j"$jobs" "${targets[@]}"
