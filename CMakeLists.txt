@@ -56,7 +56,8 @@ add_library(hydromech_netlists STATIC
   netlists/json_access.cpp
   netlists/loader.cpp
   netlists/metric_specs.cpp
-  netlists/result_columns.cpp)
+  netlists/result_columns.cpp
+  netlists/schema.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
 file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)

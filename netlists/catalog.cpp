@@ -12,9 +12,7 @@
 
 namespace hydromech::netlists {
 
-namespace {
-
-std::string Default(const core::ParamDecl& p) {
+std::string ParamDefaultText(const core::ParamDecl& p) {
   if (p.kind == core::ParamKind::kText) return p.default_text.empty() ? "required" : "\"" + p.default_text + "\"";
   if (p.kind == core::ParamKind::kTable) return p.optional ? "optional" : "required";
   if (std::isnan(p.default_value)) return p.optional ? "optional" : "required";
@@ -23,13 +21,33 @@ std::string Default(const core::ParamDecl& p) {
   return s.str();
 }
 
-// What values a parameter admits: its range, its allowed texts; "" when anything goes.
-std::string Admissible(const core::ParamDecl& p) {
+std::string ParamAdmissibleText(const core::ParamDecl& p) {
   std::string a = p.RangeText();
   if (p.kind == core::ParamKind::kInteger) a = "whole" + (a.empty() ? std::string() : ", " + a);
   for (size_t k = 0; k < p.allowed.size(); ++k) a += (k == 0 ? "" : " or ") + ("\"" + p.allowed[k] + "\"");
   return a;
 }
+
+std::string AlternativesText(const core::Alternatives& g) {
+  std::string s = g.required ? "give one of: " : "give at most one of: ";
+  for (size_t k = 0; k < g.sets.size(); ++k) {
+    s += k == 0 ? "" : "; ";
+    for (size_t m = 0; m < g.sets[k].size(); ++m) s += (m == 0 ? "" : " + ") + g.sets[k][m];
+  }
+  return s;
+}
+
+std::string PortKindText(const core::PortDecl& p) {
+  std::string k = core::DomainName(p.domain);
+  if (core::IsPhysical(p.domain)) {
+    k += std::string(" (") + core::AcrossName(p.domain) + " [" + core::AcrossUnit(p.domain) + "], " +
+         core::ThroughName(p.domain) + " [" + core::ThroughUnit(p.domain) + "])";
+  }
+  if (p.optional) k += ", optional";
+  return k;
+}
+
+namespace {
 
 std::string KindName(core::ParamKind k) {
   switch (k) {
@@ -40,32 +58,6 @@ std::string KindName(core::ParamKind k) {
   }
   return "?";
 }
-
-std::string AlternativesText(const core::Declaration& d, const core::Alternatives& g) {
-  std::string s = g.required ? "give one of: " : "give at most one of: ";
-  for (size_t k = 0; k < g.sets.size(); ++k) {
-    s += k == 0 ? "" : "; ";
-    for (size_t m = 0; m < g.sets[k].size(); ++m) s += (m == 0 ? "" : " + ") + g.sets[k][m];
-  }
-  (void)d;
-  return s;
-}
-
-std::string PortKind(const core::PortDecl& p) {
-  std::string k = core::DomainName(p.domain);
-  if (core::IsPhysical(p.domain)) {
-    k += std::string(" (") + core::AcrossName(p.domain) + " [" + core::AcrossUnit(p.domain) + "], " +
-         core::ThroughName(p.domain) + " [" + core::ThroughUnit(p.domain) + "])";
-  }
-  if (p.optional) k += ", optional";
-  return k;
-}
-
-
-struct Subcircuit {
-  std::string file, name, description;
-  std::vector<std::pair<std::string, std::string>> ports, parameters;
-};
 
 /// One subcircuit file through the checked accessors (a core::InputError for a malformed one).
 Subcircuit ReadSubcircuit(const std::filesystem::path& path) {
@@ -85,8 +77,9 @@ Subcircuit ReadSubcircuit(const std::filesystem::path& path) {
   return sc;
 }
 
-/// The subcircuit files of a library folder, sorted by name; unreadable or malformed files are skipped.
-std::vector<Subcircuit> Subcircuits(const std::string& dir) {
+}  // namespace
+
+std::vector<Subcircuit> LibrarySubcircuits(const std::string& dir) {
   std::vector<Subcircuit> out;
   if (dir.empty() || !std::filesystem::is_directory(dir)) return out;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -101,27 +94,25 @@ std::vector<Subcircuit> Subcircuits(const std::string& dir) {
   return out;
 }
 
-}  // namespace
-
 std::string CatalogText(const core::Registry& registry, const std::string& library_dir) {
   std::ostringstream s;
   for (const auto& [type, entry] : registry.entries()) {
     const core::Declaration& d = *entry.declaration;
     s << type << "\n  " << d.doc << "\n  ports:\n";
-    for (const core::PortDecl& p : d.ports) s << "    " << p.name << "  " << PortKind(p) << "  " << p.doc << "\n";
+    for (const core::PortDecl& p : d.ports) s << "    " << p.name << "  " << PortKindText(p) << "  " << p.doc << "\n";
     if (!d.params.empty()) s << "  parameters:\n";
     for (const core::ParamDecl& p : d.params) {
-      const std::string a = Admissible(p);
-      s << "    " << p.name << " [" << (p.unit.empty() ? "-" : p.unit) << "] = " << Default(p)
+      const std::string a = ParamAdmissibleText(p);
+      s << "    " << p.name << " [" << (p.unit.empty() ? "-" : p.unit) << "] = " << ParamDefaultText(p)
         << (a.empty() ? "" : " in " + a) << "  " << p.doc << "\n";
     }
-    for (const core::Alternatives& g : d.alternatives) s << "    (" << AlternativesText(d, g) << ")\n";
+    for (const core::Alternatives& g : d.alternatives) s << "    (" << AlternativesText(g) << ")\n";
     if (!d.vars.empty()) s << "  variables:\n";
     for (const core::VarDecl& v : d.vars) s << "    " << v.name << " [" << v.unit << "]  " << v.doc << "\n";
     if (d.uses_fluid) s << "  uses the netlist's fluid (\"fluid\": name)\n";
     s << "\n";
   }
-  for (const Subcircuit& sc : Subcircuits(library_dir)) {
+  for (const Subcircuit& sc : LibrarySubcircuits(library_dir)) {
     s << sc.name << "  (subcircuit, netlists/library/" << sc.file << ")\n  " << sc.description << "\n  ports:\n";
     for (const auto& [k, v] : sc.ports) s << "    " << k << "  -> " << v << "\n";
     s << "  parameters:\n";
@@ -156,7 +147,7 @@ std::string CatalogJson(const core::Registry& registry, const std::string& libra
       const bool number = p.kind == core::ParamKind::kReal || p.kind == core::ParamKind::kInteger;
       if (number && !std::isnan(p.default_value)) j["default"] = p.default_value;
       if (p.kind == core::ParamKind::kText && !p.default_text.empty()) j["default"] = p.default_text;
-      j["required"] = Default(p) == "required";
+      j["required"] = ParamDefaultText(p) == "required";
       if (std::isfinite(p.lo)) j[p.lo_open ? "above" : "min"] = p.lo;
       if (std::isfinite(p.hi)) j[p.hi_open ? "below" : "max"] = p.hi;
       if (!p.allowed.empty()) j["allowed"] = p.allowed;
@@ -170,7 +161,7 @@ std::string CatalogJson(const core::Registry& registry, const std::string& libra
     }
     all.push_back(c);
   }
-  for (const Subcircuit& sc : Subcircuits(library_dir)) {
+  for (const Subcircuit& sc : LibrarySubcircuits(library_dir)) {
     nlohmann::ordered_json c{{"type", sc.name}, {"subcircuit", "netlists/library/" + sc.file}, {"doc", sc.description}};
     c["ports"] = nlohmann::ordered_json::array();
     for (const auto& [k, v] : sc.ports) c["ports"].push_back({{"name", k}, {"inner", v}});
@@ -198,21 +189,21 @@ std::string CatalogMarkdown(const core::Registry& registry, const std::string& l
     s << "\n## " << type << "\n\n" << d.doc << "\n\n";
     if (d.uses_fluid) s << "Uses the netlist's fluid definition (`\"fluid\": \"name\"`).\n\n";
     s << "| port | domain | description |\n|---|---|---|\n";
-    for (const core::PortDecl& p : d.ports) s << "| `" << p.name << "` | " << PortKind(p) << " | " << p.doc << " |\n";
+    for (const core::PortDecl& p : d.ports) s << "| `" << p.name << "` | " << PortKindText(p) << " | " << p.doc << " |\n";
     if (!d.params.empty()) {
       s << "\n| parameter | unit | default | admissible | description |\n|---|---|---|---|---|\n";
       for (const core::ParamDecl& p : d.params) {
-        s << "| `" << p.name << "` | " << (p.unit.empty() ? "-" : p.unit) << " | " << Default(p) << " | "
-          << Admissible(p) << " | " << p.doc << " |\n";
+        s << "| `" << p.name << "` | " << (p.unit.empty() ? "-" : p.unit) << " | " << ParamDefaultText(p) << " | "
+          << ParamAdmissibleText(p) << " | " << p.doc << " |\n";
       }
-      for (const core::Alternatives& g : d.alternatives) s << "\nParameters: " << AlternativesText(d, g) << ".\n";
+      for (const core::Alternatives& g : d.alternatives) s << "\nParameters: " << AlternativesText(g) << ".\n";
     }
     if (!d.vars.empty()) {
       s << "\n| variable | unit | description |\n|---|---|---|\n";
       for (const core::VarDecl& v : d.vars) s << "| `" << v.name << "` | " << v.unit << " | " << v.doc << " |\n";
     }
   }
-  const std::vector<Subcircuit> subs = Subcircuits(library_dir);
+  const std::vector<Subcircuit> subs = LibrarySubcircuits(library_dir);
   if (!subs.empty()) s << "\n# Subcircuits (netlists/library)\n";
   for (const Subcircuit& sc : subs) {
     s << "\n## " << sc.name << "\n\n" << sc.description << " File `netlists/library/" << sc.file

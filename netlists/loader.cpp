@@ -14,6 +14,7 @@
 #include "netlists/expression.hpp"
 #include "netlists/metric_specs.hpp"
 #include "netlists/json_access.hpp"
+#include "netlists/netlist_keys.hpp"
 
 namespace hydromech::netlists {
 
@@ -136,14 +137,6 @@ core::Table TableValue(const Json& v, const std::string& path, const Scope& scop
   return t;
 }
 
-/// One of the names in `choices` (a string), mapped to its value.
-template <typename E>
-E ChoiceValue(const Json& v, const std::string& path, const std::map<std::string, E>& choices, const char* expected) {
-  auto it = v.is_string() ? choices.find(v.get<std::string>()) : choices.end();
-  if (it == choices.end()) FailType(v, path, expected);
-  return it->second;
-}
-
 void CheckFluid(const core::Fluid& f, const std::string& path) {
   if (f.rho <= 0.0 || f.nu <= 0.0 || f.beta_l <= 0.0) throw InputError(path + ": rho, nu and beta_l must be positive");
   const auto require = [&](bool ok, const char* key, const char* what) {
@@ -159,39 +152,30 @@ void CheckFluid(const core::Fluid& f, const std::string& path) {
   require(std::isfinite(f.lambda), "lambda", "must be finite");
 }
 
+/// One of the names of `choices`, mapped to its value.
+template <typename E>
+E ChoiceValue(const Json& v, const std::string& path, const std::vector<std::pair<const char*, E>>& choices) {
+  std::string names;
+  for (size_t k = 0; k < choices.size(); ++k) {
+    if (v.is_string() && v.get<std::string>() == choices[k].first) return choices[k].second;
+    names += std::string(k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + choices[k].first;
+  }
+  FailType(v, path, names);
+}
+
 core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string& path, const Scope& scope) {
   ExpectObject(j, path, "an object {rho, nu, ...}");
-  CheckKeys(j, path, {"rho", "nu", "lambda", "T", "T0", "beta_l", "K0", "m", "R", "gamma", "P0", "liquid", "air", "doc"});
+  std::set<std::string> keys = KeyNames(FluidTextKeys());
+  for (const FluidKey& k : FluidRealKeys()) keys.insert(k.key);
+  CheckKeys(j, path, keys);
   core::Fluid f;
   f.name = name;
-  const auto real = [&](const char* key, const char* unit, double& out) {
-    if (const Json* v = Find(j, key)) out = RealValue(*v, path + "." + key, scope, unit);
-  };
-  real("rho", "kg/m^3", f.rho);
-  real("nu", "m^2/s", f.nu);
-  real("lambda", "1/K", f.lambda);
-  real("T", "K", f.T);
-  real("T0", "K", f.T0);
-  real("beta_l", "Pa", f.beta_l);
-  f.K0 = f.beta_l;
-  real("K0", "Pa", f.K0);
-  real("m", "1", f.m);
-  real("R", "1", f.R);
-  real("gamma", "1", f.gamma);
-  real("P0", "Pa", f.P0);
-  if (const Json* v = Find(j, "liquid")) {
-    static const std::map<std::string, core::LiquidBulkModel> kModels{
-        {"constant", core::LiquidBulkModel::kConstant},
-        {"secant", core::LiquidBulkModel::kSecant},
-        {"tangent", core::LiquidBulkModel::kTangent},
-        {"tangent_true_strain", core::LiquidBulkModel::kTangentTrueStrain}};
-    f.liquid = ChoiceValue(*v, path + ".liquid", kModels, "constant, secant, tangent or tangent_true_strain");
+  for (const FluidKey& k : FluidRealKeys()) {
+    if (const Json* v = Find(j, k.key)) f.*k.member = RealValue(*v, path + "." + k.key, scope, k.unit);
   }
-  if (const Json* v = Find(j, "air")) {
-    static const std::map<std::string, core::AirModel> kModels{
-        {"none", core::AirModel::kNone}, {"cho", core::AirModel::kCho}, {"cho_exp", core::AirModel::kChoExp}};
-    f.air = ChoiceValue(*v, path + ".air", kModels, "none, cho or cho_exp");
-  }
+  if (Find(j, "K0") == nullptr) f.K0 = f.beta_l;
+  if (const Json* v = Find(j, "liquid")) f.liquid = ChoiceValue(*v, path + ".liquid", LiquidModels());
+  if (const Json* v = Find(j, "air")) f.air = ChoiceValue(*v, path + ".air", AirModels());
   CheckFluid(f, path);
   return f;
 }
@@ -236,7 +220,7 @@ struct Builder {
       throw InputError(cpath + ": instance names must be non-empty and contain no '.'");
     }
     ExpectObject(comp, cpath, "an object with \"type\"");
-    CheckKeys(comp, cpath, {"type", "params", "count", "fluid", "doc"});
+    CheckKeys(comp, cpath, KeyNames(ComponentKeys()));
     const std::string type = ExpectString(Require(comp, "type", cpath), cpath + ".type");
     const double n = Multiplicity(comp, cpath, scope, count);
     const Json& params = OptionalObject(comp, "params", cpath);
@@ -699,7 +683,7 @@ void LoadSubcircuits(const Json& root, const std::string& base_dir, std::map<std
     } else {
       FailType(def, sp, "an object or the path of a subcircuit file");
     }
-    CheckKeys(subcircuits[name], sp, {"description", "doc", "ports", "parameters", "components", "connections", "name"});
+    CheckKeys(subcircuits[name], sp, KeyNames(SubcircuitKeys()));
   }
 }
 
@@ -802,7 +786,7 @@ std::vector<OutputSpec> LoadOutputs(const Json& root, const Scope& top, const co
     if (item.is_string()) {
       spec.name = spec.variable = item.get<std::string>();
     } else if (var != nullptr && var->is_string()) {
-      CheckKeys(item, op, {"name", "var", "scale", "unit", "doc"});
+      CheckKeys(item, op, KeyNames(OutputKeys()));
       spec.variable = var->get<std::string>();
       if (const Json* scale = Find(item, "scale")) spec.scale = RealValue(*scale, op + ".scale", top, "");
       spec.name = OptionalString(item, "name", op, spec.variable);
@@ -879,9 +863,7 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
     throw InputError(source + ": ports: this is a subcircuit definition, not a netlist: name the file in a netlist's "
                               "\"subcircuits\" and give a component that type (docs/netlist-format.md)");
   }
-  CheckKeys(root, "", {"name", "description", "version", "extends", "disconnect", "parameters", "fluids",
-                       "subcircuits", "components", "connections", "simulation", "outputs", "notes", "metrics",
-                       "report"});
+  CheckKeys(root, "", KeyNames(NetlistKeys()));
   std::vector<ExtendsLink> chain{LinkOf(source)};
   root = ResolveExtends(std::move(root), base_dir, chain);
   ApplyOverrides(root, overrides);

@@ -2,8 +2,11 @@
 
 #include <cstdio>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "core/errors.hpp"
+#include "netlists/netlist_keys.hpp"
 
 namespace hydromech::netlists {
 
@@ -40,11 +43,17 @@ Kind KindOf(const Json& m, const std::string& path) {
   throw core::InputError(Member(path, "kind") + ": unknown kind \"" + kind + "\" (expected one of:" + names + ")");
 }
 
+/// A crossing's "direction" -> the sign the loader stores.
+const std::vector<std::pair<std::string, int>>& Directions() {
+  static const std::vector<std::pair<std::string, int>> directions = {{"rising", 1}, {"falling", -1}, {"either", 0}};
+  return directions;
+}
+
 int DirectionOf(const Json& m, const std::string& path) {
   const std::string d = OptionalString(m, "direction", path, "either");
-  if (d == "rising") return 1;
-  if (d == "falling") return -1;
-  if (d == "either") return 0;
+  for (const auto& [name, sign] : Directions()) {
+    if (d == name) return sign;
+  }
   throw core::InputError(Member(path, "direction") + ": expected \"rising\", \"falling\" or \"either\", got \"" + d + "\"");
 }
 
@@ -59,8 +68,7 @@ int DerivativeOf(const Json& m, const std::string& path) {
 
 solvers::MetricSpec MetricOf(const std::string& name, const Json& m, const std::string& path) {
   ExpectObject(m, path, "an object {\"kind\": ..., \"of\": ...}");
-  CheckKeys(m, path, {"kind", "of", "derivative", "direction", "scale", "at", "from", "to", "level", "since",
-                      "value", "min", "max", "unit", "doc"});
+  CheckKeys(m, path, KeyNames(MetricKeys()));
   solvers::MetricSpec s;
   s.name = name;
   s.path = path;
@@ -95,6 +103,18 @@ std::pair<std::string, std::string> ColumnOf(const Json& v, const std::string& p
 
 }  // namespace
 
+std::vector<std::string> MetricKindNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, kind] : Kinds()) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> MetricDirectionNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, sign] : Directions()) names.push_back(name);
+  return names;
+}
+
 std::vector<solvers::MetricSpec> LoadMetricSpecs(const Json& root) {
   std::vector<solvers::MetricSpec> out;
   const Json& metrics = OptionalObject(root, "metrics", "", "an object {name: {\"kind\": ..., ...}}");
@@ -108,7 +128,7 @@ std::vector<solvers::MetricSpec> LoadMetricSpecs(const Json& root) {
 solvers::ReportSpec LoadReportSpec(const Json& root) {
   solvers::ReportSpec r;
   const Json& rep = OptionalObject(root, "report", "", "an object {\"title\": ..., \"plots\": [...]}");
-  CheckKeys(rep, "report", {"title", "plots", "doc"});
+  CheckKeys(rep, "report", KeyNames(ReportKeys()));
   r.title = OptionalString(rep, "title", "report");
   const Json* plots = Find(rep, "plots");
   if (plots == nullptr) return r;
@@ -116,7 +136,7 @@ solvers::ReportSpec LoadReportSpec(const Json& root) {
   for (size_t i = 0; i < plots->size(); ++i) {
     const std::string path = Element("report.plots", i);
     const Json& p = ExpectObject((*plots)[i], path, "an object {\"title\": ..., \"y\": [\"column:unit\", ...]}");
-    CheckKeys(p, path, {"title", "y", "from", "to"});
+    CheckKeys(p, path, KeyNames(PlotKeys()));
     solvers::PlotSpec plot;
     plot.title = OptionalString(p, "title", path);
     const Json& y = ExpectArray(Require(p, "y", path), Member(path, "y"));

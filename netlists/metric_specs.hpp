@@ -14,4 +14,8 @@ namespace hydromech::netlists {
 std::vector<solvers::MetricSpec> LoadMetricSpecs(const Json& root);
 solvers::ReportSpec LoadReportSpec(const Json& root);
 
+/// The names a metric's "kind" takes (sorted), and a crossing's "direction".
+std::vector<std::string> MetricKindNames();
+std::vector<std::string> MetricDirectionNames();
+
 }  // namespace hydromech::netlists

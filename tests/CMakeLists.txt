@@ -25,3 +25,11 @@ target_link_libraries(solver_tests PRIVATE hydromech_stress)
 file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})
 target_link_libraries(reference_tests PRIVATE hydromech_reference)
+
+# Python checks run by Debian's interpreter (/usr/bin/python3 has python3-jsonschema; a pyenv
+# python3 first on PATH may not).
+find_program(HYDROMECH_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HYDROMECH_PYTHON3 NAMES python3)
+add_test(NAME NetlistSchema.ValidatesEveryNetlistAndRejectsMistakes
+         COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/netlists/schema_test.py $<TARGET_FILE:hydromech>
+                 ${CMAKE_SOURCE_DIR})

@@ -52,4 +52,7 @@ int Plot(const std::vector<std::string>& args);
 int Linearize(const std::vector<std::string>& args);
 int FrequencyResponse(const std::vector<std::string>& args);
 
+/// hydromech schema: the netlist format's JSON Schema (schema_command.cpp); library_dir: subcircuit files.
+int Schema(const std::vector<std::string>& args, const std::string& library_dir);
+
 }  // namespace hydromech::cli
