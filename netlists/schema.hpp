@@ -7,15 +7,22 @@
 //
 // What a schema cannot say, the loader still checks: that a connection names an instance
 // of the netlist, that a subcircuit type is defined in "subcircuits", a value's dimension.
-// The root accepts a netlist; "#/$defs/subcircuit" is a subcircuit file.
+// The root accepts a netlist (or, with SchemaOptions::subcircuit, a subcircuit file: the same
+// definitions, rooted at "#/$defs/subcircuit").
 #include <string>
 
 #include "core/registry.hpp"
 
 namespace hydromech::netlists {
 
-/// library_dir: a folder of subcircuit files (netlists/library) whose type names join the
-/// completion of "type"; empty for none.
-std::string NetlistSchema(const core::Registry& registry, const std::string& library_dir = "");
+struct SchemaOptions {
+  /// A folder of subcircuit files (netlists/library) whose type names join the completion
+  /// of "type"; empty for none.
+  std::string library_dir;
+  /// The schema of a subcircuit file rather than of a netlist.
+  bool subcircuit = false;
+};
+
+std::string NetlistSchema(const core::Registry& registry, const SchemaOptions& options = {});
 
 }  // namespace hydromech::netlists

@@ -33,3 +33,5 @@ find_program(HYDROMECH_PYTHON3 NAMES python3)
 add_test(NAME NetlistSchema.ValidatesEveryNetlistAndRejectsMistakes
          COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/netlists/schema_test.py $<TARGET_FILE:hydromech>
                  ${CMAKE_SOURCE_DIR})
+add_test(NAME Docs.LinksStayInTheRepository
+         COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/docs/links_test.py ${CMAKE_SOURCE_DIR})

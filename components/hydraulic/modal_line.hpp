@@ -36,7 +36,9 @@ class ModalLine final : public core::Component<ModalLine> {
   static inline const core::TextParam kForm = line::FormParam(
       "causality: PQ (pressure-input a, flow-input b), QP (mirror), PP (both pressure-input), QQ (both flow-input)");
   static inline const core::TextParam kFriction =
-      core::Text("friction", "lossless, linear (Poiseuille) or dissipative (exact Bessel poles per mode)")
+      core::Text("friction",
+                 "lossless, linear (Poiseuille) or dissipative (exact Bessel poles per mode); all laminar: no "
+                 "turbulent friction (docs/transmission-lines.md)")
           .Default("dissipative")
           .OneOf({"lossless", "linear", "dissipative"});
   static inline const core::IntParam kStaticCorrection =

@@ -273,7 +273,7 @@ const std::vector<Command>& Commands() {
       {"vars", "NETLIST [--set ...] [--json]: every output name with its unit and kind", Vars},
       {"plot", "RESULT.csv... --y NAME[:UNIT][+NAME...] ... [--x NAME[:UNIT]] [-o OUT.png]: gnuplot PNG", Plot},
       {"components", "[--json | --markdown]: every component type, its ports and parameters", Components},
-      {"schema", "> netlist.schema.json: the netlist format's JSON Schema, for editors", SchemaCommand},
+      {"schema", "[--subcircuit] > netlist.schema.json: the netlist format's JSON Schema, for editors", SchemaCommand},
       {"linearize", "NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json]: E, A, B, C, D, poles", Linearize},
       {"freqresp", "NETLIST --input NAME --output NAME[:UNIT] --f-min F --f-max F -o bode.csv [--plot bode.png]",
        FrequencyResponse},

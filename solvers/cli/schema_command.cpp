@@ -12,15 +12,19 @@ namespace hydromech::cli {
 
 namespace {
 
-struct SchemaArguments {};
+struct SchemaArguments {
+  bool subcircuit = false;
+};
 
 const CommandSpec<SchemaArguments>& SchemaSpec() {
   static const CommandSpec<SchemaArguments> spec{
-      "schema", "> netlist.schema.json",
+      "schema", "[--subcircuit] > netlist.schema.json",
       "the JSON Schema (draft 2020-12) of a netlist, generated from the component declarations: an editor with a "
       "JSON-schema plugin completes and checks netlists with it (a \"$schema\" key or the editor's settings; "
-      "README.md, docs/netlist-format.md); a subcircuit file is #/$defs/subcircuit",
-      {}, false, ""};
+      "README.md, docs/netlist-format.md)",
+      {{{"--subcircuit"}, "", "the schema of a subcircuit file (netlists/library/*.json) instead",
+        [](SchemaArguments& a, const std::string&) { a.subcircuit = true; }}},
+      false, ""};
   return spec;
 }
 
@@ -34,7 +38,7 @@ int Schema(const std::vector<std::string>& args, const std::string& library_dir)
     return 0;
   }
   if (!positionals.empty()) throw core::InputError("schema: unexpected argument " + positionals[0] + " (it takes none)");
-  std::cout << netlists::NetlistSchema(DefaultRegistry(), library_dir);
+  std::cout << netlists::NetlistSchema(DefaultRegistry(), {library_dir, a.subcircuit});
   return 0;
 }
 

@@ -6,8 +6,8 @@ Which files: every *.json the repository tracks (git ls-files; without git, a wa
 .git, build folders and out/), except under fuzz/: the fuzz corpora and findings are
 deliberately malformed inputs of the loader, not netlists. A file that some netlist names
 as a subcircuit file ("subcircuits": {"T": "path"}), or any file in netlists/library/, is a
-subcircuit file and is validated against #/$defs/subcircuit; every other one against the
-root. Comments are stripped as the loader's parser skips them (// to the end of the line,
+subcircuit file and is validated against `hydromech schema --subcircuit`; every other one
+against `hydromech schema`. Comments are stripped as the loader's parser skips them (// to the end of the line,
 /* */, outside strings), then the text must be plain JSON.
 
 Then the negative cases: edits of a small netlist that the schema must reject, each also
@@ -151,10 +151,11 @@ def loader_rejects(cli, doc, tmp):
 
 def main():
     cli, src = sys.argv[1], sys.argv[2]
-    schema = json.loads(subprocess.run([cli, "schema"], capture_output=True, check=True, text=True).stdout)
-    jsonschema.Draft202012Validator.check_schema(schema)
-    netlist = jsonschema.Draft202012Validator(schema)
-    subcircuit = jsonschema.Draft202012Validator({"$ref": "#/$defs/subcircuit", "$defs": schema["$defs"]})
+    schemas = [json.loads(subprocess.run([cli, "schema"] + flag, capture_output=True, check=True, text=True).stdout)
+               for flag in ([], ["--subcircuit"])]
+    for s in schemas:
+        jsonschema.Draft202012Validator.check_schema(s)
+    netlist, subcircuit = (jsonschema.Draft202012Validator(s) for s in schemas)
     failures = []
 
     files = json_files(src)
