@@ -109,7 +109,7 @@ class Network {
   /// The unknowns of the signal nodes; each one's row is its producer's output equation.
   const std::vector<int>& signal_nodes() const { return signal_nodes_; }
   /// The components' termination warnings (line ends whose form does not suit their
-  /// termination, spec 1.8.2) at the state y, y' = 0: the operating point, once known.
+  /// termination, docs/transmission-lines.md) at the state y, y' = 0: the operating point, once known.
   std::vector<std::string> TerminationWarnings(const double* y) const;
   /// For the equation of a node: the start-value parameters (p0, s0, phi0) of the
   /// components on it, as "components.V0.params.p0" (advice when a steady state fails).

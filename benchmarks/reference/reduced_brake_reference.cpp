@@ -1,6 +1,6 @@
 // Hand-written reference implementation of the reduced brake system (3.167).
-// See reduced_brake_reference.hpp. Equation numbers are the thesis's, as
-// restated in spec/brake-model.md.
+// See reduced_brake_reference.hpp. Equation numbers are the thesis's; the
+// errata it corrects are listed in docs/validation.md.
 #include "benchmarks/reference/reduced_brake_reference.hpp"
 
 #include <cvode/cvode.h>

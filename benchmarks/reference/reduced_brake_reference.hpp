@@ -1,6 +1,6 @@
 #pragma once
 // Hand-written reference implementation of the reduced brake system
-// (spec/brake-model.md section 7, thesis eq. 3.167 with the errata), used to
+// (docs/validation.md, thesis eq. 3.167 with the errata), used to
 // validate the framework's netlist and as a performance baseline. No framework
 // code: the five ODEs are typed out directly and integrated with SUNDIALS
 // CVODE (BDF, Newton, dense direct linear solver).

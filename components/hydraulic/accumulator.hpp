@@ -4,8 +4,8 @@
 
 namespace hydromech::hydraulic {
 
-/// Gas-charged (bladder/piston) accumulator, spec valves-accumulator.md 2.2
-/// (structure of Simscape "Gas-Charged Accumulator (IL)"; accumulator 6 of the
+/// Gas-charged (bladder/piston) accumulator (docs/hydraulic-laws.md;
+/// the structure of Simscape "Gas-Charged Accumulator (IL)"; accumulator 6 of the
 /// thesis's fig. 2.2, 21 of fig. 2.1). State: the liquid volume V_L.
 ///   V_G  = max(V_T - P+(V_L), V_dead/2)                  gas volume (P+ = SmoothPositive, width dV)
 ///   p_G  = (p_pr + p_atm) (V_T / V_G)^n - p_atm          polytropic gas, absolute inside
@@ -18,7 +18,7 @@ namespace hydromech::hydraulic {
 /// accumulator holds no fluid and only the stop compliance 1/K_s remains.
 /// With stop_width = 0 the stops are exact, p_HS = K_s min(V_L, 0) + K_s max(V_L - V_C, 0)
 /// and P+(V_L) = max(V_L, 0), as events (modes `empty`, `full`).
-/// Optional thermal time constant tau_th (Pourmovahed & Otis 1990, spec 2.2):
+/// Optional thermal time constant tau_th (Pourmovahed & Otis 1990):
 /// theta = T_g/T_w, dtheta/dt = -(n - 1) theta (dV_G/dt)/V_G + (1 - theta)/tau_th,
 /// p_G + p_atm = (p_pr + p_atm)(V_T/V_G) theta; n is then the ratio of specific
 /// heats (adiabatic for tau_th -> inf, isothermal for tau_th -> 0). Written with
@@ -71,7 +71,7 @@ class Accumulator final : public core::Component<Accumulator> {
 
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.Accumulator",
-      .doc = "Gas-charged accumulator (spec valves-accumulator 2.2, Simscape Gas-Charged Accumulator (IL)): "
+      .doc = "Gas-charged accumulator (docs/hydraulic-laws.md; Simscape Gas-Charged Accumulator (IL)): "
              "state V_L; p_G = (p_pr + p_atm)(V_T/V_G)^n - p_atm with V_G = V_T - P+(V_L); C1 hard stops "
              "p_HS = -P(-V_L; K_s, dV) + P(V_L - V_C; K_s, dV), V_C = V_T - V_dead; p_a = p_G + p_HS "
              "(or dV_L/dt = G_in (p_a - p_L) with G_in); q_a = dV_L/dt. Below the pre-charge it holds no fluid "

@@ -4,7 +4,7 @@
 
 namespace hydromech::hydraulic {
 
-/// Check valve (spec 3.5, Simscape Check Valve (IL) linear parameterisation;
+/// Check valve (docs/hydraulic-laws.md; Simscape Check Valve (IL) linear parameterisation;
 /// check valves 2, 18 of fig. 2.2 and 29 of fig. 2.1): free flow a -> b above
 /// the cracking pressure, leakage only in reverse.
 ///   X = (p_a - p_b - p_crack) / p_range,  A = A_leak + (A_max - A_leak) X_s,
@@ -32,7 +32,7 @@ class CheckValve final : public core::Component<CheckValve> {
   static inline const core::RealParam kF = valve::kSmoothing;
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.CheckValve",
-      .doc = "Check valve (spec 3.5, Simscape Check Valve (IL)): X = (p_a - p_b - p_crack)/p_range, "
+      .doc = "Check valve (docs/hydraulic-laws.md; Simscape Check Valve (IL)): X = (p_a - p_b - p_crack)/p_range, "
              "A = A_leak + (A_max - A_leak) X_s (C1 smoothing 3.2a), q = OrificeFlow(p_a - p_b, A) (3.99); "
              "free flow a -> b, only leakage b -> a. A_max from A_max, d or q_nom at p_crack + p_range.",
       .ports = {kA, kB},

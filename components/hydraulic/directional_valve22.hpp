@@ -4,12 +4,12 @@
 
 namespace hydromech::hydraulic {
 
-/// 2/2 on/off directional valve (spec valves-accumulator.md 3.7; valves 14-17 of
+/// 2/2 on/off directional valve (docs/hydraulic-laws.md; valves 14-17 of
 /// the thesis's fig. 2.2), commanded by a digital signal: energized when
 /// cmd > threshold. State: the spool position s in [0, 1] (0 = rest, 1 =
 /// energized); the opening is o = s (normally closed) or 1 - s (normally open).
 ///   command  c = 1 if cmd > threshold else 0
-///   "lag":   tau ds/dt = c - s,  tau = t_switch / 3  (95 % of the stroke at t_switch; spec 3.7a)
+///   "lag":   tau ds/dt = c - s,  tau = t_switch / 3  (95 % of the stroke at t_switch)
 ///   "ramp":  ds/dt = sat((c - s)/eps) / t_switch     (full stroke at constant speed in t_switch,
 ///            sat a C1 clamp to [-1, 1], final approach with time constant eps t_switch, eps = 0.01)
 ///   X = (o - x_ov)/(1 - x_ov),  A = A_leak + (A_max - A_leak) X_s,   q = OrificeFlow(p_a - p_b, A)
@@ -58,7 +58,7 @@ class DirectionalValve22 final : public core::Component<DirectionalValve22> {
   static inline const core::RealParam kF = valve::kSmoothing;
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.DirectionalValve22",
-      .doc = "2/2 on/off directional valve (spec 3.7, valves 14-17 of fig. 2.2): energized when cmd > threshold; "
+      .doc = "2/2 on/off directional valve (docs/hydraulic-laws.md; valves 14-17 of fig. 2.2): energized when cmd > threshold; "
              "spool position s (0 rest, 1 energized), opening o = s (normally closed) or 1 - s (normally open); "
              "actuator lag: (t_switch/3) ds/dt = c - s (95 % at t_switch) or ramp: ds/dt = sat((c - s)/0.01)/t_switch; "
              "A = A_leak + (A_max - A_leak) X_s((o - x_ov)/(1 - x_ov)), q = OrificeFlow(p_a - p_b, A) (3.99).",

@@ -4,7 +4,7 @@
 
 namespace hydromech::hydraulic {
 
-/// Pressure-compensated 2-way flow control valve (spec valves-accumulator.md 3.6,
+/// Pressure-compensated 2-way flow control valve (docs/hydraulic-laws.md;
 /// structure of Wolfram/Modelica TwoWayFlowControlValve; valve 8 of the thesis's
 /// fig. 2.2): a metering orifice a -> M in series with a normally open
 /// compensator M -> b that closes as the metering drop grows.
@@ -55,7 +55,7 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
   static inline const core::RealParam kF = valve::kSmoothing.Default(0.0);
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.FlowControlValve",
-      .doc = "Pressure-compensated flow control valve (spec 3.6, valve 8 of fig. 2.2): metering orifice a -> M "
+      .doc = "Pressure-compensated flow control valve (docs/hydraulic-laws.md; valve 8 of fig. 2.2): metering orifice a -> M "
              "(A_o), normally open compensator M -> b with A_c = A_leak + (A_c_max - A_leak)(1 - X_s), "
              "X = (p_a - p_M - dp_set)/dp_range; OrificeFlow(p_a - p_M, A_o) = OrificeFlow(p_M - p_b, A_c) "
              "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown). "

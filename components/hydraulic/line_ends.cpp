@@ -47,13 +47,13 @@ void CheckLineEnd(const EndDescription& end, const core::Termination& t, std::st
   if (end.pressure_input && !t.across_imposed && ratio < 1.0 / 3.0) {
     warning = who + " is a pressure-input end, but its termination looks high-impedance (|Z_T| ~ " +
               (ratio > 0.0 ? Format(1.0 / ratio) : std::string("inf")) +
-              " Z0 at the first mode): the modes converge slowly there (spec 1.8.2). A flow-input end (form " +
+              " Z0 at the first mode): the modes converge slowly there (docs/transmission-lines.md). A flow-input end (form " +
               end.other_forms + ") suits a closed end, a flow source or a small orifice";
   } else if (!end.pressure_input && ratio > 3.0) {
     warning = who + " is a flow-input end, but its termination looks low-impedance (" +
               (t.across_imposed ? std::string("a pressure source")
                                 : "|Z_T| ~ " + Format(1.0 / ratio) + " Z0 at the first mode") +
-              "): the modes converge slowly there (spec 1.8.2). A pressure-input end (form " + end.other_forms +
+              "): the modes converge slowly there (docs/transmission-lines.md). A pressure-input end (form " + end.other_forms +
               ") suits a volume, an accumulator, a pressure source or a large orifice";
   }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Causality of a transmission line's ends (spec 1.8): which terminations make
+// Causality of a transmission line's ends (docs/transmission-lines.md, the form): which terminations make
 // the DAE index 2 (an error naming the line, the port and the fix) and which
 // merely contradict the chosen form (a warning, 1.8.2). Shared by
 // hydraulic.ModalLine and hydraulic.LumpedLine.

@@ -1,6 +1,6 @@
 #pragma once
-// The mathematics of a hydraulic transmission line (spec transmission-lines.md,
-// sections 1.1-1.7): line constants, the Bessel friction function N(s), the
+// The mathematics of a hydraulic transmission line (docs/transmission-lines.md;
+// derivation steps 1.1-1.7): line constants, the Bessel friction function N(s), the
 // exact two-port, the exact dissipative modal poles and the per-mode R-L
 // friction match. Used by hydraulic.ModalLine / hydraulic.LumpedLine and by the
 // verification tests (the exact line is the reference).

@@ -1,6 +1,6 @@
 #pragma once
 // hydraulic.LumpedLine: a transmission line as a chain of N segments of
-// capacitance, inertance and resistance on a staggered grid (spec 1.9.4;
+// capacitance, inertance and resistance on a staggered grid (docs/transmission-lines.md;
 // docs/transmission-lines.md).
 #include <optional>
 #include <string>
@@ -47,7 +47,7 @@ class LumpedLine final : public core::Component<LumpedLine> {
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.LumpedLine",
       .doc = "Transmission line as N lumped C-L-R segments on a staggered grid with half elements at the ends "
-             "(spec 1.9.4): form PQ/QP (one inductive, one capacitive end), PP (inductive ends), QQ (capacitive "
+             "(docs/transmission-lines.md): form PQ/QP (one inductive, one capacitive end), PP (inductive ends), QQ (capacitive "
              "ends); laminar or turbulent friction, optional Trikha frequency-dependent friction. Eigenfrequency "
              "error -(omega T)^2/(24 N^2). An inductive end's flow is a state: connect it to a volume, a pressure "
              "source or a restriction, never to a flow source.",

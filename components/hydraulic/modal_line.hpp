@@ -1,6 +1,6 @@
 #pragma once
 // hydraulic.ModalLine: a hydraulic transmission line as N Galerkin modes
-// (spec transmission-lines.md 1.5-1.8; docs/transmission-lines.md).
+// (docs/transmission-lines.md).
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,7 +11,7 @@
 namespace hydromech::hydraulic {
 
 /// Modal transmission line of length L and inner radius r; port a at x = 0, b at x = L,
-/// q into the line at each port; P1 = p_a, Q1 = q_a, P2 = p_b, Q2 = -q_b (spec 0).
+/// q into the line at each port; P1 = p_a, Q1 = q_a, P2 = p_b, Q2 = -q_b.
 /// The form fixes the causality of the ends (1.4, 1.8.3):
 ///   PQ (mixed A): pressure-input a, flow-input b. States per mode k (lambda_k = (k - 1/2) pi,
 ///      sigma_k = (-1)^(k+1)): C pi_k' = lambda_k theta_k - 2 sigma_k Q2,
@@ -55,7 +55,7 @@ class ModalLine final : public core::Component<ModalLine> {
           .AtMost(1);
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.ModalLine",
-      .doc = "Transmission line as N Galerkin modes (spec transmission-lines.md 1.5-1.8): exact for N -> inf, "
+      .doc = "Transmission line as N Galerkin modes (docs/transmission-lines.md): exact for N -> inf, "
              "passive for any N. form PQ/QP (mixed: pressure-input end / flow-input end), PP (both pressure-input), "
              "QQ (both flow-input); friction lossless, linear or dissipative (per-mode R-L element matched to the "
              "exact Bessel pole); static correction for exact DC gains. A pressure-input end's flow is an output "

@@ -6,7 +6,7 @@
 
 namespace hydromech::hydraulic {
 
-/// Direct-acting pressure relief valve, static (spec valves-accumulator.md 3.3,
+/// Direct-acting pressure relief valve, static (docs/hydraulic-laws.md;
 /// Simscape IL linear parameterisation; valve 9 of the thesis's fig. 2.2, and
 /// with the cracking pressure from the signal input the electrically set
 /// prime-application valve 10):
@@ -52,7 +52,7 @@ class ReliefValve final : public core::Component<ReliefValve> {
                                                      .OneOf({"differential", "gauge"});
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.ReliefValve",
-      .doc = "Direct-acting relief valve, static (spec 3.3, Simscape IL linear parameterisation): "
+      .doc = "Direct-acting relief valve, static (docs/hydraulic-laws.md; Simscape IL linear parameterisation): "
              "X = (p_ctrl - p_crack)/p_range with p_ctrl = p_a - p_b (or p_a, control gauge), "
              "A = A_leak + (A_max - A_leak) X_s (C1 smoothing 3.2a), q = OrificeFlow(p_a - p_b, A) (3.99). "
              "p_crack from the optional signal input p_set (the electrically set prime-application valve 10 "

@@ -7,7 +7,7 @@
 
 namespace hydromech::hydraulic {
 
-/// Direct-acting relief valve with poppet dynamics (spec valves-accumulator.md
+/// Direct-acting relief valve with poppet dynamics (docs/hydraulic-laws.md
 /// 3.4, Merritt 1967): states lift x (0 = seated) and velocity v.
 ///   dx/dt = v
 ///   m_eq dv/dt = A_s (p_a - p_b) - k (x + x_pre) - b v - K_ff A(x) (p_a - p_b) + F_stop
@@ -73,7 +73,7 @@ class ReliefValveDynamic final : public core::Component<ReliefValveDynamic> {
   static inline const core::Declaration kDeclaration{
       .type = "hydraulic.ReliefValveDynamic",
       .doc =
-          "Relief valve with poppet dynamics (spec 3.4): dx/dt = v, m_eq dv/dt = A_s (p_a - p_b) - "
+          "Relief valve with poppet dynamics (docs/hydraulic-laws.md): dx/dt = v, m_eq dv/dt = A_s (p_a - p_b) - "
           "k (x + x_pre) - b v - K_ff A(x) (p_a - p_b) + F_stop, k x_pre = A_s p_crack (p_crack from the "
           "optional input p_set), m_eq = m + m_spring/3, A(x) = A_leak + pi d_s x+ (flat seat) or "
           "pi x+ sin(alpha)(d_s - x+ sin(alpha) cos(alpha)) (cone), C1 penalty stops at 0 and x_max, "

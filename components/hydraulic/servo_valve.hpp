@@ -55,7 +55,7 @@ SpoolAreas<T> ServoSpoolAreas(const T& x, double w, double x0, double k, double 
 double ServoLeakageCoefficient(double r);
 
 /// hydraulic.ServoValve: 4-way critical-centre servo valve (thesis section 3.3.1,
-/// spec section 5).
+/// with the thesis's errata as docs/validation.md lists them).
 ///
 /// Static part: the four paths of the Wheatstone bridge are laminar-turbulent orifices
 /// (OrificeFlow, 3.99) with Dh = sqrt(4A/pi) (3.167l-m) and the areas of ServoSpoolAreas:

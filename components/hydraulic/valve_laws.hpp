@@ -25,7 +25,7 @@ T OrificeFlow(const T& dp, const T& area, double rho, double mu, double Cd, doub
          (sqrt(mu * mu * k1 * k1 + 8.0 * k2 * rho * dh * dh * abs(dp)) + k1 * mu);
 }
 
-/// Simscape R2023a "Numerical Smoothing" of a normalised opening X (spec 3.2a):
+/// Simscape R2023a "Numerical Smoothing" of a normalised opening X (docs/hydraulic-laws.md):
 /// the unique C1 quadratic-linear-quadratic blend of the clamp to [0, 1] with
 /// smoothing factor f in (0, 1] (f = 0: the plain clamp):
 ///   0                               X < 0
@@ -45,7 +45,7 @@ T SmoothUnitClamp(const T& x, double f) {
   return 1.0 - c * r * r;
 }
 
-/// C1 one-sided penalty of a penetration d (spec 2.2): exactly zero for d <= 0,
+/// C1 one-sided penalty of a penetration d (docs/hydraulic-laws.md): exactly zero for d <= 0,
 /// K d^2 / (2 delta) on (0, delta), K (d - delta/2) beyond.
 template <typename T>
 T StopPenalty(const T& d, double K, double delta) {
@@ -81,7 +81,7 @@ T PositivePart(const core::Locals<T>& x, const T& v, double delta, core::ModeId 
   return x.Mode(stop, v <= 0.0) != 0.0 ? T(0.0) : v;
 }
 
-/// Valve area between leakage and full opening for a normalised opening (spec 3.2):
+/// Valve area between leakage and full opening for a normalised opening (docs/hydraulic-laws.md):
 /// A = A_leak + (A_max - A_leak) X_s.
 template <typename T>
 T ValveArea(const T& opening, double a_leak, double a_max, double f) {
@@ -121,9 +121,9 @@ inline const core::RealParam kCd =
     core::Real("Cd", "1", "discharge coefficient (turbulent limit of 3.99)").Default(0.611).Positive().AtMost(1.0);
 inline const core::RealParam kDelta =
     core::Real("delta", "1", "laminar flow coefficient of 3.99").Default(0.137).Positive().AtMost(10.0);
-/// "f", the smoothing factor of the opening (3.2a); 0: the exact clamp with events.
+/// "f", the smoothing factor of the opening (docs/hydraulic-laws.md); 0: the exact clamp with events.
 inline const core::RealParam kSmoothing =
-    core::Real("f", "1", "smoothing factor of the opening (spec 3.2a); 0: the exact clamp, its ends events")
+    core::Real("f", "1", "smoothing factor of the opening (docs/hydraulic-laws.md); 0: the exact clamp, its ends events")
         .Default(0.01)
         .NonNegative()
         .AtMost(1.0);
@@ -149,7 +149,7 @@ double ReadMaxArea(const core::Parameters& p, const FlowLaw& law, const core::Re
 /// The leakage area a_leak if given, otherwise rel * a_max; checked against a_max.
 double ReadLeakArea(const core::Parameters& p, const core::RealParam& a_leak, double a_max, double rel = 1e-6);
 
-/// Pressure-opened valve (spec 3.3 relief, 3.5 check; Simscape linear parameterisation):
+/// Pressure-opened valve (relief and check valve, docs/hydraulic-laws.md; Simscape linear parameterisation):
 ///   p_ctrl = p_a - p_b (or p_a, gauge), X = (p_ctrl - p_crack)/p_range,
 ///   A = A_leak + (A_max - A_leak) X_s,   q = OrificeFlow(p_a - p_b, A).
 struct PressureOpenedOrifice {

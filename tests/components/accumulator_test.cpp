@@ -1,4 +1,4 @@
-// hydraulic.Accumulator against the closed forms of spec valves-accumulator.md 2.2:
+// hydraulic.Accumulator against the closed forms of docs/hydraulic-laws.md:
 // the charging curve V_L(p) = V_T [1 - ((p_pr + p_atm)/(p + p_atm))^(1/n)], the
 // polytropic law p V^n = const along a simulated charge, the empty and full stops,
 // the capacitance V_G/(n (p + p_atm)), and the thermal time-constant model relaxing

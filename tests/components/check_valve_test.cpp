@@ -1,4 +1,4 @@
-// hydraulic.CheckValve (spec valves-accumulator.md 3.5): the static opening law
+// hydraulic.CheckValve (docs/hydraulic-laws.md): the static opening law
 // and rectification through the solver (check valve 29 behind the pump, fig. 2.1).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// hydraulic.DirectionalValve22 (spec valves-accumulator.md 3.7; valves 14-17 of
+// hydraulic.DirectionalValve22 (docs/hydraulic-laws.md; valves 14-17 of
 // fig. 2.2): switching times of the first-order and the ramped actuator, normally
 // open and normally closed areas, simulated through the solver.
 #include <gtest/gtest.h>

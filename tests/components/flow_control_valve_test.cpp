@@ -1,4 +1,4 @@
-// hydraulic.FlowControlValve (spec valves-accumulator.md 3.6; valve 8 of fig. 2.2):
+// hydraulic.FlowControlValve (docs/hydraulic-laws.md; valve 8 of fig. 2.2):
 // constant flow over its pressure range, an orifice pair below the minimum drop
 // and in reverse, and the discharge of an accumulator at constant flow (valves
 // 15/8 at an emergency stop), all through the solver.

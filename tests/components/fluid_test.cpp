@@ -1,4 +1,4 @@
-// The fluid models of core/fluid.hpp (spec section 2, thesis 3.17-3.49, 3.63) against
+// The fluid models of core/fluid.hpp (docs/netlist-format.md "Fluids", thesis 3.17-3.49, 3.63) against
 // direct evaluations of the printed equations, and the "fluids" section of a netlist.
 #include <gtest/gtest.h>
 
@@ -143,7 +143,7 @@ TEST(Fluid, JetDerivativeOfTheEffectiveModulus) {
   }
 }
 
-// (3.63) with the two viscosities of spec section 2: 46 cSt at 40 C, 6.8 cSt at 100 C.
+// (3.63) with the two viscosities of the thesis: 46 cSt at 40 C, 6.8 cSt at 100 C.
 TEST(Fluid, ViscosityTemperatureDependence363) {
   Fluid f;
   f.lambda = std::log(46.0 / 6.8) / 60.0;  // 0.0319 1/K

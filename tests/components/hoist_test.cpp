@@ -66,7 +66,7 @@ TEST(HoistRope, LumpedEndMassesAtTheReferenceLength) {
 // Locals of a Pulley: hub, side1, side2, T1, T2, margin, w, omega, T1_rim, T2_rim.
 TEST(HoistPulley, EulerEytelweinMargin) {
   const auto pulley = MakeComponent<hoist::Pulley>({{{"J", 3e5}, {"r", 2.0}}, {}, {}});
-  EXPECT_NEAR(pulley.euler(), 2.193, 1e-3);  // exp(0.25 pi), the spec's 2.19
+  EXPECT_NEAR(pulley.euler(), 2.193, 1e-3);  // exp(0.25 pi), 2.19 as in docs/plant.md
   const auto margin = [&](double t1, double t2) {
     return -Residual(pulley, {0, 0, 0, 0, 0, 0, 0, 0, t1, t2})[pulley.kMargin.index];
   };
@@ -97,7 +97,7 @@ TEST(HoistConveyance, WeightOfSkipAndPayload) {
   EXPECT_NEAR(Residual(skip, {0.0, 12.0}, {12.0, 1.5})[0], 55e3 * (1.5 - kG), 1e-9);
 }
 
-// The spec's double-skip hoist with skip 1 loaded at the top (L1 = 0, L2 = 1000 m, the
+// The example double-skip hoist with skip 1 loaded at the top (L1 = 0, L2 = 1000 m, the
 // loop depth H = 1000 m, balanced tail ropes): J_eq = 3e5 + 2^2 (25 + 25 + 30 + 39 + 39) t
 // = 9.32e5 kg m^2; lowering stop at a = 1.5 m/s^2 (side 1 down, decelerating):
 // T1/T2 = 94 t (g + a) / (64 t (g - a)) = 2.0, margin exp(pi/4) - 2.0 = 0.19.

@@ -1,5 +1,5 @@
 // Transmission-line mathematics and the modal line component against the
-// reference numbers of spec transmission-lines.md (sections 1.3.1, 1.5.3,
+// reference numbers of docs/transmission-lines.md (sections 1.3.1, 1.5.3,
 // 1.6.4, 1.7.3, 1.7.4, 1.10.1, 1.10.4). The network-level verification
 // (poles, frequency response, step, DC, passivity, structure) is in
 // tests/solvers/transmission_line_test.cpp.

@@ -1,4 +1,4 @@
-// Laminar-turbulent orifice (spec section 3, thesis 3.89-3.100, fig. 3.10) and the
+// Laminar-turbulent orifice (docs/hydraulic-laws.md, thesis 3.89-3.100, fig. 3.10) and the
 // laminar restriction (Hagen-Poiseuille, 2.2).
 #include "components/hydraulic/orifice.hpp"
 

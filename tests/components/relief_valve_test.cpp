@@ -1,5 +1,5 @@
-// hydraulic.ReliefValve (static, spec valves-accumulator.md 3.3) and
-// hydraulic.ReliefValveDynamic (poppet, spec 3.4): the static area law, its
+// hydraulic.ReliefValve (static, docs/hydraulic-laws.md) and
+// hydraulic.ReliefValveDynamic (poppet, docs/hydraulic-laws.md): the static area law, its
 // sizing options, pressure limiting through the solver with the cracking
 // pressure from a signal (the prime-application valve 10 of fig. 2.2), and the
 // poppet's spring balance, natural frequency, stroke stops and agreement with
@@ -157,7 +157,7 @@ std::string PoppetNetlist(const std::string& pa, const std::string& extra, doubl
 constexpr double kSeat = std::numbers::pi / 4.0 * 8e-3 * 8e-3;
 
 TEST(ReliefValveDynamic, StaticLiftIsTheSpringBalance) {
-  // x_eq = A_s (dp - p_crack) / k  (spec 3.4, no flow force), q = OrificeFlow(dp, pi d_s x).
+  // x_eq = A_s (dp - p_crack) / k  (docs/hydraulic-laws.md, no flow force), q = OrificeFlow(dp, pi d_s x).
   for (double dp : {102e5, 105e5, 108e5}) {
     const auto net = testing::Load(PoppetNetlist(R"(, "params": {"p": )" + std::to_string(dp) + "}", ""));
     auto opt = testing::OptionsOf(net);

@@ -1,5 +1,5 @@
 // Samples for the generic component tests (component_samples.hpp): the hoist components
-// (the spec's double-skip friction hoist) and the rotational sensors.
+// (the example double-skip friction hoist) and the rotational sensors.
 #include "component_samples.hpp"
 #include "components/hoist/conveyance.hpp"
 #include "components/hoist/pulley.hpp"

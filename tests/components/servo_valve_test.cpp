@@ -1,5 +1,5 @@
 // hydraulic.ServoValve against the closed forms of thesis section 3.3.1 and the derived
-// values of section 4.1.3 (spec section 5, table 4.6).
+// values of section 4.1.3 (table 4.6).
 //
 // The closed forms (3.125)-(3.127) assume turbulent orifices Q = K a sqrt(dp). The
 // component uses the laminar-turbulent law (3.99) on every path, which carries less flow
@@ -145,7 +145,7 @@ TEST(ServoValve, ParameterAlternativesAreExclusive) {
             std::string::npos);
 }
 
-// Spec section 5, erratum 1: all four areas positive, continuous at x = 0, the return
+// Erratum 1 of docs/validation.md: all four areas positive, continuous at x = 0, the return
 // area falls with x > 0 (leakage) and opens as w (x0 - x) for x < 0.
 TEST(ServoValve, SpoolAreas3119WithErratum1) {
   const double w = 14.3e-6, x0 = 0.0165, k = 0.067;

@@ -1,7 +1,7 @@
 // Verification of the friction hoist (components/hoist/) against closed forms: the rigid
 // stop under a constant brake torque (distance v^2/(2a), time v/a, the energy balance),
 // the elastic rope's natural frequency sqrt(k/M), and the elastic hoist against the rigid
-// one. The spec's double-skip hoist: r = 2 m, J = 3e5 kg m^2, skips 25 t, payload 30 t in
+// one. The example double-skip hoist: r = 2 m, J = 3e5 kg m^2, skips 25 t, payload 30 t in
 // skip 1, 6 head ropes of 6.5 kg/m and EA = 75 MN, balanced tail ropes; skip 1 at 100 m
 // lowering at 12 m/s (w = 6 rad/s), skip 2 at 1000 m, loop depth 1110 m.
 #include <gtest/gtest.h>

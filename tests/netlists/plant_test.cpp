@@ -45,7 +45,7 @@ PlantRun SimulateFile(const std::string& file, const std::vector<netlists::Overr
   return Simulate(netlists::LoadNetlistFile(Plant(file), overrides, DefaultRegistry()));
 }
 
-// The lowering stop (spec section 5): 12 m/s, deceleration-controlled at 1.5 m/s^2. The
+// The lowering stop (docs/plant.md): 12 m/s, deceleration-controlled at 1.5 m/s^2. The
 // regulated deceleration within 0.1 m/s^2 of the set point, the linings on the disc within
 // 0.3 s, a stopping distance of v^2/(2a) = 48 m plus the 0.5-1 s before the brakes take
 // hold, traction kept (slip margin > 0), full application at standstill holding the rated

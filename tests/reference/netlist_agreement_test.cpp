@@ -1,5 +1,5 @@
 // The netlist netlists/reduced_brake_system.json (assembled from components)
-// against the hand-written five-ODE reference of spec section 7 on scenario 1
+// against the hand-written five-ODE reference (thesis 3.167, errata: docs/validation.md) on scenario 1
 // (open-loop steps, figs. 4.1b/4.4) at rtol 1e-8: within 0.05 bar in pressure
 // and 1 micrometre in piston position at every output time.
 #include <gtest/gtest.h>

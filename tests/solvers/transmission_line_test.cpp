@@ -1,5 +1,5 @@
-// Transmission lines in networks, verified against the exact line (spec
-// transmission-lines.md section 1.10): modal poles from the assembled matrix,
+// Transmission lines in networks, verified against the exact line (docs/transmission-lines.md,
+// "Verification"; derivation step 1.10): modal poles from the assembled matrix,
 // frequency responses and peaks through freqresp, the closed-end step through
 // run (IDA), DC, passivity, energy and mass, the structural rules, the
 // quarter-wave resonances, convergence in N, and the lumped chains.
@@ -246,7 +246,7 @@ TEST(TransmissionLine, FrequencyResponsesAgainstTheExactLine1103And1104) {
     }
     std::printf("\n");
   }
-  EXPECT_NEAR(paths[0].check.exact_peaks[0].second, 8.5795, 1e-3);  // the spec's exact peak
+  EXPECT_NEAR(paths[0].check.exact_peaks[0].second, 8.5795, 1e-3);  // the exact line's peak
   EXPECT_NEAR(paths[0].check.exact_peaks[0].first, 30.646, 1e-2);
 }
 
@@ -304,7 +304,7 @@ TEST(TransmissionLine, ClosedEndUnitStepThroughRun1105) {
       worst_exact = std::max(worst_exact, std::abs(row[1] - exact[i]));
     }
     std::printf("N = %d: max |P2 - exact| at the sample times = %.4f\n", N, worst_exact);
-    EXPECT_LE(worst_exact, N == 4 ? 0.1 : (N == 8 ? 0.052 : 0.027)) << "N = " << N;  // spec: 0.099, 0.050, 0.025
+    EXPECT_LE(worst_exact, N == 4 ? 0.1 : (N == 8 ? 0.052 : 0.027)) << "N = " << N;  // exact-line reference: 0.099, 0.050, 0.025
     EXPECT_LT(worst_exact, 0.6 * previous) << "N = " << N;  // convergence in N
     previous = worst_exact;
     // No response before T apart from the modal precursor; final value 1.
