@@ -12,7 +12,8 @@ against `hydromech schema`. Comments are stripped as the loader's parser skips t
 
 Then the negative cases: edits of a small netlist that the schema must reject, each also
 run through `hydromech run` to show that the loader rejects it too (exit code 2): the schema
-is no stricter than the loader there, and the case is a real error.
+is no stricter than the loader there, and the case is a real error. And every key the schema
+describes (from the loader's tables) must be named in docs/netlist-format.md or docs/report.md.
 """
 import copy
 import json
@@ -140,6 +141,21 @@ NEGATIVE = [
 ]
 
 
+def undocumented_keys(schema, src):
+    """Keys the schema describes (the loader's tables) that the format's docs do not name as `key`."""
+    text = ""
+    for doc in ("docs/netlist-format.md", "docs/report.md"):
+        with open(os.path.join(src, doc), encoding="utf-8") as f:
+            text += f.read()
+    defs = schema["$defs"]
+    objects = {"(top level)": schema, "components.*": defs["component"], "fluids.*": defs["fluid"],
+               "simulation": defs["simulation"], "metrics.*": defs["metric"], "report": defs["report"],
+               "report.plots[*]": defs["report"]["properties"]["plots"]["items"], "subcircuits.*": defs["subcircuit"],
+               "outputs[*]": schema["properties"]["outputs"]["anyOf"][1]["items"]["anyOf"][1]}
+    return [f"{where}.{key}" for where, obj in objects.items() for key in obj["properties"]
+            if f"`{key}`" not in text and f'"{key}"' not in text]
+
+
 def loader_rejects(cli, doc, tmp):
     path = os.path.join(tmp, "negative.json")
     with open(path, "w", encoding="utf-8") as f:
@@ -172,6 +188,8 @@ def main():
             failures.append(f"{needed}: not among the files checked")
     if "netlists/plant/channel.json" not in subs or "netlists/plant/mine_hoist.json" in subs:
         failures.append("the plant's subcircuit files were not told from its netlists")
+
+    failures += [f"{k}: not explained in docs/netlist-format.md or docs/report.md" for k in undocumented_keys(netlist.schema, src)]
 
     # A misspelt parameter where subcircuits loosen the types: still rejected.
     reduced = copy.deepcopy(docs["netlists/reduced_brake_system.json"])
