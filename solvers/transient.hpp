@@ -4,6 +4,7 @@
 // the integrator stops exactly at input breakpoints and re-initialises there.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/network.hpp"
@@ -32,6 +33,10 @@ struct SolverStats {
   int eliminated = 0;  // unknowns settled by the reduction
   std::vector<std::string> settled;  // which: "name (constant)" or "name (dangling)"
 };
+
+/// The counters and the wall time by name ("steps", "klu_factorizations", ...), in the order
+/// of the CLI's --stats-json and the Python module's Result.stats.
+std::vector<std::pair<const char*, double>> StatsFields(const SolverStats& s);
 
 /// Called at every output time with the interpolated y and y' and the held modes (for
 /// Network::Evaluate of through variables).

@@ -2,10 +2,7 @@
 //   hydromech linearize NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json] [--set ...]
 //   hydromech freqresp NETLIST --input NAME --output NAME (--f-min F --f-max F [--points N] | --frequencies F,...)
 //                      -o bode.csv [--plot bode.png] [--title TEXT] [--at steady|T] [--set ...]
-// An input is a signal (a signal output such as u.y, or the signal input it drives) or a
-// real parameter of a component that enters its equations affinely (a source's set value:
-// src.p, pump.q); an output is a netlist output alias or a probe (vol.a.p, line.a.q, an
-// internal variable, der(...)).
+// Inputs and outputs as solvers/linear_model.hpp names them.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +19,7 @@
 #include "netlists/loader.hpp"
 #include "solvers/cli/commands.hpp"
 #include "solvers/linear_analysis.hpp"
+#include "solvers/linear_model.hpp"
 #include "solvers/output_file.hpp"
 
 namespace hydromech::cli {
@@ -116,114 +114,22 @@ struct Model {
   std::string operating_point;
 };
 
-/// The output row: an alias of the netlist (with its scale) or a probe.
-struct OutputChoice {
-  core::Network::Probe probe{};
-  double scale = 1.0;
-  bool alias = false;  // a netlist output: the same probe in a reloaded netlist
-};
-
-OutputChoice AddOutput(Model& m, const LinearArguments& a) {
-  const core::Network& net = *m.net.network;
-  OutputChoice o;
-  for (size_t i = 0; i < m.net.outputs.size() && !o.alias; ++i) {
-    if (m.net.outputs[i].name == a.output) o = {m.net.probes[i], m.net.outputs[i].scale, true};
-  }
-  if (!o.alias) {
-    try {
-      o.probe = netlists::FindOutputProbe(net, a.output);
-    } catch (const core::InputError& e) {
-      throw core::InputError(std::string("--output: ") + e.what());
-    }
-  }
-  std::vector<double> c, c_dot;
-  solvers::OutputRow(net, o.probe, m.sys, o.scale, c, c_dot);
-  m.sys.C.push_back(c);
-  m.sys.C_dot.push_back(c_dot);
-  m.sys.output_names.push_back(a.output);
-  m.sys.D.assign(1, std::vector<double>(1, 0.0));
-  return o;
-}
-
-void CheckRealParameter(const core::Network& net, const std::string& input) {
-  const size_t dot = input.rfind('.');
-  const int inst = dot == std::string::npos ? -1 : net.FindInstance(input.substr(0, dot));
-  const std::string param = dot == std::string::npos ? "" : input.substr(dot + 1);
-  bool is_param = false;
-  if (inst >= 0) {
-    for (const core::ParamDecl& d : net.component(inst).declaration().params) {
-      is_param |= d.name == param && d.kind == core::ParamKind::kReal;
-    }
-  }
-  if (!is_param) {
-    throw core::InputError("--input '" + input +
-                           "': expected a signal (a signal output such as u.y, or a connected signal input) or a "
-                           "real parameter of a component (a source's set value such as src.p)");
-  }
-}
-
-/// A parameter entering affinely: B = -dF/dparameter and D from reloading at three values.
-std::vector<double> ParameterInputColumn(Model& m, const LinearArguments& a, const OutputChoice& o, double t,
-                                         const std::vector<double>& y, const std::vector<double>& yp) {
-  const core::Network& net = *m.net.network;
-  CheckRealParameter(net, a.input);
-  std::vector<std::vector<double>> F;
-  std::vector<double> out;
-  for (double v : {1.0, 2.0, 3.0}) {
-    std::vector<netlists::Override> over = a.overrides;
-    over.push_back({a.input, std::to_string(v)});
-    netlists::LoadedNetlist other = netlists::LoadNetlistFile(a.netlist, over, DefaultRegistry());
-    if (other.network->size() != net.size()) throw core::InputError("--input " + a.input + ": changes the network's structure");
-    std::vector<double> f(net.size());
-    other.network->Residual(t, y.data(), yp.data(), f.data());
-    F.push_back(f);
-    const core::Network::Probe pr = o.alias ? o.probe : netlists::FindOutputProbe(*other.network, a.output);
-    out.push_back(o.scale * other.network->Evaluate(pr, t, y.data(), yp.data()));
-  }
-  std::vector<double> b(net.size(), 0.0);
-  double bmax = 0.0, nonlinear = 0.0;
-  for (int r = 0; r < net.size(); ++r) {
-    b[r] = -(F[1][r] - F[0][r]);
-    const double d2 = -(F[2][r] - F[1][r]);
-    bmax = std::max(bmax, std::abs(b[r]));
-    nonlinear = std::max(nonlinear, std::abs(d2 - b[r]));
-  }
-  if (bmax == 0.0) throw core::InputError("--input " + a.input + ": the parameter has no effect on the equations here");
-  if (nonlinear > 1e-6 * bmax) {
-    throw core::InputError("--input " + a.input +
-                           ": the parameter enters the equations nonlinearly; drive the component from a "
-                           "signal.Constant and name its output (e.g. u.y) instead");
-  }
-  m.sys.D[0][0] = out[1] - out[0];
-  return b;
-}
-
 Model Build(const LinearArguments& a) {
-  Model m{netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry()), {}, "", ""};
-  const core::Network& net = *m.net.network;
-  double at = -1.0;
+  Model m{netlists::LoadNetlistFile(a.netlist, a.overrides, DefaultRegistry()), {}, "", "steady"};
+  solvers::LinearRequest request{a.input, a.output, -1.0, WithFlags(m.net.simulation, a.settings)};
   if (a.at != "steady") {
-    at = ParseQuantityArgument("--at", a.at, "s");
+    request.at = ParseQuantityArgument("--at", a.at, "s");
     m.operating_point = "t = " + a.at;
-  } else {
-    m.operating_point = "steady";
   }
-  double t = 0.0;
-  std::vector<double> y, yp;
-  solvers::OperatingPoint(net, WithFlags(m.net.simulation, a.settings), at, t, y, yp);
-  for (const std::string& w : net.TerminationWarnings(y.data())) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  m.sys = solvers::Linearize(net, t, y, yp);
-  const OutputChoice o = AddOutput(m, a);
-  // Input: a signal, else a parameter entering affinely.
-  std::vector<double> b;
-  if (solvers::SignalInputColumn(net, a.input, m.sys, b)) {
-    m.input_kind = "signal";
-  } else {
-    b = ParameterInputColumn(m, a, o, t, y, yp);
-    m.input_kind = "parameter";
-  }
-  m.sys.B.push_back(b);
-  m.sys.input_names.push_back(a.input);
+  const auto reload = [&a](const netlists::Override& extra) {
+    std::vector<netlists::Override> over = a.overrides;
+    over.push_back(extra);
+    return netlists::LoadNetlistFile(a.netlist, over, DefaultRegistry());
+  };
+  solvers::LinearModel lm = solvers::BuildLinearModel(m.net, request, reload);
+  for (const std::string& w : lm.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  m.sys = std::move(lm.sys);
+  m.input_kind = lm.input_kind;
   return m;
 }
 

@@ -50,24 +50,7 @@ std::string Usage() {
 }
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
-  const std::pair<const char*, double> fields[] = {
-      {"unknowns", s.unknowns},
-      {"nonzeros", static_cast<double>(s.nonzeros)},
-      {"steps", static_cast<double>(s.steps)},
-      {"residual_evals", static_cast<double>(s.residual_evals)},
-      {"jacobian_evals", static_cast<double>(s.jacobian_evals)},
-      {"klu_factorizations", static_cast<double>(s.factorizations)},
-      {"nonlinear_iterations", static_cast<double>(s.nonlinear_iterations)},
-      {"error_test_failures", static_cast<double>(s.error_test_failures)},
-      {"convergence_failures", static_cast<double>(s.convergence_failures)},
-      {"reinitialisations", static_cast<double>(s.reinitialisations)},
-      {"events", static_cast<double>(s.events)},
-      {"recoveries", static_cast<double>(s.recoveries)},
-      {"releases", static_cast<double>(s.releases)},
-      {"low_order_dwells", static_cast<double>(s.low_order_dwells)},
-      {"steady_iterations", static_cast<double>(s.steady_iterations)},
-      {"wall_seconds", s.wall_seconds},
-  };
+  const auto fields = solvers::StatsFields(s);
   solvers::AtomicFile js(path);
   std::fprintf(js.get(), "{\n  \"netlist\": %s", JsonString(netlist).c_str());
   for (const auto& [key, value] : fields) std::fprintf(js.get(), ",\n  \"%s\": %s", key, JsonNumber(value).c_str());
