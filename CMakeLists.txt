@@ -53,6 +53,7 @@ add_library(hydromech_netlists STATIC
   netlists/catalog.cpp
   netlists/expression.cpp
   netlists/json_access.cpp
+  netlists/library_dir.cpp
   netlists/loader.cpp
   netlists/metric_specs.cpp
   netlists/result_columns.cpp)
@@ -70,6 +71,32 @@ endif()
 file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
 add_executable(hydromech ${HYDROMECH_CLI_SOURCES})
 target_link_libraries(hydromech PRIVATE hydromech_solvers hydromech_netlists hydromech_components)
+
+# Install and relocation (docs/python.md, "Install"): the binary, the Python module, the
+# netlists and the docs under a prefix; the binary finds the subcircuit library from its own
+# location (netlists/library_dir.hpp), so an installed prefix may be moved.
+include(GNUInstallDirs)
+set(HYDROMECH_INSTALL_NETLISTS ${CMAKE_INSTALL_DATADIR}/hydromech/netlists)
+function(hydromech_relative_to_prefix out from to)  # relative path between two install dirs
+  foreach(d from to)
+    if(NOT IS_ABSOLUTE "${${d}}")
+      set(${d} "${CMAKE_INSTALL_PREFIX}/${${d}}")
+    endif()
+  endforeach()
+  file(RELATIVE_PATH rel "${from}" "${to}")
+  set(${out} "${rel}" PARENT_SCOPE)
+endfunction()
+hydromech_relative_to_prefix(HYDROMECH_BIN_TO_LIBRARY ${CMAKE_INSTALL_BINDIR} ${HYDROMECH_INSTALL_NETLISTS}/library)
+set_source_files_properties(netlists/library_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS HYDROMECH_SOURCE_LIBRARY="${CMAKE_SOURCE_DIR}/netlists/library")
+set_source_files_properties(solvers/cli/library_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS HYDROMECH_BIN_TO_LIBRARY="${HYDROMECH_BIN_TO_LIBRARY}")
+install(TARGETS hydromech RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY netlists/library netlists/plant DESTINATION ${HYDROMECH_INSTALL_NETLISTS})
+file(GLOB HYDROMECH_NETLIST_FILES CONFIGURE_DEPENDS netlists/*.json)
+install(FILES ${HYDROMECH_NETLIST_FILES} DESTINATION ${HYDROMECH_INSTALL_NETLISTS})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The hand-written reduced brake model (validation oracle and performance baseline).
 find_library(SUNDIALS_CVODE NAMES sundials_cvode REQUIRED)

@@ -25,3 +25,9 @@ target_link_libraries(solver_tests PRIVATE hydromech_stress)
 file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})
 target_link_libraries(reference_tests PRIVATE hydromech_reference)
+
+# cmake --install into a temporary prefix, moved, then its binary, netlists and module used.
+add_test(NAME Install.RelocatedPrefixFindsItsLibrary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<$<BOOL:${HYDROMECH_PYTHON}>:${HYDROMECH_PYTHON3}>)
+set_tests_properties(Install.RelocatedPrefixFindsItsLibrary PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")

@@ -43,6 +43,9 @@ struct RunArguments {
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);
 
+/// The subcircuit library that `components` lists (solvers/cli/library_dir.cpp).
+std::string LibraryDir();
+
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);
 int FrequencyResponse(const std::vector<std::string>& args);

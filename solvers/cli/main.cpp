@@ -186,15 +186,6 @@ int Run(const std::vector<std::string>& args, bool report_command) {
   return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
 }
 
-/// netlists/library of the source tree the binary was built in (build/bin/hydromech).
-std::string LibraryDir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return "";
-  const auto dir = exe.parent_path().parent_path().parent_path() / "netlists" / "library";
-  return std::filesystem::is_directory(dir) ? dir.string() : "";
-}
-
 int Components(const std::vector<std::string>& args) {
   const std::string lib = LibraryDir();
   if (args.empty()) {
