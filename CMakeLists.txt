@@ -98,6 +98,25 @@ install(FILES ${HYDROMECH_NETLIST_FILES} DESTINATION ${HYDROMECH_INSTALL_NETLIST
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# The Python module `hydromech` (python/, docs/python.md): pybind11 and numpy of Debian's
+# /usr/bin/python3. On by default when they are found; off in the libFuzzer build (its
+# instrumentation needs the fuzzer runtime, which python3 does not load).
+find_program(HYDROMECH_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HYDROMECH_PYTHON3 NAMES python3)
+set(HYDROMECH_PYTHON_FOUND OFF)
+if(HYDROMECH_PYTHON3 AND NOT HYDROMECH_FUZZ)
+  execute_process(COMMAND ${HYDROMECH_PYTHON3} -c "import numpy" RESULT_VARIABLE numpy_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  find_file(HYDROMECH_PYBIND11_CONFIG pybind11Config.cmake PATH_SUFFIXES lib/cmake/pybind11 share/cmake/pybind11)
+  if(numpy_missing EQUAL 0 AND HYDROMECH_PYBIND11_CONFIG)
+    set(HYDROMECH_PYTHON_FOUND ON)
+  endif()
+endif()
+option(HYDROMECH_PYTHON "Build the Python module (pybind11, numpy)" ${HYDROMECH_PYTHON_FOUND})
+if(HYDROMECH_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The hand-written reduced brake model (validation oracle and performance baseline).
 find_library(SUNDIALS_CVODE NAMES sundials_cvode REQUIRED)
 find_library(SUNDIALS_SUNLINSOLDENSE NAMES sundials_sunlinsoldense REQUIRED)

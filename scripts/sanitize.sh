@@ -52,9 +52,10 @@ if [ -n "$fuzz_seconds" ]; then
   fuzz=ON
   targets="$targets hydromech_fuzzers"
 fi
+# No Python module: an instrumented extension would need the ASan runtime preloaded into python3.
 "${nice_cmd[@]}" cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="$flags" -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
-  -DHYDROMECH_BUILD_BENCHMARKS=OFF -DHYDROMECH_FUZZ="$fuzz" >/dev/null
+  -DHYDROMECH_BUILD_BENCHMARKS=OFF -DHYDROMECH_FUZZ="$fuzz" -DHYDROMECH_PYTHON=OFF >/dev/null
 start=$(date +%s)
 # shellcheck disable=SC2086
 "${nice_cmd[@]}" cmake --build "$build_dir" -j"$jobs" --target $targets

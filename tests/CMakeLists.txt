@@ -26,6 +26,12 @@ file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})
 target_link_libraries(reference_tests PRIVATE hydromech_reference)
 
+# The Python module against the CLI (tests/python, docs/python.md).
+if(HYDROMECH_PYTHON)
+  add_test(NAME Python.ModuleAgreesWithTheCli COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+  set_tests_properties(Python.ModuleAgreesWithTheCli PROPERTIES ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:hydromech_python>;HYDROMECH_CLI=$<TARGET_FILE:hydromech>;HYDROMECH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
 # cmake --install into a temporary prefix, moved, then its binary, netlists and module used.
 add_test(NAME Install.RelocatedPrefixFindsItsLibrary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
