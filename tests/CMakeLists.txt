@@ -26,12 +26,21 @@ file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})
 target_link_libraries(reference_tests PRIVATE hydromech_reference)
 
-# Python checks run by Debian's interpreter (/usr/bin/python3 has python3-jsonschema; a pyenv
-# python3 first on PATH may not).
-find_program(HYDROMECH_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-find_program(HYDROMECH_PYTHON3 NAMES python3)
+# Python checks run by Debian's interpreter (HYDROMECH_PYTHON3, found in the top-level
+# CMakeLists: /usr/bin/python3 has python3-jsonschema and numpy; a pyenv python3 on PATH may not).
 add_test(NAME NetlistSchema.ValidatesEveryNetlistAndRejectsMistakes
          COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/netlists/schema_test.py $<TARGET_FILE:hydromech>
                  ${CMAKE_SOURCE_DIR})
 add_test(NAME Docs.LinksStayInTheRepository
          COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/docs/links_test.py ${CMAKE_SOURCE_DIR})
+# The Python module against the CLI (tests/python, docs/python.md).
+if(HYDROMECH_PYTHON)
+  add_test(NAME Python.ModuleAgreesWithTheCli COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
+  set_tests_properties(Python.ModuleAgreesWithTheCli PROPERTIES ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:hydromech_python>;HYDROMECH_CLI=$<TARGET_FILE:hydromech>;HYDROMECH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+# cmake --install into a temporary prefix, moved, then its binary, netlists and module used.
+add_test(NAME Install.RelocatedPrefixFindsItsLibrary
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<$<BOOL:${HYDROMECH_PYTHON}>:${HYDROMECH_PYTHON3}>)
+set_tests_properties(Install.RelocatedPrefixFindsItsLibrary PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")

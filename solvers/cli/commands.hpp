@@ -48,6 +48,9 @@ int Check(const std::vector<std::string>& args);
 int Vars(const std::vector<std::string>& args);
 int Plot(const std::vector<std::string>& args);
 
+/// The subcircuit library that `components` lists (solvers/cli/library_dir.cpp).
+std::string LibraryDir();
+
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);
 int FrequencyResponse(const std::vector<std::string>& args);

@@ -36,24 +36,7 @@ const CommandSpec<RunArguments>& RunSpec(bool report);
 namespace {
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
-  const std::pair<const char*, double> fields[] = {
-      {"unknowns", s.unknowns},
-      {"nonzeros", static_cast<double>(s.nonzeros)},
-      {"steps", static_cast<double>(s.steps)},
-      {"residual_evals", static_cast<double>(s.residual_evals)},
-      {"jacobian_evals", static_cast<double>(s.jacobian_evals)},
-      {"klu_factorizations", static_cast<double>(s.factorizations)},
-      {"nonlinear_iterations", static_cast<double>(s.nonlinear_iterations)},
-      {"error_test_failures", static_cast<double>(s.error_test_failures)},
-      {"convergence_failures", static_cast<double>(s.convergence_failures)},
-      {"reinitialisations", static_cast<double>(s.reinitialisations)},
-      {"events", static_cast<double>(s.events)},
-      {"recoveries", static_cast<double>(s.recoveries)},
-      {"releases", static_cast<double>(s.releases)},
-      {"low_order_dwells", static_cast<double>(s.low_order_dwells)},
-      {"steady_iterations", static_cast<double>(s.steady_iterations)},
-      {"wall_seconds", s.wall_seconds},
-  };
+  const auto fields = solvers::StatsFields(s);
   solvers::AtomicFile js(path);
   std::fprintf(js.get(), "{\n  \"netlist\": %s", JsonString(netlist).c_str());
   for (const auto& [key, value] : fields) std::fprintf(js.get(), ",\n  \"%s\": %s", key, JsonNumber(value).c_str());
@@ -187,15 +170,6 @@ int Run(const std::vector<std::string>& args, bool report_command) {
   if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
   return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
-}
-
-/// netlists/library of the source tree the binary was built in (build/bin/hydromech).
-std::string LibraryDir() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return "";
-  const auto dir = exe.parent_path().parent_path().parent_path() / "netlists" / "library";
-  return std::filesystem::is_directory(dir) ? dir.string() : "";
 }
 
 int Components(const std::vector<std::string>& args) {
