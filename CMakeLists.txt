@@ -58,7 +58,7 @@ add_library(hydromech_netlists STATIC
   netlists/result_columns.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
-file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp)
+file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp)
 add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
 target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists Eigen3::Eigen
   ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
@@ -66,6 +66,13 @@ target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists
 if(SUNDIALS_GENERIC)
   target_link_libraries(hydromech_solvers PUBLIC ${SUNDIALS_GENERIC})
 endif()
+# Result files (solvers/results, docs/results.md): HDF5 (Debian libhdf5-dev, serial) and
+# MAT v5/v7.3 (libmatio-dev, through pkg-config).
+enable_language(C)  # FindHDF5 checks its C compiler wrapper
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+target_link_libraries(hydromech_solvers PUBLIC hdf5::hdf5 PRIVATE PkgConfig::MATIO)
 
 file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
 add_executable(hydromech ${HYDROMECH_CLI_SOURCES})

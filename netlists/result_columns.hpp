@@ -8,14 +8,16 @@
 
 namespace hydromech::netlists {
 
-/// The columns in order: name, unit ("" unknown: a signal), probe, scale (column = scale * SI value).
+/// The columns in order: name, unit ("" unknown: a signal), the probe's name (variables: what
+/// the output reads, "stand.a.p" for the alias "p_brake"), probe, scale (column = scale * SI value).
 struct ResultColumns {
-  std::vector<std::string> names, units;
+  std::vector<std::string> names, units, variables;
   std::vector<core::Network::Probe> probes;
   std::vector<double> scales;
   void Add(const OutputSpec& spec, const core::Network::Probe& probe) {
     names.push_back(spec.name);
     units.push_back(spec.unit);
+    variables.push_back(spec.variable);
     probes.push_back(probe);
     scales.push_back(spec.scale);
   }

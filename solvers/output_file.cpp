@@ -15,27 +15,34 @@
 
 namespace hydromech::solvers {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
-  file_ = std::fopen(tmp_.c_str(), "wb");
-  if (file_ == nullptr) throw core::InputError("cannot write " + path_ + ": " + std::strerror(errno));
+PendingPath::PendingPath(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {}
+
+PendingPath::~PendingPath() {
+  if (!committed_) std::remove(tmp_.c_str());
+}
+
+void PendingPath::Commit() {
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  }
+  committed_ = true;
+}
+
+AtomicFile::AtomicFile(std::string path) : pending_(std::move(path)) {
+  file_ = std::fopen(pending_.tmp().c_str(), "wb");
+  if (file_ == nullptr) throw core::InputError("cannot write " + pending_.path() + ": " + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    std::remove(tmp_.c_str());
-  }
+  if (file_ != nullptr) std::fclose(file_);
 }
 
 void AtomicFile::Commit() {
   const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  std::fclose(file_);
+  const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-  }
+  if (!ok || !closed) throw std::runtime_error("cannot write " + pending_.path() + ": " + std::strerror(errno));
+  pending_.Commit();
 }
 
 std::string JsonString(const std::string& s) {
@@ -61,6 +68,27 @@ std::string JsonNumber(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
+}
+
+std::string HeaderCell(const std::string& name, const std::string& unit) {
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
+std::string CsvHeader(const std::vector<std::string>& names, const std::vector<std::string>& units) {
+  std::string line = "time [s]";
+  for (size_t k = 0; k < names.size(); ++k) line.append(",").append(HeaderCell(names[k], k < units.size() ? units[k] : ""));
+  return line + "\n";
+}
+
+std::string CsvRow(double t, const double* values, size_t count) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", t);
+  std::string line = buf;
+  for (size_t k = 0; k < count; ++k) {
+    std::snprintf(buf, sizeof buf, ",%.12g", values[k]);
+    line += buf;
+  }
+  return line + "\n";
 }
 
 std::pair<std::string, std::string> SplitHeaderCell(const std::string& cell) {

@@ -86,6 +86,17 @@ std::string GnuplotQuote(const std::string& s) {
   return out + "'";
 }
 
+/// A gnuplot datablock of the series as the result CSV's lines (gnuplot reads no HDF5 or MAT).
+std::string InlineSeries(const std::string& name, const Series& series) {
+  std::string block = name + " << EOD\n" + CsvHeader(series.names, series.units);
+  std::vector<double> row(series.names.size());
+  for (size_t i = 0; i < series.t.size(); ++i) {
+    for (size_t k = 0; k < row.size(); ++k) row[k] = series.columns[k][i];
+    block += CsvRow(series.t[i], row.data(), row.size());
+  }
+  return block + "EOD\n";
+}
+
 /// The gnuplot script of the plots: one panel each, columns scaled to their display units.
 std::string PlotScript(const ReportInput& in, const std::string& png) {
   const ReportSpec& spec = *in.spec;
@@ -94,6 +105,8 @@ std::string PlotScript(const ReportInput& in, const std::string& png) {
     << "set output " << GnuplotQuote(png) << "\nset datafile separator ','\nset grid\nset key left top\n"
     << "set multiplot layout " << spec.plots.size() << ",1 title " << GnuplotQuote(spec.title.empty() ? in.name : spec.title)
     << "\nset xlabel 'time [s]'\n";
+  const std::string data = in.csv_result ? GnuplotQuote(in.csv) : "$result";
+  if (!in.csv_result) g << InlineSeries("$result", *in.series);
   for (size_t p = 0; p < spec.plots.size(); ++p) {
     const PlotSpec& plot = spec.plots[p];
     const std::string where = "report.plots[" + std::to_string(p) + "]";
@@ -105,7 +118,7 @@ std::string PlotScript(const ReportInput& in, const std::string& png) {
       size_t index = 0;
       while (index < in.series->names.size() && in.series->names[index] != column) ++index;
       const double scale = core::ParseUnit(unit).scale;
-      g << (k ? ", " : "") << GnuplotQuote(in.csv) << " using 1:($" << index + 2 << "/" << scale
+      g << (k ? ", " : "") << data << " using 1:($" << index + 2 << "/" << scale
         << ") skip 1 with lines lw 1.5 title " << GnuplotQuote(column + " [" + unit + "]");
     }
     g << "\n";

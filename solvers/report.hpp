@@ -28,6 +28,7 @@ struct ReportInput {
   std::string name, description;
   std::vector<std::string> overrides;  // "NAME=VALUE" as given
   std::string csv;          // the result file the plots read
+  bool csv_result = true;   // false (an HDF5 or MAT result): the plot script carries the series
   const Series* series = nullptr;
   const ReportSpec* spec = nullptr;
   const std::map<std::string, core::Quantity>* parameters = nullptr;

@@ -25,3 +25,11 @@ target_link_libraries(solver_tests PRIVATE hydromech_stress)
 file(GLOB REFERENCE_TESTS CONFIGURE_DEPENDS reference/*.cpp)
 hydromech_test(reference_tests ${REFERENCE_TESTS})
 target_link_libraries(reference_tests PRIVATE hydromech_reference)
+
+# Result files (tests/solvers/result_files_test.cpp): matio reads the .mat files back, and
+# Debian's python3 (with python3-h5py, python3-numpy) the .h5 file; the python3 first on
+# PATH may be another one without them.
+find_program(HYDROMECH_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HYDROMECH_TEST_PYTHON NAMES python3 REQUIRED)
+target_link_libraries(solver_tests PRIVATE PkgConfig::MATIO)
+target_compile_definitions(solver_tests PRIVATE HYDROMECH_TEST_PYTHON="${HYDROMECH_TEST_PYTHON}")

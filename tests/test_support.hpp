@@ -46,9 +46,9 @@ struct CliResult {
   std::string out;  // stdout and stderr together
 };
 
-/// Runs `hydromech ARGS` in dir and captures its output.
-inline CliResult RunCli(const std::string& args, const std::string& dir = ".") {
-  const std::string cmd = "cd '" + dir + "' && '" + std::string(HYDROMECH_CLI) + "' " + args + " 2>&1";
+/// Runs the shell command in dir and captures its output.
+inline CliResult RunCommand(const std::string& command, const std::string& dir = ".") {
+  const std::string cmd = "cd '" + dir + "' && " + command + " 2>&1";
   std::FILE* p = ::popen(cmd.c_str(), "r");
   CliResult r{-1, ""};
   if (p == nullptr) return r;
@@ -58,6 +58,11 @@ inline CliResult RunCli(const std::string& args, const std::string& dir = ".") {
   const int status = ::pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+/// Runs `hydromech ARGS` in dir and captures its output.
+inline CliResult RunCli(const std::string& args, const std::string& dir = ".") {
+  return RunCommand("'" + std::string(HYDROMECH_CLI) + "' " + args, dir);
 }
 
 /// A fresh temporary directory, removed at the end of the test.

@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <optional>
 #include <utility>
 #include <string>
@@ -7,6 +8,7 @@
 #include "netlists/loader.hpp"
 #include "netlists/result_columns.hpp"
 #include "solvers/output_file.hpp"
+#include "solvers/results/result_writer.hpp"
 #include "solvers/transient.hpp"
 
 namespace hydromech::cli {
@@ -39,9 +41,18 @@ struct RunArguments {
   bool report = false;   // --report (or the report command): metrics, report files
   bool check = false;    // --check: exit code 4 when a limit fails
   std::string from_csv;  // --from RESULT.csv: report on an earlier result
+  std::string mat_version;  // --mat-version 5|7.3 (a .mat result)
 };
 
 RunArguments ParseRunArguments(const std::vector<std::string>& args);
+
+/// The result file at out_path (format from its extension; --mat-version), for the columns;
+/// each column's description is the probe it reads (result_files.cpp).
+std::unique_ptr<solvers::ResultWriter> OpenResult(const RunArguments& a, const std::string& out_path,
+                                                  const netlists::ResultColumns& columns);
+/// The netlist's path and text, its name, the --set overrides and the solver statistics.
+solvers::RunMetadata RunMetadataOf(const RunArguments& a, const netlists::LoadedNetlist& net,
+                                   const solvers::SolverStats& stats);
 
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);

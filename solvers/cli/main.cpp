@@ -1,5 +1,5 @@
 // hydromech: the netlist solver.
-//   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...]
+//   hydromech run NETLIST [-o OUT.csv|.h5|.mat] [--set NAME=VALUE]... [--output a,b,...]
 //                 [--stats-json FILE] [--quiet] [simulation flags: solvers/simulation_options.hpp]
 //   hydromech components [--json | --markdown]
 //   hydromech report NETLIST [run options] [--from RESULT.csv] [--check]   (docs/report.md)
@@ -35,6 +35,7 @@ std::string Usage() {
   return "usage:\n"
          "  hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...] [--stats-json FILE]\n"
          "                [--quiet] [SIMULATION FLAGS]\n"
+         "                -o OUT.h5 / OUT.hdf5: HDF5, -o OUT.mat: MAT v5 [--mat-version 7.3] (docs/results.md)\n"
          "  hydromech report NETLIST [-o OUT.csv] [--from RESULT.csv] [--check] [--set NAME=VALUE]... [SIMULATION FLAGS]\n"
          "                (or run --report): the netlist's \"metrics\" checked against their limits ->\n"
          "                OUT.report.json, OUT.report.md, OUT.png; --from: of an earlier result, without simulating;\n"
@@ -50,34 +51,13 @@ std::string Usage() {
 }
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
-  const std::pair<const char*, double> fields[] = {
-      {"unknowns", s.unknowns},
-      {"nonzeros", static_cast<double>(s.nonzeros)},
-      {"steps", static_cast<double>(s.steps)},
-      {"residual_evals", static_cast<double>(s.residual_evals)},
-      {"jacobian_evals", static_cast<double>(s.jacobian_evals)},
-      {"klu_factorizations", static_cast<double>(s.factorizations)},
-      {"nonlinear_iterations", static_cast<double>(s.nonlinear_iterations)},
-      {"error_test_failures", static_cast<double>(s.error_test_failures)},
-      {"convergence_failures", static_cast<double>(s.convergence_failures)},
-      {"reinitialisations", static_cast<double>(s.reinitialisations)},
-      {"events", static_cast<double>(s.events)},
-      {"recoveries", static_cast<double>(s.recoveries)},
-      {"releases", static_cast<double>(s.releases)},
-      {"low_order_dwells", static_cast<double>(s.low_order_dwells)},
-      {"steady_iterations", static_cast<double>(s.steady_iterations)},
-      {"wall_seconds", s.wall_seconds},
-  };
   solvers::AtomicFile js(path);
   std::fprintf(js.get(), "{\n  \"netlist\": %s", JsonString(netlist).c_str());
-  for (const auto& [key, value] : fields) std::fprintf(js.get(), ",\n  \"%s\": %s", key, JsonNumber(value).c_str());
+  for (const solvers::StatField& f : solvers::StatFields(s)) {
+    std::fprintf(js.get(), ",\n  \"%s\": %s", f.name, JsonNumber(f.value).c_str());
+  }
   std::fprintf(js.get(), "\n}\n");
   js.Commit();
-}
-
-/// "name [unit]": the result's header cell (docs/netlist-format.md, "Results"); no unit, no brackets.
-std::string HeaderCell(const std::string& name, const std::string& unit) {
-  return unit.empty() ? name : name + " [" + unit + "]";
 }
 
 std::string StatsLine(const solvers::SolverStats& s) {
@@ -106,34 +86,27 @@ void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOpt
   }
 }
 
-/// Simulates into the CSV at out_path (written only when the run succeeds); keeps the
-/// columns in `keep` when given (for the report).
-solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
-                                   const netlists::ResultColumns& columns, const std::string& out_path, bool quiet,
-                                   solvers::Series* keep) {
-  solvers::AtomicFile csv(out_path);
-  std::fprintf(csv.get(), "time [s]");
-  for (size_t k = 0; k < columns.names.size(); ++k) {
-    std::fprintf(csv.get(), ",%s", HeaderCell(columns.names[k], columns.units[k]).c_str());
-  }
-  std::fprintf(csv.get(), "\n");
+/// Simulates into the result file at out_path (solvers/results: written only when the run
+/// succeeds); keeps the columns in `keep` when given (for the report).
+solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::LoadedNetlist& net,
+                                      const solvers::SimulationOptions& opt, const netlists::ResultColumns& columns,
+                                      const std::string& out_path, solvers::Series* keep) {
+  const std::unique_ptr<solvers::ResultWriter> result = OpenResult(a, out_path, columns);
   if (keep) {
     keep->names = columns.names;
     keep->units = columns.units;
     keep->columns.assign(columns.names.size(), {});
   }
   const core::Network& network = *net.network;
+  std::vector<double> row(columns.probes.size());
   const auto write = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
-    std::fprintf(csv.get(), "%.10g", t);
-    if (keep) keep->t.push_back(t);
-    for (size_t k = 0; k < columns.probes.size(); ++k) {
-      const double v = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
-      std::fprintf(csv.get(), ",%.12g", v);
-      if (keep) keep->columns[k].push_back(v);
-    }
-    std::fprintf(csv.get(), "\n");
+    for (size_t k = 0; k < row.size(); ++k) row[k] = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
+    result->Row(t, row.data());
+    if (!keep) return;
+    keep->t.push_back(t);
+    for (size_t k = 0; k < row.size(); ++k) keep->columns[k].push_back(row[k]);
   };
-  const bool tty = !quiet && ::isatty(STDERR_FILENO);
+  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   double last_shown = -1.0;
   const auto progress = [&](double t) {
     const int pct = static_cast<int>(100.0 * (t - opt.t0) / (opt.t_end - opt.t0));
@@ -150,7 +123,7 @@ solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const sol
   }
   if (tty) std::fprintf(stderr, "\r\033[K");
   for (const std::string& w : stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  csv.Commit();
+  result->Commit(RunMetadataOf(a, net, stats));
   return stats;
 }
 
@@ -163,6 +136,7 @@ int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solv
   in.description = net.description;
   for (const netlists::Override& o : a.overrides) in.overrides.push_back(o.name + "=" + o.value);
   in.csv = csv_path;
+  in.csv_result = !a.from_csv.empty() || solvers::ResultFormatOf(csv_path, "-o") == solvers::ResultFormat::kCsv;
   in.series = &series;
   in.spec = &net.report;
   in.parameters = &net.parameters;
@@ -197,7 +171,7 @@ int Run(const std::vector<std::string>& args, bool report_command) {
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
   solvers::Series series;
-  const solvers::SolverStats stats = SimulateToCsv(net, opt, columns, out_path, a.quiet, a.report ? &series : nullptr);
+  const solvers::SolverStats stats = SimulateToResult(a, net, opt, columns, out_path, a.report ? &series : nullptr);
   if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
   return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
@@ -254,6 +228,8 @@ RunArguments ParseRunArguments(const std::vector<std::string>& args) {
       a.check = true;
     } else if (s == "--from") {
       a.from_csv = value();
+    } else if (s == "--mat-version") {
+      a.mat_version = value();
     } else if (s == "--quiet" || s == "-q") {
       a.quiet = true;
     } else if (!s.empty() && s[0] == '-') {

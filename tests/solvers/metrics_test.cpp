@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -172,6 +173,28 @@ TEST(Report, CommandWritesTheFiguresAndChecksTheLimits) {
   r = testing::RunCli("report charge.json --from run.csv --quiet", dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("55.56 ms"), std::string::npos) << r.out;
+}
+
+// gnuplot reads no HDF5 or MAT: the plot script carries the series, and the figure is the
+// CSV run's, pixel for pixel (docs/results.md).
+TEST(Report, PlotsAnHdf5OrMatResultAsTheCsv) {
+  testing::TempDir dir;
+  dir.Write("charge.json", kCharge);
+  const auto bytes = [&](const std::string& name) {
+    std::ifstream in(dir.path() + "/" + name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  for (const std::string stem : {"a", "b", "c"}) {
+    const std::string ext = stem == "a" ? ".csv" : stem == "b" ? ".h5" : ".mat";
+    const auto r = testing::RunCli("report charge.json -o " + stem + ext + " --quiet", dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    EXPECT_NE(bytes(stem + ".report.md").find("- result: `" + stem + ext + "`"), std::string::npos);
+  }
+  EXPECT_EQ(bytes("a.gp").find("$result << EOD"), std::string::npos);
+  EXPECT_NE(bytes("b.gp").find("$result << EOD\ntime [s],p [Pa]\n0,0\n0.001,178389.673"), std::string::npos) << bytes("b.gp");
+  ASSERT_GT(bytes("a.png").size(), 1000u);
+  EXPECT_EQ(bytes("b.png"), bytes("a.png"));
+  EXPECT_EQ(bytes("c.png"), bytes("a.png"));
 }
 
 TEST(Report, BadMetricIsBadInputBeforeTheRun) {
