@@ -32,7 +32,7 @@ struct Result {
   std::vector<std::string> names;            // the output columns (without time)
   std::vector<py::array_t<double>> columns;  // one per name
   py::dict units;                            // "time" and every name -> its unit ("" a signal)
-  py::dict stats;                            // solvers::StatsFields
+  py::dict stats;                            // solvers::StatFields
   std::vector<std::string> warnings;
   py::array_t<double> Column(const std::string& name) const;  // KeyError naming the columns
 };

@@ -10,6 +10,7 @@
 #include "netlists/catalog.hpp"
 #include "netlists/library_dir.hpp"
 #include "netlists/result_columns.hpp"
+#include "solvers/results/result_writer.hpp"
 #include "python/module_api.hpp"
 #include "python/settings.hpp"
 #include "solvers/transient.hpp"
@@ -56,9 +57,8 @@ py::array_t<double> Array(const std::vector<double>& v) { return py::array_t<dou
 
 py::dict StatsDict(const solvers::SolverStats& s) {
   py::dict d;
-  for (const auto& [key, value] : solvers::StatsFields(s)) {
-    d[key] = std::string(key) == "wall_seconds" ? py::object(py::float_(value))
-                                                 : py::object(py::int_(static_cast<long long>(value)));
+  for (const solvers::StatField& f : solvers::StatFields(s)) {
+    d[f.name] = f.count ? py::object(py::int_(static_cast<long long>(f.value))) : py::object(py::float_(f.value));
   }
   return d;
 }

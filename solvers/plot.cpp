@@ -28,6 +28,7 @@ std::string GnuplotScript(const Figure& f, const std::string& png) {
   g << "set terminal pngcairo size " << f.width << "," << 80 + f.panel_height * n << " font 'sans,10' noenhanced\n"
     << "set output " << GnuplotQuote(png) << "\nset datafile separator ','\nset grid\nset key left top\n";
   if (f.logx) g << "set logscale x\n";
+  g << f.preamble;
   g << "set multiplot layout " << n << ",1 title " << GnuplotQuote(f.title) << "\n"
     << "set xlabel " << GnuplotQuote(f.xlabel) << "\n";
   for (const Panel& p : f.panels) {
@@ -42,7 +43,8 @@ std::string GnuplotScript(const Figure& f, const std::string& png) {
     g << "plot ";
     for (size_t k = 0; k < p.curves.size(); ++k) {
       const Curve& c = p.curves[k];
-      g << (k ? ", " : "") << GnuplotQuote(c.file) << " skip 1 using ($" << c.x_column << "/" << c.x_divide << "):($"
+      const bool block = !c.file.empty() && c.file[0] == '$';
+      g << (k ? ", " : "") << (block ? c.file : GnuplotQuote(c.file)) << " skip 1 using ($" << c.x_column << "/" << c.x_divide << "):($"
         << c.y_column << "/" << c.y_divide << ") with lines lw 1.5 title " << GnuplotQuote(c.title);
     }
     g << "\n";

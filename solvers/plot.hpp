@@ -7,7 +7,7 @@
 
 namespace hydromech::solvers {
 
-/// One curve: the CSV file, its 1-based x and y columns, the divisors that turn them
+/// One curve: the CSV file (or a datablock of the figure's preamble, "$name"), its 1-based x and y columns, the divisors that turn them
 /// into the displayed units (SI value of one display unit over that of one column unit).
 struct Curve {
   std::string file;
@@ -29,6 +29,7 @@ struct Figure {
   bool logx = false;
   double x_from = 0.0, x_to = 0.0;  // the x range; from == to: gnuplot's own
   int width = 1000, panel_height = 260;
+  std::string preamble;  // gnuplot text before the plots: datablocks ("$result << EOD ... EOD") the curves name
 };
 
 /// The gnuplot script that draws the figure into png.

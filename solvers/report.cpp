@@ -82,12 +82,25 @@ void WriteJson(const ReportInput& in, const std::string& path) {
   f.Commit();
 }
 
+/// A gnuplot datablock of the series as the result CSV's lines (gnuplot reads no HDF5 or MAT).
+std::string InlineSeries(const std::string& name, const Series& series) {
+  std::string block = name + " << EOD\n" + CsvHeader(series.names, series.units);
+  std::vector<double> row(series.names.size());
+  for (size_t i = 0; i < series.t.size(); ++i) {
+    for (size_t k = 0; k < row.size(); ++k) row[k] = series.columns[k][i];
+    block += CsvRow(series.t[i], row.data(), row.size());
+  }
+  return block + "EOD\n";
+}
+
 /// The figure of the report's plots: one panel each, columns in their display units.
 Figure ReportFigure(const ReportInput& in) {
   const ReportSpec& spec = *in.spec;
   Figure fig;
   fig.title = spec.title.empty() ? in.name : spec.title;
   fig.xlabel = "time [s]";
+  const std::string data = in.csv_result ? in.csv : "$result";  // gnuplot reads no HDF5 or MAT: the rows inline
+  if (!in.csv_result) fig.preamble = InlineSeries("$result", *in.series);
   for (size_t p = 0; p < spec.plots.size(); ++p) {
     const PlotSpec& plot = spec.plots[p];
     const std::string where = "report.plots[" + std::to_string(p) + "]";
@@ -100,7 +113,7 @@ Figure ReportFigure(const ReportInput& in) {
       size_t index = 0;
       while (index < in.series->names.size() && in.series->names[index] != column) ++index;
       const double divide = core::ParseUnit(unit).scale / in.series->SiScale(column);
-      panel.curves.push_back({in.csv, 1, static_cast<int>(index) + 2, 1.0, divide, column + " [" + unit + "]"});
+      panel.curves.push_back({data, 1, static_cast<int>(index) + 2, 1.0, divide, column + " [" + unit + "]"});
       names.push_back(column);
     }
     panel.ylabel = plot.y.empty() ? "" : AxisLabel(names, plot.y.front().second);

@@ -34,10 +34,6 @@ struct SolverStats {
   std::vector<std::string> settled;  // which: "name (constant)" or "name (dangling)"
 };
 
-/// The counters and the wall time by name ("steps", "klu_factorizations", ...), in the order
-/// of the CLI's --stats-json and the Python module's Result.stats.
-std::vector<std::pair<const char*, double>> StatsFields(const SolverStats& s);
-
 /// Called at every output time with the interpolated y and y' and the held modes (for
 /// Network::Evaluate of through variables).
 using OutputFn = std::function<void(double t, const double* y, const double* yp, const core::Discrete& d)>;

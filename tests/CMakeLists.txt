@@ -44,3 +44,8 @@ add_test(NAME Install.RelocatedPrefixFindsItsLibrary
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                  $<$<BOOL:${HYDROMECH_PYTHON}>:${HYDROMECH_PYTHON3}>)
 set_tests_properties(Install.RelocatedPrefixFindsItsLibrary PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}")
+# Result files (tests/solvers/result_files_test.cpp): matio reads the .mat files back, and
+# Debian's python3 (with python3-h5py, python3-numpy) the .h5 file; the python3 first on
+# PATH may be another one without them.
+target_link_libraries(solver_tests PRIVATE PkgConfig::MATIO)
+target_compile_definitions(solver_tests PRIVATE HYDROMECH_TEST_PYTHON="${HYDROMECH_PYTHON3}")

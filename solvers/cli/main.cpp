@@ -1,5 +1,5 @@
 // hydromech: the netlist solver.
-//   hydromech run NETLIST [-o OUT.csv] [--set NAME=VALUE]... [--output a,b,...]
+//   hydromech run NETLIST [-o OUT.csv|.h5|.mat] [--set NAME=VALUE]... [--output a,b,...]
 //                 [--stats-json FILE] [--quiet] [simulation flags: solvers/simulation_options.hpp]
 //   hydromech components [--json | --markdown]
 //   hydromech report NETLIST [run options] [--from RESULT.csv] [--check]   (docs/report.md)
@@ -36,17 +36,13 @@ const CommandSpec<RunArguments>& RunSpec(bool report);
 namespace {
 
 void WriteStatsJson(const std::string& path, const std::string& netlist, const solvers::SolverStats& s) {
-  const auto fields = solvers::StatsFields(s);
   solvers::AtomicFile js(path);
   std::fprintf(js.get(), "{\n  \"netlist\": %s", JsonString(netlist).c_str());
-  for (const auto& [key, value] : fields) std::fprintf(js.get(), ",\n  \"%s\": %s", key, JsonNumber(value).c_str());
+  for (const solvers::StatField& f : solvers::StatFields(s)) {
+    std::fprintf(js.get(), ",\n  \"%s\": %s", f.name, JsonNumber(f.value).c_str());
+  }
   std::fprintf(js.get(), "\n}\n");
   js.Commit();
-}
-
-/// "name [unit]": the result's header cell (docs/netlist-format.md, "Results"); no unit, no brackets.
-std::string HeaderCell(const std::string& name, const std::string& unit) {
-  return unit.empty() ? name : name + " [" + unit + "]";
 }
 
 std::string StatsLine(const solvers::SolverStats& s) {
@@ -75,34 +71,27 @@ void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOpt
   }
 }
 
-/// Simulates into the CSV at out_path (written only when the run succeeds); keeps the
-/// columns in `keep` when given (for the report).
-solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
-                                   const netlists::ResultColumns& columns, const std::string& out_path, bool quiet,
-                                   solvers::Series* keep) {
-  solvers::AtomicFile csv(out_path);
-  std::fprintf(csv.get(), "time [s]");
-  for (size_t k = 0; k < columns.names.size(); ++k) {
-    std::fprintf(csv.get(), ",%s", HeaderCell(columns.names[k], columns.units[k]).c_str());
-  }
-  std::fprintf(csv.get(), "\n");
+/// Simulates into the result file at out_path (solvers/results: written only when the run
+/// succeeds); keeps the columns in `keep` when given (for the report).
+solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::LoadedNetlist& net,
+                                      const solvers::SimulationOptions& opt, const netlists::ResultColumns& columns,
+                                      const std::string& out_path, solvers::Series* keep) {
+  const std::unique_ptr<solvers::ResultWriter> result = OpenResult(a, out_path, columns);
   if (keep) {
     keep->names = columns.names;
     keep->units = columns.units;
     keep->columns.assign(columns.names.size(), {});
   }
   const core::Network& network = *net.network;
+  std::vector<double> row(columns.probes.size());
   const auto write = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
-    std::fprintf(csv.get(), "%.10g", t);
-    if (keep) keep->t.push_back(t);
-    for (size_t k = 0; k < columns.probes.size(); ++k) {
-      const double v = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
-      std::fprintf(csv.get(), ",%.12g", v);
-      if (keep) keep->columns[k].push_back(v);
-    }
-    std::fprintf(csv.get(), "\n");
+    for (size_t k = 0; k < row.size(); ++k) row[k] = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
+    result->Row(t, row.data());
+    if (!keep) return;
+    keep->t.push_back(t);
+    for (size_t k = 0; k < row.size(); ++k) keep->columns[k].push_back(row[k]);
   };
-  const bool tty = !quiet && ::isatty(STDERR_FILENO);
+  const bool tty = !a.quiet && ::isatty(STDERR_FILENO);
   double last_shown = -1.0;
   const auto progress = [&](double t) {
     const int pct = static_cast<int>(100.0 * (t - opt.t0) / (opt.t_end - opt.t0));
@@ -119,7 +108,7 @@ solvers::SolverStats SimulateToCsv(const netlists::LoadedNetlist& net, const sol
   }
   if (tty) std::fprintf(stderr, "\r\033[K");
   for (const std::string& w : stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  csv.Commit();
+  result->Commit(RunMetadataOf(a, net, stats));
   return stats;
 }
 
@@ -132,6 +121,7 @@ int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solv
   in.description = net.description;
   for (const netlists::Override& o : a.overrides) in.overrides.push_back(o.name + "=" + o.value);
   in.csv = csv_path;
+  in.csv_result = !a.from_csv.empty() || solvers::ResultFormatOf(csv_path, "-o") == solvers::ResultFormat::kCsv;
   in.series = &series;
   in.spec = &net.report;
   in.parameters = &net.parameters;
@@ -166,7 +156,7 @@ int Run(const std::vector<std::string>& args, bool report_command) {
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
   solvers::Series series;
-  const solvers::SolverStats stats = SimulateToCsv(net, opt, columns, out_path, a.quiet, a.report ? &series : nullptr);
+  const solvers::SolverStats stats = SimulateToResult(a, net, opt, columns, out_path, a.report ? &series : nullptr);
   if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
   return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
@@ -194,7 +184,7 @@ int Components(const std::vector<std::string>& args) {
 const CommandSpec<RunArguments>& RunSpec(bool report) {
   using A = RunArguments;
   static const std::vector<CliOption<A>> options = {
-      {{"-o", "--out"}, "FILE", "the result file (default NETLIST's name .csv)", [](A& a, const std::string& v) { a.output_file = v; }},
+      {{"-o", "--out"}, "FILE", "the result file: .csv (default NETLIST's name .csv), .h5/.hdf5 or .mat (docs/results.md)", [](A& a, const std::string& v) { a.output_file = v; }},
       {{"--set"}, "NAME=VALUE", "a netlist parameter (PS=150bar) or a component's (valve.x0=0.1mm); repeatable",
        [](A& a, const std::string& v) { a.overrides.push_back(netlists::ParseOverride(v)); }},
       {{"--output"}, "A,B:UNIT,...", "the columns: output aliases or probes (hydromech vars), each NAME or NAME:UNIT",
@@ -206,6 +196,8 @@ const CommandSpec<RunArguments>& RunSpec(bool report) {
       {{"--report"}, "", "also the report of the netlist's \"metrics\" (docs/report.md)", [](A& a, const std::string&) { a.report = true; }},
       {{"--check"}, "", "with the report: exit code 4 when a limit fails", [](A& a, const std::string&) { a.check = true; }},
       {{"--from"}, "RESULT.csv", "the report of an earlier result, without simulating", [](A& a, const std::string& v) { a.from_csv = v; }},
+      {{"--mat-version"}, "5|7.3", "with -o OUT.mat: MAT v5 (default) or v7.3 (HDF5-based; docs/results.md)",
+       [](A& a, const std::string& v) { a.mat_version = v; }},
       {{"-q", "--quiet"}, "", "no progress and no statistics on stderr", [](A& a, const std::string&) { a.quiet = true; }},
   };
   static const CommandSpec<A> run{"run", "NETLIST [options]", "simulates the netlist and writes its outputs (CSV: name [unit] header)",
