@@ -11,7 +11,8 @@
 // loads, about 12 s on one core in a Release build. A subcircuit file (netlists/library)
 // is mutated inside the first netlist that uses it: its definition replaces the file name
 // in that netlist's "subcircuits". The plant's files (netlists/plant/) are sampled: 40 values
-// each, seeded by the file's name.
+// each, seeded by the file's name; under the sanitizers every file is
+// sampled (30 values, a plant file 10), the Release run covers every value.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -130,15 +131,34 @@ bool LoadOne(const Host& host, const Json& mutated, const std::string& what, Out
   return false;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 /// The whole plant (netlists/plant/: a 300-unknown network per load, its subcircuit files
 /// mutated inside it) gets a seeded sample of kPlantSample values per file instead of all of
-/// them: every value would be 6000 plant loads, minutes under the sanitizers.
+/// them: every value would be 6000 plant loads, minutes under the sanitizers. Under the
+/// sanitizers (about 13x slower: 270 s on two cores for every value of every file) each file
+/// gets a sample of kSanitizedSample values, a plant file kSanitizedPlantSample; the Release
+/// run of the same test mutates every value.
 constexpr size_t kPlantSample = 40;
-void SampleLargePlant(const fs::path& file, std::vector<Json::json_pointer>& pointers) {
-  if (file.parent_path().filename() != "plant" || pointers.size() <= kPlantSample) return;
+constexpr size_t kSanitizedSample = 30, kSanitizedPlantSample = 10;
+void SampleValues(const fs::path& file, std::vector<Json::json_pointer>& pointers) {
+  const bool plant = file.parent_path().filename() == "plant";
+  const size_t keep = kSanitized ? (plant ? kSanitizedPlantSample : kSanitizedSample)
+                                 : (plant ? kPlantSample : pointers.size());
+  if (pointers.size() <= keep) return;
   std::mt19937 rng(static_cast<unsigned>(std::hash<std::string>{}(file.filename().string())));
   std::shuffle(pointers.begin(), pointers.end(), rng);
-  pointers.resize(kPlantSample);
+  pointers.resize(keep);
 }
 
 TEST(JsonMutation, EveryValueOfEveryNetlistAsAnotherTypeIsAnInputErrorOrLoads) {
@@ -153,7 +173,7 @@ TEST(JsonMutation, EveryValueOfEveryNetlistAsAnotherTypeIsAnInputErrorOrLoads) {
     EXPECT_TRUE(LoadOne(host, original, file.string() + " (unchanged)", out)) << file << ": " << out.last_error;
     std::vector<Json::json_pointer> pointers;
     CollectPointers(original, Json::json_pointer(), pointers);
-    SampleLargePlant(file, pointers);
+    SampleValues(file, pointers);
     for (const Json::json_pointer& ptr : pointers) {
       for (const auto& [name, value] : subs) {
         Json mutated = original;
