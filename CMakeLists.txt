@@ -61,7 +61,7 @@ add_library(hydromech_netlists STATIC
   netlists/schema.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
-file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp)
+file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp solvers/sweep/*.cpp)
 add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
 target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists Eigen3::Eigen
   ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
