@@ -58,7 +58,8 @@ add_library(hydromech_netlists STATIC
   netlists/loader.cpp
   netlists/metric_specs.cpp
   netlists/result_columns.cpp
-  netlists/schema.cpp)
+  netlists/schema.cpp
+  netlists/sweep_spec.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
 file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp solvers/sweep/*.cpp)
@@ -76,6 +77,14 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 target_link_libraries(hydromech_solvers PUBLIC hdf5::hdf5 PRIVATE PkgConfig::MATIO)
+# Sweeps across the ranks of an MPI job (solvers/sweep/mpi, docs/sweeps.md): Debian
+# libopenmpi-dev; without it `hydromech sweep` runs its threads in one process.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(hydromech_solvers PRIVATE solvers/sweep/mpi/mpi_distribution.cpp)
+  target_link_libraries(hydromech_solvers PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hydromech_solvers PUBLIC HYDROMECH_MPI=1)
+endif()
 
 file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
 add_executable(hydromech ${HYDROMECH_CLI_SOURCES})

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -439,6 +441,15 @@ std::string DescribeDimension(const Dimension& dim) {
     AppendExponent(out, kBaseSymbols[i], dim.exponent[i]);
   }
   return out + "]";
+}
+
+std::string RoundTripText(double v) {
+  char buf[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 }  // namespace hydromech::core

@@ -45,6 +45,10 @@ double ToSi(const Quantity& q, const Unit& target, std::string_view original_tex
 /// on an unknown unit or a dimension mismatch.
 double DisplayScale(std::string_view display, std::string_view si);
 
+/// The shortest of %.15g, %.16g, %.17g that reads back as v: lossless and short ("2e-11",
+/// "125", "0.30000000000000004").
+std::string RoundTripText(double v);
+
 /// "pressure [Pa]", "volume flow [m^3/s]", "[kg m^-1 s^-2]" for a dimension without a common name.
 std::string DescribeDimension(const Dimension& dim);
 

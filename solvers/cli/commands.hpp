@@ -62,6 +62,9 @@ std::unique_ptr<solvers::ResultWriter> OpenResult(const RunArguments& a, const s
 solvers::RunMetadata RunMetadataOf(const RunArguments& a, const netlists::LoadedNetlist& net,
                                    const solvers::SolverStats& stats);
 
+/// hydromech sweep (sweep_command.cpp, solvers/sweep).
+int Sweep(const std::vector<std::string>& args);
+
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);
 int FrequencyResponse(const std::vector<std::string>& args);

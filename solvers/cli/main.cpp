@@ -240,6 +240,8 @@ const std::vector<Command>& Commands() {
       {"plot", "RESULT.csv... --y NAME[:UNIT][+NAME...] ... [--x NAME[:UNIT]] [-o OUT.png]: gnuplot PNG", Plot},
       {"components", "[--json | --markdown]: every component type, its ports and parameters", Components},
       {"schema", "[--subcircuit] > netlist.schema.json: the netlist format's JSON Schema, for editors", SchemaCommand},
+      {"sweep", "SPEC.json [-o OUT.h5] [--jobs N] [--restart] [--check]: parameter sweeps, ensembles, fault campaigns",
+       Sweep},
       {"linearize", "NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json]: E, A, B, C, D, poles", Linearize},
       {"freqresp", "NETLIST --input NAME --output NAME[:UNIT] --f-min F --f-max F -o bode.csv [--plot bode.png]",
        FrequencyResponse},

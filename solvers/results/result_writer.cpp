@@ -74,6 +74,7 @@ MetadataFields LayOutMetadata(const Series& series, const std::vector<std::strin
              {"names", series.names},
              {"units", series.units},
              {"descriptions", descriptions}};
+  if (!meta.with_stats) return f;
   f.solver = StatFields(meta.stats);
   f.solver_lists = {{"warnings", meta.stats.warnings}, {"settled", meta.stats.settled}};
   return f;

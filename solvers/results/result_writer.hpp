@@ -26,6 +26,7 @@ struct RunMetadata {
   std::string name, description;       // the netlist's "name" and "description"
   std::vector<std::string> overrides;  // --set NAME=VALUE, in order
   SolverStats stats;
+  bool with_stats = true;  // false: the statistics are elsewhere (a sweep's /solver table)
 };
 
 /// The solver statistics as named numbers, in the order the stats JSON writes them; `count`
