@@ -33,6 +33,11 @@ add_test(NAME NetlistSchema.ValidatesEveryNetlistAndRejectsMistakes
                  ${CMAKE_SOURCE_DIR})
 add_test(NAME Docs.LinksStayInTheRepository
          COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/docs/links_test.py ${CMAKE_SOURCE_DIR})
+# hydromech sweep through the CLI (tests/solvers/sweep_cli_test.py): SIGKILL and resume,
+# mpirun -n 2 against threads, the HDF5 file read back with h5py.
+add_test(NAME Sweep.KilledResumedMpiAndHdf5ThroughTheCli
+         COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_SOURCE_DIR}/tests/solvers/sweep_cli_test.py $<TARGET_FILE:hydromech>
+                 ${CMAKE_SOURCE_DIR})
 # The Python module against the CLI (tests/python, docs/python.md).
 if(HYDROMECH_PYTHON)
   add_test(NAME Python.ModuleAgreesWithTheCli COMMAND ${HYDROMECH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py)
