@@ -35,7 +35,7 @@ ResultColumns SelectColumns(const LoadedNetlist& net, const std::string& selecti
         OutputSpec spec = *alias;
         if (!unit.empty()) {  // from the netlist's display unit back to SI, then to this one
           const std::string si = net.network->ProbeUnit(probe);
-          spec.scale *= core::DisplayScale(alias->unit, si);
+          if (!alias->unit.empty()) spec.scale *= core::DisplayScale(alias->unit, si);  // "": a signal, as it is
           spec.unit = unit;
           ApplyDisplayUnit(spec, si, "--output " + item);
         }

@@ -280,6 +280,25 @@ TEST(Cli, DisplayUnitsConvertTheColumnAndLabelTheHeader) {
   EXPECT_NE(r.out.find("outputs[0].unit"), std::string::npos) << r.out;
 }
 
+// A signal alias (no unit known: F_clamp is the lining's force signal) in a display unit: the
+// value divided by the unit's SI scale (it failed with "invalid unit \"\"" before).
+TEST(Cli, ASignalAliasTakesADisplayUnit) {
+  testing::TempDir dir;
+  const std::string netlist = std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json";
+  auto r = testing::RunCli("run " + netlist + " -o a.csv --quiet --t-end 0.05 --output F_clamp", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string header;
+  const auto n = testing::ReadCsv(dir.path() + "/a.csv", &header);
+  EXPECT_EQ(header, "time [s],F_clamp");
+  r = testing::RunCli("run " + netlist + " -o b.csv --quiet --t-end 0.05 --output F_clamp:kN", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto kn = testing::ReadCsv(dir.path() + "/b.csv", &header);
+  EXPECT_EQ(header, "time [s],F_clamp [kN]");
+  ASSERT_EQ(n.size(), kn.size());
+  EXPECT_NEAR(kn.back()[1], n.back()[1] / 1e3, 1e-9 * std::abs(n.back()[1]));
+  EXPECT_GT(kn.back()[1], 100.0);  // kN, applied
+}
+
 TEST(Cli, OutputsAllListsEveryUnknownAndAnEmptyListIsBadInput) {
   testing::TempDir dir;
   dir.Write("all.json", ChargeThroughRestriction(R"("simulation": {"t_end": 0.1, "init": "given"}, "outputs": "all")"));
