@@ -48,7 +48,7 @@ const CommandSpec<SweepArguments>& SweepSpec() {
        {{"--check"}, "", "exit code 4 when a run failed or a metric is beyond its limits", [](A& a, const std::string&) { a.check = true; }},
        {{"-q", "--quiet"}, "", "no progress line", [](A& a, const std::string&) { a.quiet = true; }}},
       true,
-      "MPI: mpirun -n K hydromech sweep SPEC.json (or srun under Slurm); rank 0 writes the files."};
+      "MPI: mpirun -n K hydromech sweep SPEC.json (or srun under Slurm); rank 0 writes the files.\n"};
   return spec;
 }
 
