@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The sweep's parallel speed-up and per-run cost (issue 13, docs/performance.md "Sweeps"),
 # side by side in one go on this machine:
-#   1. the same 32-run Latin hypercube of the reduced brake system (scenario 1, 8 s) with
+#   1. the same 64-run Latin hypercube of the reduced brake system (scenario 1, 8 s) with
 #      1 thread, 2 threads and 2 MPI ranks (1 thread each);
 #   2. the per-run cost in the sweep against the same runs as single `hydromech run`
 #      processes (the shell loop a sweep replaces), with the same --set values.
@@ -15,7 +15,7 @@ trap 'rm -rf "$work"' EXIT
 cat > "$work/spec.json" <<JSON
 {"name": "speedup", "netlist": "$PWD/netlists/reduced_brake_system.json", "simulation": {"t_end": "8 s"},
  "parameters": {"PS": {"uniform": ["135 bar", "155 bar"]}, "R": {"uniform": ["0 %", "3 %"]}},
- "sampling": {"method": "latin-hypercube", "runs": 32, "seed": 1},
+ "sampling": {"method": "latin-hypercube", "runs": 64, "seed": 1},
  "metrics": {"p_max": {"kind": "max", "of": "p_brake", "unit": "bar"}}}
 JSON
 seconds() { local s; s=$(date +%s.%N); "$@" >/dev/null 2>&1; awk -v a="$s" -v b="$(date +%s.%N)" 'BEGIN { print b - a }'; }
@@ -34,11 +34,11 @@ loop() {
   done
 }
 tl=$(seconds loop)
-printf "32 runs of the reduced brake system (8 s each), %s cores, load %s\n" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf "64 runs of the reduced brake system (8 s each), %s cores, load %s\n" "$(nproc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
 printf "  sweep, 1 thread      %7.2f s   1.00x\n" "$t1"
 printf "  sweep, 2 threads     %7.2f s   %.2fx\n" "$t2" "$(ratio "$t1" "$t2")"
 if [ "$tm" != "n/a" ]; then
   printf "  sweep, 2 MPI ranks   %7.2f s   %.2fx\n" "$tm" "$(ratio "$t1" "$tm")"
 fi
-printf "  32 x hydromech run   %7.2f s   per run: sweep %.3f s, single run %.3f s (%.2fx)\n" "$tl" \
-  "$(ratio "$t1" 32)" "$(ratio "$tl" 32)" "$(ratio "$tl" "$t1")"
+printf "  64 x hydromech run   %7.2f s   per run: sweep %.3f s, single run %.3f s (%.2fx)\n" "$tl" \
+  "$(ratio "$t1" 64)" "$(ratio "$tl" 64)" "$(ratio "$tl" "$t1")"
