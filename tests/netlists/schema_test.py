@@ -66,7 +66,8 @@ def json_files(src):
             dirs[:] = [d for d in dirs if d not in (".git", "out") and
                        not os.path.exists(os.path.join(root, d, "CMakeCache.txt"))]
             files += [os.path.relpath(os.path.join(root, n), src) for n in names if n.endswith(".json")]
-    return sorted(f for f in files if not f.startswith("fuzz/"))
+    # examples/sweeps/: sweep specs (docs/sweeps.md), not netlists; their runs' netlists are checked by loading.
+    return sorted(f for f in files if not f.startswith(("fuzz/", "examples/sweeps/")))
 
 
 def subcircuit_files(src, files, docs):
