@@ -7,6 +7,9 @@
 // (12 runs, about 5 s on one core) runs once.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +79,7 @@ struct Campaign {
   solvers::sweep::SweepOutcome outcome;
   std::map<std::string, Row> rows;
   size_t faults = 0;
+  nlohmann::json metrics;  // the spec's "metrics"
   const Row& operator[](const std::string& fault) const {
     const auto it = rows.find(fault);
     if (it == rows.end()) {
@@ -101,6 +105,7 @@ Campaign RunCampaign() {
   c.outcome = solvers::sweep::RunSweep(spec, options, DefaultRegistry(), local);
   c.rows = ReadTable(solvers::sweep::SummaryCsvPath(options.out));
   c.faults = spec.faults.size();
+  c.metrics = nlohmann::json::parse(spec.metrics);
   fs::remove_all(dir);
   return c;
 }
@@ -124,6 +129,13 @@ TEST(BrakeChannelFaults, EachSingleFaultHasTheVerdictOfItsPhysicsAndMovesItsFigu
         {"v16_stuck_open", "pass"},   {"v17_stuck_closed", "fail"}, {"v15_stuck_closed", "pass"},
         {"springs_weak_20", "fail"},  {"spring_broken_one", "fail"}, {"seal_leak", "pass"},
         {"pipe_burst", "pass"},       {"accumulator_lost", "pass"}, {"controller_frozen", "pass"}};
+    // The limits of the spec's header (a verdict alone would not see one moved: v17 stuck
+    // closed fails two of them).
+    const std::vector<std::array<std::string, 3>> limits = {{"t_touch", "max", "300 ms"},
+                                                             {"t_90", "max", "500 ms"},
+                                                             {"F_end", "min", "N*F0"},
+                                                             {"p_hold", "max", "p9 + range9"}};
+    for (const auto& [metric, side, limit] : limits) EXPECT_EQ(c.metrics[metric].value(side, ""), limit) << metric;
     ASSERT_EQ(c.rows.size(), verdict.size());
     for (const auto& [fault, expected] : verdict) {
       EXPECT_EQ(c[fault]["status"], "ok") << fault;
@@ -180,6 +192,7 @@ TEST(BrakeChannelFaults, EachSingleFaultHasTheVerdictOfItsPhysicsAndMovesItsFigu
     const Row& r = c["v17_stuck_closed"];
     EXPECT_GT(r("t_touch"), 300.0);
     EXPECT_GT(r("t_touch"), n("t_touch") + 200.0);
+    EXPECT_GT(r("t_90"), 500.0);
     EXPECT_GT(r("t_90"), n("t_90") + 200.0);
     EXPECT_NEAR(r("F_end"), n("F_end"), 1.0);
   }
