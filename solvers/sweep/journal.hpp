@@ -18,7 +18,7 @@ namespace hydromech::solvers::sweep {
 
 /// One metric of a run, as the tables give it: in its display unit.
 struct MetricValue {
-  std::string name, unit, status;  // status: pass, FAIL, undefined, "" (no limit)
+  std::string name, unit, status;  // status: pass, FAIL, undefined (limited, never defined), "" (no limit)
   double value = 0.0;              // NaN when undefined
 };
 

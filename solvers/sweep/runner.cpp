@@ -111,7 +111,8 @@ SimulationOptions OptionsOf(const netlists::LoadedNetlist& net, const SweepOptio
 
 void FillMetrics(const std::vector<MetricResult>& results, RunRecord& r) {
   for (const MetricResult& m : results) {
-    const std::string status = m.status == MetricResult::Status::kNoLimit ? "" : StatusName(m.status);
+    const bool limited = !std::isnan(m.min) || !std::isnan(m.max);  // "" for a figure without limits
+    const std::string status = limited ? StatusName(m.status) : "";
     r.metrics.push_back({m.name, m.unit, status, std::isnan(m.value) ? std::nan("") : m.display});
   }
   r.limits_met = AllLimitsMet(results);

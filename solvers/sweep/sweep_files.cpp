@@ -57,13 +57,25 @@ std::string CsvNumber(double v) {
   return std::isnan(v) ? "" : core::RoundTripText(v);
 }
 
+/// The metrics of run i beyond their limits or, limited, undefined: "t_90 F_end".
+std::string BeyondLimits(const SweepTable& t, size_t i) {
+  std::string out;
+  for (size_t k = 0; k < t.metrics.size(); ++k) {
+    const std::string& status = t.metric_status[k][i];
+    if (status != "FAIL" && status != "undefined") continue;
+    if (!out.empty()) out += ' ';
+    out += t.metrics[k].name;
+  }
+  return out;
+}
+
 void WriteCsv(const std::string& path, const SweepTable& t) {
   AtomicFile f(path);
   std::string line = "run,scenario,fault,status,verdict";
   for (const TableColumn& c : t.parameters) line += "," + CsvField(HeaderCell(c.name, c.unit));
   for (const TableColumn& c : t.metrics) line += "," + CsvField(HeaderCell(c.name, c.unit));
   for (const char* s : {"steps", "wall_seconds"}) line += std::string(",") + s;
-  line += ",message\n";
+  line += ",beyond_limits,message\n";
   std::fputs(line.c_str(), f.get());
   const auto stat = [&](const char* name, size_t i) {
     for (const TableColumn& c : t.solver) {
@@ -76,7 +88,8 @@ void WriteCsv(const std::string& path, const SweepTable& t) {
            "," + t.verdict[i];
     for (const TableColumn& c : t.parameters) line.append(",").append(CsvNumber(c.values[i]));
     for (const TableColumn& c : t.metrics) line.append(",").append(CsvNumber(c.values[i]));
-    line += "," + stat("steps", i) + "," + stat("wall_seconds", i) + "," + CsvField(t.message[i]) + "\n";
+    line += "," + stat("steps", i) + "," + stat("wall_seconds", i) + "," + CsvField(BeyondLimits(t, i)) + "," +
+            CsvField(t.message[i]) + "\n";
     std::fputs(line.c_str(), f.get());
   }
   f.Commit();

@@ -4,6 +4,7 @@
 // that lost runs. The CLI's kill-and-resume, MPI and HDF5 read-back: sweep_cli_test.py.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -236,6 +237,8 @@ TEST(Sweep, FaultCampaignAppliesEachFaultToTheNominalPlant) {
   EXPECT_NEAR(std::stod(nominal[5]), 100.0, 0.01);
   EXPECT_NEAR(std::stod(weak[5]), 80.0, 0.01);
   EXPECT_NEAR(std::stod(leak[5]), 50.0, 0.01);
+  EXPECT_EQ(nominal[nominal.size() - 2], "");  // beyond_limits
+  EXPECT_EQ(weak[weak.size() - 2], "p_end");
 }
 
 // A journal that lost runs (lines cut as by a kill): the same sweep again runs only those and
@@ -264,10 +267,13 @@ TEST(Sweep, ResumeRunsOnlyWhatTheJournalLacks) {
   EXPECT_EQ(again.ran, 3);
   const std::vector<std::string> second = Lines(dir + "/sweep.csv");
   ASSERT_EQ(second.size(), first.size());
+  const std::vector<std::string> header = Cells(first[0]);
+  const auto wall = std::find(header.begin(), header.end(), "wall_seconds") - header.begin();
+  ASSERT_LT(static_cast<size_t>(wall), header.size());
   for (size_t i = 0; i < first.size(); ++i) {
     std::vector<std::string> a = Cells(first[i]), b = Cells(second[i]);
-    a.erase(a.end() - 2);  // wall_seconds
-    b.erase(b.end() - 2);
+    a.erase(a.begin() + wall);  // the only column that differs
+    b.erase(b.begin() + wall);
     EXPECT_EQ(a, b) << i;
   }
   std::string changed = spec;
