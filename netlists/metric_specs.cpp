@@ -18,7 +18,7 @@ const std::map<std::string, Kind>& Kinds() {
   static const std::map<std::string, Kind> kinds = {
       {"at", Kind::kAt},     {"final", Kind::kFinal}, {"crossing", Kind::kCrossing}, {"min", Kind::kMin},
       {"max", Kind::kMax},   {"mean", Kind::kMean},   {"peak", Kind::kPeak},         {"change", Kind::kChange},
-      {"integral", Kind::kIntegral}, {"expr", Kind::kExpression}};
+      {"integral", Kind::kIntegral}, {"expr", Kind::kExpression}, {"resonance", Kind::kResonance}};
   return kinds;
 }
 
@@ -75,7 +75,9 @@ solvers::MetricSpec MetricOf(const std::string& name, const Json& m, const std::
   s.kind = KindOf(m, path);
   s.doc = OptionalString(m, "doc", path);
   s.unit = OptionalString(m, "unit", path, "1");
-  if (s.kind != Kind::kExpression) s.of = ExpectString(Require(m, "of", path), Member(path, "of"), "an output name");
+  if (s.kind != Kind::kExpression && s.kind != Kind::kResonance) {
+    s.of = ExpectString(Require(m, "of", path), Member(path, "of"), "an output name");
+  }
   s.derivative = DerivativeOf(m, path);
   s.direction = DirectionOf(m, path);
   if (const Json* scale = Find(m, "scale")) {
@@ -88,6 +90,8 @@ solvers::MetricSpec MetricOf(const std::string& name, const Json& m, const std::
   s.level = Text(m, "level", path);
   s.since = Text(m, "since", path);
   s.value = Text(m, "value", path);
+  s.max_zeta = Text(m, "max_zeta", path);
+  s.f_min = Text(m, "f_min", path);
   s.min = Text(m, "min", path);
   s.max = Text(m, "max", path);
   return s;

@@ -88,17 +88,19 @@ inline const std::vector<KeyDoc>& OutputKeys() {
 /// One entry of "metrics" (docs/report.md).
 inline const std::vector<KeyDoc>& MetricKeys() {
   static const std::vector<KeyDoc> keys = {
-      {"kind", "what the metric computes from its column"},
-      {"of", "the output column (not for expr)"},
+      {"kind", "what the metric computes from its column (or, resonance, from the linearised network)"},
+      {"of", "the output column (not for expr, resonance)"},
       {"derivative", "0, 1 or 2: the column's time derivative taken first"},
       {"direction", "of a crossing: rising, falling or either"},
       {"scale", "a factor on the column first (of a crossing or an expression: on the result)"},
-      {"at", "the time of an 'at' metric"},
+      {"at", "the time of an 'at' metric; a resonance's operating point: steady (default) or a time"},
       {"from", "start of the window (default the run's start)"},
       {"to", "end of the window (default the run's end)"},
       {"level", "the level a crossing crosses"},
       {"since", "a crossing is timed from here (default from)"},
-      {"value", "the expression of an 'expr' metric"},
+      {"value", "the expression of an 'expr' metric; a resonance's figure: f_n (default) or zeta"},
+      {"max_zeta", "a resonance: only poles with a damping ratio below this (default 0.5)"},
+      {"f_min", "a resonance: only poles of at least this natural frequency (default 0)"},
       {"min", "lower limit"},
       {"max", "upper limit"},
       {"unit", "display unit and dimension of the metric (default 1)"},

@@ -249,8 +249,10 @@ Json MetricSchema() {
   m["properties"]["derivative"].update(Json{{"type", "integer"}, {"minimum", 0}, {"maximum", 2}});
   m["properties"]["scale"]["type"] = "number";
   for (const char* key : {"of", "unit", "doc"}) m["properties"][key]["type"] = "string";
-  for (const char* key : {"at", "from", "to", "level", "since", "value", "min", "max"}) m["properties"][key].update(Ref("value"));
-  m["if"] = {{"properties", {{"kind", {{"const", "expr"}}}}}};
+  for (const char* key : {"at", "from", "to", "level", "since", "value", "max_zeta", "f_min", "min", "max"}) {
+    m["properties"][key].update(Ref("value"));
+  }
+  m["if"] = {{"properties", {{"kind", {{"enum", Json::array({"expr", "resonance"})}}}}}};
   m["else"] = {{"required", {"of"}}};
   return m;
 }

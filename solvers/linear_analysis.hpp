@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "core/network.hpp"
+#include "solvers/pole.hpp"
 #include "solvers/transient.hpp"
 
 namespace hydromech::solvers {
-
-using Complex = std::complex<double>;
 
 struct DescriptorSystem {
   int n = 0;
@@ -47,12 +46,6 @@ bool SignalInputColumn(const core::Network& net, const std::string& name, const 
 /// The C and C_dot rows of a probe (a variable, der(variable) or a through value).
 void OutputRow(const core::Network& net, const core::Network::Probe& probe, const DescriptorSystem& sys, double scale,
                std::vector<double>& c, std::vector<double>& c_dot);
-
-struct Pole {
-  Complex p;
-  double f_n = 0.0;   // natural frequency |p| / (2 pi) [Hz]
-  double zeta = 0.0;  // damping ratio -Re p / |p| (NaN for p = 0)
-};
 
 /// Finite poles (eigenvalues of the pencil (A, E)), sorted by |p|; of each complex
 /// pair the one with Im p > 0. Reduces the index-1 DAE to an ODE on the differential

@@ -18,6 +18,8 @@ using Status = MetricResult::Status;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 core::Dimension TimeDimension() { return core::ParseUnit("s").dim; }
+core::Dimension FrequencyDimension() { return core::ParseUnit("Hz").dim; }
+const core::Dimension kNoDimension{};
 
 /// Names an expression may use: t0, t_end, the metrics so far, the netlist's parameters.
 class Names {
@@ -126,8 +128,60 @@ Bounds WindowOf(const MetricSpec& m, const Series& s, const Names& names) {
   return {from, to};
 }
 
+std::string Describe(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+/// A resonance: of the poles at the operating point, the complex one (Im p > 0) of the lowest
+/// natural frequency with zeta < max_zeta and f_n >= f_min; its f_n, or its zeta for "value":
+/// "zeta". The fields are evaluated (and so checked) before the poles are asked for.
+double Resonance(const MetricSpec& m, const Names& names, const PolesAt& poles_at, std::string& note) {
+  const double max_zeta = m.max_zeta.empty() ? 0.5 : Field(m, "max_zeta", m.max_zeta, names, &kNoDimension);
+  if (!(max_zeta >= 0.0)) {
+    throw core::InputError(m.path + ".max_zeta: expected a damping ratio >= 0, got \"" + m.max_zeta + "\"");
+  }
+  const core::Dimension hz = FrequencyDimension();
+  const double f_min = m.f_min.empty() ? 0.0 : Field(m, "f_min", m.f_min, names, &hz);
+  if (!(f_min >= 0.0)) throw core::InputError(m.path + ".f_min: expected a frequency >= 0, got \"" + m.f_min + "\"");
+  std::optional<double> at;
+  if (!m.at.empty() && m.at != "steady") {
+    const core::Dimension time = TimeDimension();
+    at = Field(m, "at", m.at, names, &time);
+    if (const double t0 = names.Find("t0")->si; *at < t0) {
+      throw core::InputError(m.path + ".at: " + Describe(*at) + " s is before t0 = " + Describe(t0) +
+                             " s (\"steady\", \"t0\" or a time of the run)");
+    }
+  }
+  const std::string where = at ? "t = " + Describe(*at) + " s" : "the steady state";
+  if (!poles_at) {
+    note = "no linearisation here (a resonance needs the network: hydromech report, a sweep)";
+    return kNaN;
+  }
+  std::vector<Pole> poles;
+  try {
+    poles = poles_at(at);
+  } catch (const core::SolverError& e) {
+    note = "the linearisation at " + where + " failed: " + e.what();
+    return kNaN;
+  }
+  const Pole* found = nullptr;
+  for (const Pole& p : poles) {
+    if (!(p.p.imag() > 0.0) || !(p.zeta < max_zeta) || !(p.f_n >= f_min)) continue;
+    if (found == nullptr || p.f_n < found->f_n) found = &p;
+  }
+  if (found == nullptr) {
+    note = "no complex pole with zeta < " + Describe(max_zeta) + (f_min > 0.0 ? " and f_n >= " + Describe(f_min) + " Hz" : "") +
+           " among the " + std::to_string(poles.size()) + " poles at " + where;
+    return kNaN;
+  }
+  return m.value == "zeta" ? found->zeta : found->f_n;
+}
+
 /// The reduction of the column over the window (before scale); NaN with a note when undefined.
-double Reduce(const MetricSpec& m, const Series& s, const Names& names, std::string& note) {
+double Reduce(const MetricSpec& m, const Series& s, const Names& names, const PolesAt& poles_at, std::string& note) {
+  if (m.kind == Kind::kResonance) return Resonance(m, names, poles_at, note);
   if (m.kind == Kind::kExpression) {
     const core::Dimension dim = core::ParseUnit(m.unit).dim;
     return Field(m, "value", m.value, names, &dim);
@@ -209,6 +263,17 @@ void CheckSpec(const MetricSpec& m, const std::vector<std::string>& columns) {
     if (m.value.empty()) throw core::InputError(m.path + ": missing \"value\" (the expression)");
     return;
   }
+  if (m.kind == Kind::kResonance) {
+    if (!m.value.empty() && m.value != "f_n" && m.value != "zeta") {
+      throw core::InputError(m.path + ".value: a resonance gives \"f_n\" (the default) or \"zeta\", got \"" + m.value + "\"");
+    }
+    const bool zeta = m.value == "zeta";
+    if (!(unit.dim == (zeta ? kNoDimension : FrequencyDimension()))) {
+      throw core::InputError(m.path + ".unit: a resonance's " + (zeta ? "damping ratio is dimensionless (\"1\")" : "f_n is a frequency (\"Hz\")") +
+                             ", got \"" + m.unit + "\"");
+    }
+    return;
+  }
   if (std::find(columns.begin(), columns.end(), m.of) == columns.end()) {
     std::string list;
     for (const std::string& c : columns) list += (list.empty() ? "" : ", ") + c;
@@ -256,7 +321,8 @@ void CheckMetrics(const std::vector<MetricSpec>& metrics, const std::vector<std:
 }
 
 std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics, const Series& series,
-                                          const std::map<std::string, core::Quantity>& parameters) {
+                                          const std::map<std::string, core::Quantity>& parameters,
+                                          const PolesAt& poles_at) {
   Names names(parameters, series.t.front(), series.t.back());
   std::vector<MetricResult> out;
   for (const MetricSpec& m : metrics) {
@@ -264,7 +330,7 @@ std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics
     r.name = m.name;
     r.doc = m.doc;
     r.unit = m.unit;
-    r.value = Reduce(m, series, names, r.note);
+    r.value = Reduce(m, series, names, poles_at, r.note);
     if (m.kind == Kind::kCrossing || m.kind == Kind::kExpression) r.value *= m.scale;
     r.display = r.value / DisplayScale(m.unit);
     Judge(m, names, r);

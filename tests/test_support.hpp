@@ -79,6 +79,13 @@ class TempDir {
     std::ofstream(p) << text;
     return p;
   }
+  /// The text of a file in the directory ("" if there is none).
+  std::string Read(const std::string& name) const {
+    std::ifstream in(path_ + "/" + name);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
 
  private:
   std::string path_;

@@ -25,6 +25,7 @@
 #include "solvers/cli/options.hpp"
 #include "core/suggest.hpp"
 #include "solvers/metrics.hpp"
+#include "solvers/modal_metrics.hpp"
 #include "solvers/output_file.hpp"
 #include "solvers/report.hpp"
 #include "solvers/transient.hpp"
@@ -112,9 +113,10 @@ solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::Loa
   return stats;
 }
 
-/// The metrics of a run, printed and written as <stem>.report.{json,md} + <stem>.png.
-int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solvers::Series& series,
-           const std::string& csv_path, const std::string& solver_line) {
+/// The metrics of a run, printed and written as <stem>.report.{json,md} + <stem>.png; a
+/// resonance linearises the network at its operating point (with the run's options).
+int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
+           const solvers::Series& series, const std::string& csv_path, const std::string& solver_line) {
   solvers::ReportInput in;
   in.netlist = a.netlist;
   in.name = net.name;
@@ -125,7 +127,7 @@ int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solv
   in.series = &series;
   in.spec = &net.report;
   in.parameters = &net.parameters;
-  in.metrics = solvers::EvaluateMetrics(net.metrics, series, net.parameters);
+  in.metrics = solvers::EvaluateMetrics(net.metrics, series, net.parameters, solvers::PolesAtFn(*net.network, opt));
   in.solver_summary = solver_line;
   const std::filesystem::path p(csv_path);
   const std::string stem = (p.parent_path() / p.stem()).string();
@@ -152,14 +154,14 @@ int Run(const std::vector<std::string>& args, bool report_command) {
     solvers::CheckMetrics(net.metrics, columns.names, net.parameters, opt.t0, opt.t_end);
     solvers::CheckReport(net.report, columns.names, net.parameters);
   }
-  if (!a.from_csv.empty()) return Report(a, net, solvers::ReadCsv(a.from_csv), a.from_csv, "from an earlier run");
+  if (!a.from_csv.empty()) return Report(a, net, opt, solvers::ReadCsv(a.from_csv), a.from_csv, "from an earlier run");
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
   solvers::Series series;
   const solvers::SolverStats stats = SimulateToResult(a, net, opt, columns, out_path, a.report ? &series : nullptr);
   if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
-  return a.report ? Report(a, net, series, out_path, StatsLine(stats)) : 0;
+  return a.report ? Report(a, net, opt, series, out_path, StatsLine(stats)) : 0;
 }
 
 int Components(const std::vector<std::string>& args) {

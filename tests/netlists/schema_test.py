@@ -137,6 +137,8 @@ NEGATIVE = [
     ("an output object without var", edit(["outputs"], [{"name": "p"}]), "outputs"),
     ("an empty output list", edit(["outputs"], []), "outputs"),
     ("a metric of an unknown kind", edit(["metrics"], {"p_end": {"kind": "last", "of": "vol.a.p"}}), "kind"),
+    ("a resonance with a misspelt key", edit(["metrics"], {"f": {"kind": "resonance", "max_zetta": 0.5}}), "max_zetta"),
+    ("a crossing without its column", edit(["metrics"], {"t": {"kind": "crossing", "level": 1}}), "missing \"of\""),
     ("no components", edit(["components"], DELETE), "components"),
 ]
 
