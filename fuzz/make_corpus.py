@@ -118,6 +118,8 @@ EXPRESSIONS = [
     "2*N", "PS*0.82", "(Do-Di)/2", "PS/2 + 3", "-PS", "+N", "N^2", "Do^2*3.14159/4", "1e5", ".5",
     "k*Do", "V/f", "w*2", "(((N)))", "PS - huge", "tiny*tiny", "2^0.5", "N^-1", "zero/zero",
     "Do+Di*N-1.5e-3", "PS*V", "1/(Do-Di)", "unknown*2", "N^N", "(Do", "Do)", "3 * 4 / 5 ^ 2",
+    "max(4, ceil(Do/(2 mm)))", "min(PS, 100 bar, huge)", "round(N/3) + floor(-N/3)", "ceil(Do)", "max(1)",
+    "max(Do, PS)", "sqrt(2)", "min(1, 2", "max(,)", "floor()",
 ]
 
 QUANTITIES = [

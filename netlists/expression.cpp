@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -128,11 +129,47 @@ class Parser {
       size_t start = pos_;
       while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
       const std::string name = s_.substr(start, pos_ - start);
+      if (Eat('(')) return Call(name);
       std::optional<core::Quantity> q = lookup_(name);
       if (!q) Fail("no netlist parameter named '" + name + "'");
       return *q;
     }
     Fail("unexpected '" + std::string(1, c) + "'");
+  }
+
+  /// A function call after its '(': min and max of two or more values of one dimension
+  /// (a bare number fits any), ceil, floor and round of a dimensionless value ("L/(2 m)").
+  core::Quantity Call(const std::string& name) {
+    const Nesting nesting(*this);
+    std::vector<core::Quantity> args{Sum()};
+    while (Eat(',')) args.push_back(Sum());
+    if (!Eat(')')) Fail("missing ')' after the arguments of " + name);
+    const bool extremum = name == "min" || name == "max";
+    if (extremum) {
+      if (args.size() < 2) Fail(name + " takes two or more values");
+      core::Quantity r = args[0];
+      for (size_t i = 1; i < args.size(); ++i) {
+        const core::Quantity& b = args[i];
+        if (r.has_unit && b.has_unit && !(r.dim == b.dim)) {
+          Fail(name + " of " + core::DescribeDimension(r.dim) + " and " + core::DescribeDimension(b.dim));
+        }
+        const bool take = name == "min" ? b.si < r.si : b.si > r.si;
+        const core::Dimension dim = r.has_unit ? r.dim : b.dim;
+        const bool has_unit = r.has_unit || b.has_unit;
+        if (take) r.si = b.si;
+        r.dim = dim;
+        r.has_unit = has_unit;
+      }
+      return r;
+    }
+    if (name != "ceil" && name != "floor" && name != "round") {
+      Fail("no function named '" + name + "' (min, max, ceil, floor, round)");
+    }
+    if (args.size() != 1) Fail(name + " takes one value");
+    core::Quantity r = args[0];
+    if (!(r.dim == core::Dimension{})) Fail(name + " of " + core::DescribeDimension(r.dim) + ": divide by a unit first");
+    r.si = name == "ceil" ? std::ceil(r.si) : name == "floor" ? std::floor(r.si) : std::round(r.si);
+    return r;
   }
 
   /// A number may carry one unit symbol: "0.2 s", "20 bar", "10ms", "2 m^2" (a name after a

@@ -168,6 +168,38 @@ TEST(Expressions, NumbersWithUnits) {
   }
 }
 
+// min, max, ceil, floor, round: a segment count that follows a length, "max(4, ceil(L/(2 m)))".
+TEST(Expressions, Functions) {
+  const auto eval = [](const std::string& text) {
+    return netlists::EvaluateExpression(text, [](const std::string& n) -> std::optional<core::Quantity> {
+      if (n == "L") return core::ParseQuantity("5 m");
+      if (n == "p") return core::ParseQuantity("20 bar");
+      if (n == "max") return core::ParseQuantity("3");  // a parameter may still be named like a function
+      return std::nullopt;
+    });
+  };
+  const auto error = [&](const std::string& text) {
+    try {
+      eval(text);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_DOUBLE_EQ(eval("max(4, ceil(L/(2 m)))").si, 4.0);
+  EXPECT_DOUBLE_EQ(eval("max(4, ceil(10*L/(2 m)))").si, 25.0);
+  EXPECT_DOUBLE_EQ(eval("floor(2.7) + round(2.5) + ceil(-0.5)").si, 5.0);
+  EXPECT_DOUBLE_EQ(eval("min(p, 15 bar, 30 bar)").si, 15e5);
+  EXPECT_TRUE(eval("max(0, p)").dim == core::ParseUnit("Pa").dim);  // a bare number fits any dimension
+  EXPECT_DOUBLE_EQ(eval("2 * max").si, 6.0);
+  EXPECT_NE(error("max(p, L)").find("max of pressure"), std::string::npos) << error("max(p, L)");
+  EXPECT_NE(error("ceil(L)").find("ceil of length [m]: divide by a unit first"), std::string::npos) << error("ceil(L)");
+  EXPECT_NE(error("min(3)").find("min takes two or more values"), std::string::npos);
+  EXPECT_NE(error("round(1, 2)").find("round takes one value"), std::string::npos);
+  EXPECT_NE(error("sqrt(4)").find("no function named 'sqrt'"), std::string::npos);
+  EXPECT_NE(error("max(1, 2").find("missing ')'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hydromech
 
