@@ -320,6 +320,22 @@ void CheckMetrics(const std::vector<MetricSpec>& metrics, const std::vector<std:
   EvaluateMetrics(metrics, s, parameters);  // every expression, its names and dimensions
 }
 
+std::vector<double> ResonanceTimes(const std::vector<MetricSpec>& metrics,
+                                   const std::map<std::string, core::Quantity>& parameters, double t0, double t_end) {
+  const Names names(parameters, t0, t_end);
+  const core::Dimension time = TimeDimension();
+  std::vector<double> times;
+  for (const MetricSpec& m : metrics) {
+    if (m.kind != Kind::kResonance || m.at.empty() || m.at == "steady") continue;
+    try {
+      times.push_back(Field(m, "at", m.at, names, &time));
+    } catch (const core::InputError&) {
+      // it names an earlier metric (or is bad: CheckMetrics says so): asked for after the run
+    }
+  }
+  return times;
+}
+
 std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics, const Series& series,
                                           const std::map<std::string, core::Quantity>& parameters,
                                           const PolesAt& poles_at) {

@@ -76,6 +76,12 @@ using PolesAt = std::function<std::vector<Pole>(std::optional<double> t)>;
 void CheckMetrics(const std::vector<MetricSpec>& metrics, const std::vector<std::string>& columns,
                   const std::map<std::string, core::Quantity>& parameters, double t0, double t_end);
 
+/// The times of the resonance metrics' operating points that are known before the run
+/// (their "at" over the parameters, t0 and t_end; not "steady", not one that uses an earlier
+/// metric), for a caller that keeps the run's states there (solvers/modal_metrics.hpp).
+std::vector<double> ResonanceTimes(const std::vector<MetricSpec>& metrics,
+                                   const std::map<std::string, core::Quantity>& parameters, double t0, double t_end);
+
 /// Evaluates the metrics in order (a metric may use the ones before it). A resonance without
 /// `poles_at`, or whose linearisation fails (a SolverError), is undefined with a note.
 std::vector<MetricResult> EvaluateMetrics(const std::vector<MetricSpec>& metrics, const Series& series,

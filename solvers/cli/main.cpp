@@ -73,10 +73,11 @@ void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOpt
 }
 
 /// Simulates into the result file at out_path (solvers/results: written only when the run
-/// succeeds); keeps the columns in `keep` when given (for the report).
+/// succeeds); keeps the columns in `keep` when given (for the report), and the states at the
+/// resonance metrics' times in `states`.
 solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::LoadedNetlist& net,
                                       const solvers::SimulationOptions& opt, const netlists::ResultColumns& columns,
-                                      const std::string& out_path, solvers::Series* keep) {
+                                      const std::string& out_path, solvers::Series* keep, solvers::RunStates* states) {
   const std::unique_ptr<solvers::ResultWriter> result = OpenResult(a, out_path, columns);
   if (keep) {
     keep->names = columns.names;
@@ -88,6 +89,7 @@ solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::Loa
   const auto write = [&](double t, const double* y, const double* yp, const core::Discrete& d) {
     for (size_t k = 0; k < row.size(); ++k) row[k] = columns.scales[k] * network.Evaluate(columns.probes[k], t, y, yp, &d);
     result->Row(t, row.data());
+    if (states) states->Offer(t, y, yp, network.size());
     if (!keep) return;
     keep->t.push_back(t);
     for (size_t k = 0; k < row.size(); ++k) keep->columns[k].push_back(row[k]);
@@ -114,9 +116,11 @@ solvers::SolverStats SimulateToResult(const RunArguments& a, const netlists::Loa
 }
 
 /// The metrics of a run, printed and written as <stem>.report.{json,md} + <stem>.png; a
-/// resonance linearises the network at its operating point (with the run's options).
+/// resonance linearises the network at its operating point: a state the run kept in `states`,
+/// else simulated with the run's options.
 int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solvers::SimulationOptions& opt,
-           const solvers::Series& series, const std::string& csv_path, const std::string& solver_line) {
+           const solvers::Series& series, const std::string& csv_path, const std::string& solver_line,
+           const solvers::RunStates* states) {
   solvers::ReportInput in;
   in.netlist = a.netlist;
   in.name = net.name;
@@ -127,7 +131,7 @@ int Report(const RunArguments& a, const netlists::LoadedNetlist& net, const solv
   in.series = &series;
   in.spec = &net.report;
   in.parameters = &net.parameters;
-  in.metrics = solvers::EvaluateMetrics(net.metrics, series, net.parameters, solvers::PolesAtFn(*net.network, opt));
+  in.metrics = solvers::EvaluateMetrics(net.metrics, series, net.parameters, solvers::PolesAtFn(*net.network, opt, states));
   in.solver_summary = solver_line;
   const std::filesystem::path p(csv_path);
   const std::string stem = (p.parent_path() / p.stem()).string();
@@ -154,14 +158,16 @@ int Run(const std::vector<std::string>& args, bool report_command) {
     solvers::CheckMetrics(net.metrics, columns.names, net.parameters, opt.t0, opt.t_end);
     solvers::CheckReport(net.report, columns.names, net.parameters);
   }
-  if (!a.from_csv.empty()) return Report(a, net, opt, solvers::ReadCsv(a.from_csv), a.from_csv, "from an earlier run");
+  if (!a.from_csv.empty()) return Report(a, net, opt, solvers::ReadCsv(a.from_csv), a.from_csv, "from an earlier run", nullptr);
   const std::string out_path =
       a.output_file.empty() ? std::filesystem::path(a.netlist).stem().string() + ".csv" : a.output_file;
   solvers::Series series;
-  const solvers::SolverStats stats = SimulateToResult(a, net, opt, columns, out_path, a.report ? &series : nullptr);
+  solvers::RunStates states(solvers::ResonanceTimes(net.metrics, net.parameters, opt.t0, opt.t_end));
+  const solvers::SolverStats stats =
+      SimulateToResult(a, net, opt, columns, out_path, a.report ? &series : nullptr, a.report ? &states : nullptr);
   if (!a.quiet) PrintStats(net, opt, stats, out_path);
   if (!a.stats_json.empty()) WriteStatsJson(a.stats_json, net.name, stats);
-  return a.report ? Report(a, net, opt, series, out_path, StatsLine(stats)) : 0;
+  return a.report ? Report(a, net, opt, series, out_path, StatsLine(stats), &states) : 0;
 }
 
 int Components(const std::vector<std::string>& args) {

@@ -207,6 +207,39 @@ TEST(ResonanceMetric, EachOperatingPointIsComputedOnce) {
   EXPECT_THROW(poles_at(-1.0), core::InputError);
 }
 
+// The states of the run at the resonances' times are kept while it runs, not simulated again.
+TEST(ResonanceMetric, TheRunKeepsItsStatesAtTheResonancesTimes) {
+  netlists::LoadedNetlist osc = testing::Load(kOscillators);
+  osc.metrics.push_back(Resonance("f_later", "f_1 * 1 s^2"));  // names an earlier metric: known after the run
+  const std::vector<double> times = solvers::ResonanceTimes(osc.metrics, osc.parameters, 0.0, 1.0);
+  ASSERT_EQ(times.size(), 1u);  // f_2 at 0.5 s; the others at the steady state or after the run
+  EXPECT_DOUBLE_EQ(times[0], 0.5);
+  // Charging a volume through an orifice: the linearisation depends on the state.
+  const netlists::LoadedNetlist net = testing::Load(R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "src": {"type": "hydraulic.PressureSource", "params": {"p": "100 bar"}},
+      "o": {"type": "hydraulic.Orifice", "params": {"d": "0.5 mm"}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L", "p0": 0}}
+    },
+    "connections": [["src.a", "o.a"], ["o.b", "vol.a"]],
+    "simulation": {"t_end": 1, "init": "given"}
+  })");
+  solvers::RunStates states(times);
+  const int n = net.network->size();
+  const std::vector<double> zeros(n, 0.0), nans(n, std::nan(""));
+  states.Offer(0.49, zeros.data(), zeros.data(), n);
+  states.Offer(0.1 * 5, nans.data(), zeros.data(), n);  // on the output grid: 0.5 to rounding
+  std::vector<double> y, yp;
+  EXPECT_FALSE(states.Find(0.49, y, yp));
+  ASSERT_TRUE(states.Find(0.5, y, yp));
+  EXPECT_TRUE(std::isnan(y[0]));
+  // The kept state is linearised (a NaN state has no Jacobian); another time is simulated to.
+  const solvers::PolesAt poles_at = solvers::PolesAtFn(*net.network, testing::OptionsOf(net), &states);
+  EXPECT_THROW(poles_at(0.5), core::SolverError);
+  EXPECT_EQ(poles_at(0.49).size(), 1u);
+}
+
 TEST(ResonanceMetric, ReportCommandComputesIt) {
   testing::TempDir dir;
   dir.Write("osc.json", kOscillators);
