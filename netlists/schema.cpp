@@ -217,6 +217,7 @@ Json SimulationSchema() {
       Json number{{"type", "number"}};
       if (o.bound == Bound::kPositive) number["exclusiveMinimum"] = 0;
       if (o.bound == Bound::kNonNegative) number["minimum"] = 0;
+      if (o.bound == Bound::kBdfOrder) number.update(Json{{"type", "integer"}, {"minimum", 1}, {"maximum", 5}});
       s = Json{{"anyOf", Json::array({number, Ref("valueText")})},
                {"default", defaults.*o.real}};
       doc += " [" + std::string(o.unit) + "]";

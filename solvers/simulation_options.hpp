@@ -28,6 +28,10 @@ struct SimulationOptions {
   /// After every event, BDF order <= 2 for this long at rtol >= 1e-4, for this times
   /// sqrt(rtol / 1e-4) at tighter tolerances (0: off; LowOrderDwell, docs/events.md step 8).
   double low_order_after_events = 0.02;
+  /// The largest BDF order, a whole number 1-5 (IDA's 5 by default). Orders 3-5 are not stable
+  /// near the imaginary axis: a lightly damped ringing that lasts (a piston on its stop while the
+  /// seal sticks) holds them at tiny steps, which order 2 (A-stable) takes in long ones.
+  double max_order = 5;
 };
 
 /// The low-order dwell after an event at the run's tolerance: the unresolved ringing it
@@ -40,7 +44,7 @@ inline double LowOrderDwell(const SimulationOptions& o) {
 /// One setting: where it is read and what it may be.
 struct SimulationOption {
   enum class Kind { kReal, kInit, kSwitch };
-  enum class Bound { kAny, kPositive, kNonNegative };
+  enum class Bound { kAny, kPositive, kNonNegative, kBdfOrder };  // kBdfOrder: a whole number 1-5
   const char* key;   // netlist: "simulation": {key: ...}
   const char* flag;  // hydromech run FLAG VALUE (a kSwitch flag takes no value)
   const char* unit;  // SI unit of a kReal ("s", "1")
@@ -67,6 +71,9 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
       {"low_order_after_events", "--low-order-after-events", "s",
        "after each event BDF order <= 2 this long, times sqrt(rtol/1e-4) below rtol 1e-4 (default 20 ms, 0: off)",
        K::kReal, B::kNonNegative, &O::low_order_after_events},
+      {"max_order", "--max-order", "1",
+       "largest BDF order, 1-5 (default 5; 2 is A-stable: for a lightly damped ringing that holds orders 3-5 at tiny steps)",
+       K::kReal, B::kBdfOrder, &O::max_order},
       {"init", "--init", "", "steady (the steady state at t0, or the steady motion at the start velocities) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
        nullptr, &O::reduce},
@@ -85,9 +92,15 @@ inline const SimulationOption* FindSimulationFlag(const std::string& flag) {
 /// Checks a kReal value against the entry's bound; `where` names it ("simulation.rtol", "--rtol").
 inline void CheckReal(const SimulationOption& o, double v, const std::string& where) {
   using B = SimulationOption::Bound;
-  if (std::isfinite(v) && (o.bound != B::kPositive || v > 0.0) && (o.bound != B::kNonNegative || v >= 0.0)) return;
-  const char* what = o.bound == B::kPositive ? "must be positive" : o.bound == B::kNonNegative ? "must be >= 0"
-                                                                                             : "must be finite";
+  const bool order = v >= 1.0 && v <= 5.0 && std::floor(v) == v;
+  if (std::isfinite(v) && (o.bound != B::kPositive || v > 0.0) && (o.bound != B::kNonNegative || v >= 0.0) &&
+      (o.bound != B::kBdfOrder || order)) {
+    return;
+  }
+  const char* what = o.bound == B::kPositive      ? "must be positive"
+                     : o.bound == B::kNonNegative ? "must be >= 0"
+                     : o.bound == B::kBdfOrder    ? "must be a whole number from 1 to 5"
+                                                  : "must be finite";
   throw core::InputError(where + ": " + what + " (" + o.help + ")");
 }
 

@@ -86,7 +86,7 @@ constexpr long kStallWindow = 500;          // steps per check
 constexpr double kStallFailureShare = 0.2;  // convergence failures per step
 constexpr double kStallAdvance = 1e-5;      // of the span (at most of 10 s) per window
 constexpr int kLowOrder = 2;                // BDF order in a dwell (BDF1-2 are A-stable)
-constexpr int kMaxOrder = 5;                // IDA's default and allocation
+constexpr int kMaxOrder = 5;                // IDA's default and allocation (simulation.max_order caps it)
 constexpr long kPseudoMaxSteps = 1000000;  // pseudo-transient steady state: an oscillating
                                            // (unstable) operating point never rests
 constexpr long kPolishEvery = 2000;        // steps between Newton attempts from its state
@@ -128,6 +128,7 @@ class TransientRun {
   void Recover(double tb, const std::string& why);
   void WatchForStall(double tb);
   void LimitOrder(double until);  // BDF order <= kLowOrder until then (WatchForStall restores it)
+  int MaxOrder() const { return static_cast<int>(o_.max_order); }  // simulation.max_order, 1-5
   /// The span the dwell and Zeno fractions refer to: the run's, at most kZenoSpan.
   double Span() const { return std::min(o_.t_end - o_.t0, kZenoSpan); }
   void Accumulate();
@@ -233,6 +234,7 @@ void TransientRun::ConfigureIda() {
   Check(IDASetId(mem, id_), "IDASetId", ida);
   Check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps", ida);
   if (o_.max_step > 0.0) Check(IDASetMaxStep(mem, o_.max_step), "IDASetMaxStep", ida);
+  Check(IDASetMaxOrd(mem, MaxOrder()), "IDASetMaxOrd", ida);
   // Consistent initial conditions after a jump (breakpoint, event, start from start values):
   // more Newton iterations and Jacobians than IDA's defaults (10, 4).
   Check(IDASetMaxNumItersIC(mem, 30), "IDASetMaxNumItersIC", ida);
@@ -526,7 +528,7 @@ void TransientRun::WatchForStall(double tb) {
   void* mem = ida_->get();
   if (low_order_until_ >= 0.0 && t_ >= low_order_until_) {
     low_order_until_ = -1.0;
-    Check(IDASetMaxOrd(mem, kMaxOrder), "IDASetMaxOrd", *ida_);
+    Check(IDASetMaxOrd(mem, MaxOrder()), "IDASetMaxOrd", *ida_);
   }
   long failures = 0;
   IDAGetNumNonlinSolvConvFails(mem, &failures);
@@ -546,7 +548,7 @@ void TransientRun::WatchForStall(double tb) {
 }
 
 void TransientRun::LimitOrder(double until) {
-  if (low_order_until_ < 0.0) Check(IDASetMaxOrd(ida_->get(), kLowOrder), "IDASetMaxOrd", *ida_);
+  if (low_order_until_ < 0.0) Check(IDASetMaxOrd(ida_->get(), std::min(kLowOrder, MaxOrder())), "IDASetMaxOrd", *ida_);
   low_order_until_ = std::max(low_order_until_, until);
 }
 

@@ -115,7 +115,7 @@ TEST(Cli, SimulationFlagsFromTheOptionsTable) {
   testing::TempDir dir;
   dir.Write("test.json", Circuit(kSrc + "," + kRes + "," + kVol, R"(["src.a", "r.a"], ["r.b", "vol.a"])"));
   auto r = testing::RunCli("run test.json -o a.csv --quiet --t0 10ms --t-end 50ms --rtol 1e-8 --atol 1e-9 "
-                           "--output-interval 10ms --max-step 1ms --low-order-after-events 1ms --init steady --reduce",
+                           "--output-interval 10ms --max-step 1ms --low-order-after-events 1ms --max-order 2 --init steady --reduce",
                            dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   std::ifstream csv(dir.path() + "/a.csv");
@@ -134,6 +134,8 @@ TEST(Cli, SimulationFlagsFromTheOptionsTable) {
       {"--atol -1e-6", "--atol: must be positive"},
       {"--output-interval 0s", "--output-interval: must be positive"},
       {"--max-step -1ms", "--max-step: must be >= 0"},
+      {"--max-order 2.5", "--max-order: must be a whole number from 1 to 5"},
+      {"--max-order 6", "--max-order: must be a whole number from 1 to 5"},
       {"--t-end 3bar", "--t-end:"},
       {"--t-end 0", "must be after t0"},
       {"--init sometimes", R"(--init: expected "steady" or "given", got "sometimes")"},

@@ -12,13 +12,14 @@
 
 #include "benchmarks/reference/scenario1.hpp"
 #include "components/register.hpp"
+#include "core/errors.hpp"
 #include "netlists/loader.hpp"
 #include "solvers/transient.hpp"
 
 namespace hydromech {
 namespace {
 
-long Steps(double delay, double rtol, double low_order_after_events) {
+long Steps(double delay, double rtol, double low_order_after_events, double max_order = 5) {
   const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
       std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
       {{"u.points", reference::Scenario1PointsJson(delay)}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
@@ -27,6 +28,7 @@ long Steps(double delay, double rtol, double low_order_after_events) {
   o.rtol = o.atol = rtol;
   o.output_interval = 0.01;
   o.low_order_after_events = low_order_after_events;
+  o.max_order = max_order;
   return solvers::Simulate(*net.network, o, [](double, const double*, const double*, const core::Discrete&) {})
       .steps;
 }
@@ -40,6 +42,20 @@ TEST(Transient, LowOrderAfterEventsDampsTheRingingOfAnUndampedStop) {
       EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // without it IDA follows the ringing
     }
   }
+}
+
+// "max_order" caps the BDF order for the whole run: at 2 (A-stable) the ringing on the stop
+// is damped without any dwell; a setting outside 1-5 is bad input.
+TEST(Transient, MaxOrderCapsTheOrderForTheWholeRun) {
+  EXPECT_EQ(solvers::SimulationOptions{}.max_order, 5);
+  const long order5 = Steps(13e-3, 1e-4, 0.0);
+  EXPECT_LT(3 * Steps(13e-3, 1e-4, 0.0, 2), order5);
+  EXPECT_GT(Steps(13e-3, 1e-4, 0.02, 1), 0);  // order 1 with a dwell (which asks for order 2) runs too
+  solvers::SimulationOptions o;
+  o.max_order = 2.5;
+  EXPECT_THROW(solvers::Validate(o), core::InputError);
+  o.max_order = 0;
+  EXPECT_THROW(solvers::Validate(o), core::InputError);
 }
 
 // At tight tolerances the steps resolve the ringing at any order and a long dwell only
