@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
+#include "netlists/json_access.hpp"
 #include "test_support.hpp"
 
 namespace hydromech {
@@ -129,6 +131,41 @@ TEST(BrakeChannel, FortyMetresOfPipeDelayTheApplication) {
   EXPECT_NEAR(piped.At("F_clamp", 10.9), 321.8e3, 0.1e3);
   EXPECT_NEAR(piped.At("F_clamp", 10.9), direct.At("F_clamp", 10.9), 0.05 * direct.At("F_clamp", 10.9));
   EXPECT_NEAR(piped.At("x_piston", t0 - 0.01), -2e-3, 1e-5);  // released before the stop
+}
+
+}  // namespace
+}  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// The pipe design chart's netlist (examples/design/estop_pipe_design.json): its metrics
+// through `hydromech report --check` (the validity limits met), the figures of
+// docs/brake-channel.md (1 ms, 0.1 kN, 0.01 Hz). A 10 % weaker stack touches below valve 10's
+// setting: 240 ms instead of 43 ms at 5 m x 25 mm.
+std::map<std::string, double> ReportedFigures(const testing::TempDir& dir, const std::string& args) {
+  const std::string netlist = std::string(HYDROMECH_SOURCE_DIR) + "/examples/design/estop_pipe_design.json";
+  const auto r = testing::RunCli("report '" + netlist + "' -o run.csv --check --quiet " + args, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  std::map<std::string, double> figures;
+  if (r.exit_code != 0) return figures;
+  const netlists::Json report = netlists::Json::parse(dir.Read("run.report.json"));
+  for (const auto& m : report["metrics"]) {
+    if (m["value"].is_number()) figures[m["name"].get<std::string>()] = m["value"].get<double>();
+  }
+  return figures;
+}
+
+TEST(BrakeChannel, DesignNetlistReportsTheChartsFigures) {
+  testing::TempDir dir;
+  std::map<std::string, double> f = ReportedFigures(dir, "");
+  EXPECT_NEAR(f["t_touch"], 0.154, 1e-3);
+  EXPECT_NEAR(f["t_90"], 0.4231, 1e-3);
+  EXPECT_NEAR(f["F_final"], 322.1e3, 0.1e3);
+  EXPECT_NEAR(f["f_line"], 13.09, 0.01);
+  EXPECT_NEAR(f["zeta_line"], 0.103, 1e-3);
+  f = ReportedFigures(dir, "--set L_pipe=5m --set d_pipe=25mm --set k_spring=0.9");
+  EXPECT_NEAR(f["t_touch"], 0.240, 1e-3);
 }
 
 }  // namespace
