@@ -25,7 +25,7 @@ columns() {
       for (i = 1; i <= NF; i++) { h = $i; sub(/ \[.*$/, "", h); col[h] = i }
       for (k = 1; k <= n; k++) if (!(w[k] in col)) { print "no column " w[k] > "/dev/stderr"; exit 1 }
       next }
-    $4 == "ok" { line = ""; for (k = 1; k <= n; k++) line = line (k > 1 ? " " : "") ($(col[w[k]]) == "" ? "NaN" : $(col[w[k]])); print line }' "$file"
+    $5 == "pass" { line = ""; for (k = 1; k <= n; k++) line = line (k > 1 ? " " : "") ($(col[w[k]]) == "" ? "NaN" : $(col[w[k]])); print line }' "$file"
 }
 columns "$out/pipe_design.csv" L_pipe d_pipe t_touch t_90 f_line | sort -k2,2n -k1,1n > "$out/pipe_design.dat"
 # The envelope: per length, min and max of t_90 and t_touch over the 20 runs.
@@ -47,6 +47,7 @@ plot for [d in "10 13 16 20 25"] "$out/pipe_design.dat" using (\$2 == d ? \$1 : 
 set ylabel "t_90 [ms] (90 % of the clamping force)"
 plot for [d in "10 13 16 20 25"] "$out/pipe_design.dat" using (\$2 == d ? \$1 : 1/0):4 with linespoints pt 7 title d." mm"
 set ylabel "f_line [Hz] (first resonance, released)"
+set key top right
 set logscale y
 plot for [d in "10 13 16 20 25"] "$out/pipe_design.dat" using (\$2 == d ? \$1 : 1/0):5 with linespoints pt 7 title d." mm"
 unset multiplot

@@ -14,6 +14,7 @@
 
 #include "core/errors.hpp"
 #include "netlists/result_columns.hpp"
+#include "solvers/modal_metrics.hpp"
 #include "solvers/report.hpp"
 #include "solvers/results/result_writer.hpp"
 #include "solvers/sweep/sweep_files.hpp"
@@ -123,16 +124,21 @@ void Simulate(const netlists::LoadedNetlist& net, const netlists::SweepSpec& spe
               const Journal* traces, RunRecord& r) {
   const SimulationOptions opt = OptionsOf(net, options);
   Recorder rec(net, spec);
+  RunStates states(ResonanceTimes(net.metrics, net.parameters, opt.t0, opt.t_end));  // for "resonance"
   const Clock::time_point start = Clock::now();
   const double limit = spec.run_wall_limit;
   const auto progress = [&](double) {
     if (std::chrono::duration<double>(Clock::now() - start).count() > limit) throw OverWallLimit{};
   };
   const SolverStats stats = solvers::Simulate(
-      *net.network, opt, [&](double t, const double* y, const double* yp, const core::Discrete& d) { rec(t, y, yp, d); },
+      *net.network, opt,
+      [&](double t, const double* y, const double* yp, const core::Discrete& d) {
+        rec(t, y, yp, d);
+        states.Offer(t, y, yp, net.network->size());
+      },
       limit > 0.0 ? ProgressFn(progress) : nullptr);
   for (const StatField& f : StatFields(stats)) r.stats.emplace_back(f.name, f.value);
-  FillMetrics(EvaluateMetrics(net.metrics, rec.metrics(), net.parameters), r);
+  FillMetrics(EvaluateMetrics(net.metrics, rec.metrics(), net.parameters, PolesAtFn(*net.network, opt, &states)), r);
   if (rec.keeps_trace() && traces != nullptr) {
     traces->WriteTrace(r.id, rec.trace());
     r.trace = true;

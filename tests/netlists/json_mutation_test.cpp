@@ -1,6 +1,7 @@
 // The JSON boundary under mutation (issue 10, item 5): every netlist of the repository
-// (netlists/**/*.json, examples/*.json) with one value at a time replaced by a value of
-// another JSON type, loaded in-process as `hydromech run` loads it (LoadNetlistFile reads
+// (netlists/**/*.json, examples/*.json, examples/design/*.json; examples/sweeps/ holds sweep
+// specs, tests/solvers/sweep_test.cpp checks those) with one value at a time replaced by a
+// value of another JSON type, loaded in-process as `hydromech run` loads it (LoadNetlistFile reads
 // the file and calls LoadNetlistText, which parses, resolves "extends" and subcircuits and
 // builds the core::Network; nothing is integrated). The only exception allowed is
 // core::InputError; any other type (an nlohmann type_error, std::out_of_range, ...) or a
@@ -55,8 +56,10 @@ std::vector<fs::path> NetlistFiles() {
   for (const auto& e : fs::recursive_directory_iterator(root / "netlists")) {
     if (e.path().extension() == ".json") files.push_back(e.path());
   }
-  for (const auto& e : fs::directory_iterator(root / "examples")) {
-    if (e.path().extension() == ".json") files.push_back(e.path());
+  for (const fs::path dir : {root / "examples", root / "examples" / "design"}) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() == ".json") files.push_back(e.path());
+    }
   }
   std::sort(files.begin(), files.end());
   return files;
