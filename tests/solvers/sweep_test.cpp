@@ -189,6 +189,27 @@ TEST(Sweep, TwentyRunsInProcessEqualSingleRunsWithTheSameSettings) {
   for (const int s : strata) EXPECT_EQ(s, 1);
 }
 
+// A "resonance" metric in a sweep linearises each run's own network: the servo valve's mode
+// of the reduced brake system is its second-order law, omega0 = 160 rad/s and zeta = 0.6
+// (thesis table 4.6), at the steady state and at a state the run kept (0.2 s).
+TEST(Sweep, ResonanceMetricsLineariseEachRunsNetwork) {
+  const std::string dir = Scratch("resonance");
+  const solvers::sweep::SweepOutcome o = RunSpec(R"({
+    "netlist": "../netlists/reduced_brake_system.json", "simulation": {"t_end": "0.5 s"},
+    "parameters": {"PS": {"values": ["140 bar", "150 bar"]}},
+    "metrics": {"f_valve": {"kind": "resonance", "at": "steady", "max_zeta": 0.7, "f_min": "5 Hz", "unit": "Hz"},
+                "z_valve": {"kind": "resonance", "at": "0.2 s", "max_zeta": 0.7, "f_min": "5 Hz", "unit": "1",
+                            "value": "zeta"}}})", dir, 2);
+  EXPECT_EQ(o.failed, 0);
+  const std::vector<std::string> csv = Lines(dir + "/sweep.csv");
+  ASSERT_EQ(csv.size(), 3u);
+  for (size_t i = 1; i < csv.size(); ++i) {
+    const std::vector<std::string> c = Cells(csv[i]);
+    EXPECT_NEAR(std::stod(c[6]), 160.0 / (2.0 * M_PI), 1e-6) << csv[i];
+    EXPECT_NEAR(std::stod(c[7]), 0.6, 1e-9) << csv[i];
+  }
+}
+
 // A run that cannot load (a negative volume) and one that cannot be solved are recorded with
 // their status and message; the others run.
 TEST(Sweep, AFailedRunIsRecordedAndTheSweepGoesOn) {
