@@ -8,12 +8,12 @@
 // crash is a finding.
 //
 // Every value (each leaf and each object/array member, not the document itself) of every
-// file becomes each of the 9 substitutions in turn: 17 files, about 1400 values, 12600
-// loads, about 12 s on one core in a Release build. A subcircuit file (netlists/library)
-// is mutated inside the first netlist that uses it: its definition replaces the file name
-// in that netlist's "subcircuits". The plant's files (netlists/plant/) are sampled: 40 values
-// each, seeded by the file's name; under the sanitizers every file is
-// sampled (30 values, a plant file 10), the Release run covers every value.
+// file becomes each of the 9 substitutions in turn: 26 files, about 15700 loads, about 21 s
+// on one core in a Release build. A subcircuit file (netlists/library) is mutated inside the
+// first netlist that uses it: its definition replaces the file name in that netlist's
+// "subcircuits". The plant's and the design's files (netlists/plant/, examples/design/) are
+// sampled: 40 values each, seeded by the file's name; under the sanitizers every file is
+// sampled (15 values, a large file 5), the Release run covers every value of the others.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,18 +146,20 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-/// The whole plant (netlists/plant/: a 300-unknown network per load, its subcircuit files
-/// mutated inside it) gets a seeded sample of kPlantSample values per file instead of all of
-/// them: every value would be 6000 plant loads, minutes under the sanitizers. Under the
-/// sanitizers (about 13x slower: 270 s on two cores for every value of every file) each file
-/// gets a sample of kSanitizedSample values, a plant file kSanitizedPlantSample; the Release
-/// run of the same test mutates every value.
-constexpr size_t kPlantSample = 40;
-constexpr size_t kSanitizedSample = 30, kSanitizedPlantSample = 10;
+/// The large networks (netlists/plant/: the whole plant, 300 unknowns, its subcircuit files
+/// mutated inside it; examples/design/: the brake channel with 20 pipe segments) get a seeded
+/// sample of kLargeSample values per file instead of all of them: every value would be 6000
+/// plant loads, minutes under the sanitizers. Under the sanitizers (about 13x slower: 270 s on
+/// two cores for every value of every file) each file gets a sample of kSanitizedSample
+/// values, a large one kSanitizedLargeSample; the Release run of the same test mutates every
+/// value of the others.
+constexpr size_t kLargeSample = 40;
+constexpr size_t kSanitizedSample = 15, kSanitizedLargeSample = 5;
 void SampleValues(const fs::path& file, std::vector<Json::json_pointer>& pointers) {
-  const bool plant = file.parent_path().filename() == "plant";
-  const size_t keep = kSanitized ? (plant ? kSanitizedPlantSample : kSanitizedSample)
-                                 : (plant ? kPlantSample : pointers.size());
+  const std::string folder = file.parent_path().filename().string();
+  const bool large = folder == "plant" || folder == "design";
+  const size_t keep = kSanitized ? (large ? kSanitizedLargeSample : kSanitizedSample)
+                                 : (large ? kLargeSample : pointers.size());
   if (pointers.size() <= keep) return;
   std::mt19937 rng(static_cast<unsigned>(std::hash<std::string>{}(file.filename().string())));
   std::shuffle(pointers.begin(), pointers.end(), rng);
