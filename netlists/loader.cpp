@@ -388,24 +388,6 @@ struct Builder {
   }
 };
 
-/// A netlist or subcircuit file: not a directory or a device (/dev/zero never ends), at most 64 MiB.
-std::string ReadFile(const std::string& path, const std::string& what) {
-  constexpr size_t kMaxFileBytes = size_t{64} << 20;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(what + ": cannot read " + path + " (a directory)");
-  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec)) {
-    throw InputError(what + ": cannot read " + path + " (a device, not a file)");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(what + ": cannot read " + path);
-  std::string text;
-  char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-    text.append(chunk, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) throw InputError(what + ": " + path + " is larger than 64 MiB");
-  }
-  return text;
-}
 
 /// --set VALUE: JSON when it parses as JSON, else a quantity string such as 150bar.
 Json OverrideValue(const Override& o) {
@@ -824,6 +806,24 @@ core::Network::Probe ProbeOf(const std::string& var, const core::Network& networ
 }
 
 }  // namespace
+
+std::string ReadFile(const std::string& path, const std::string& what) {
+  constexpr size_t kMaxFileBytes = size_t{64} << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(what + ": cannot read " + path + " (a directory)");
+  if (std::filesystem::is_character_file(path, ec) || std::filesystem::is_block_file(path, ec)) {
+    throw InputError(what + ": cannot read " + path + " (a device, not a file)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + ": cannot read " + path);
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes) throw InputError(what + ": " + path + " is larger than 64 MiB");
+  }
+  return text;
+}
 
 void ApplyDisplayUnit(OutputSpec& spec, const std::string& si_unit, const std::string& where) {
   if (spec.unit.empty() || spec.unit == si_unit) {

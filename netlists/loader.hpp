@@ -55,6 +55,10 @@ core::Network::Probe FindOutputProbe(const core::Network& network, const std::st
 /// InputError naming `where` on a unit of another dimension.
 void ApplyDisplayUnit(OutputSpec& spec, const std::string& si_unit, const std::string& where);
 
+/// A netlist, subcircuit or sweep spec file's text: not a directory or a device (/dev/zero
+/// never ends), at most 64 MiB. Throws core::InputError starting with `what`.
+std::string ReadFile(const std::string& path, const std::string& what);
+
 /// Parses "NAME=VALUE" of the CLI.
 Override ParseOverride(const std::string& arg);
 

@@ -4,9 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -175,10 +173,6 @@ SweepParameter ParseParameter(const std::string& name, const Json& entry, const 
   return p;
 }
 
-bool Discrete(const Axis& a) {
-  return a.kind == Axis::Kind::kValues || a.kind == Axis::Kind::kLinear || a.kind == Axis::Kind::kLog;
-}
-
 void ParseSampling(const Json& root, SweepSpec& spec) {
   const Json& s = OptionalObject(root, "sampling", "", "an object {\"method\": ..., \"runs\": N, \"seed\": S}");
   CheckKeys(s, "sampling", {"method", "runs", "seed"});
@@ -200,7 +194,7 @@ void ParseSampling(const Json& root, SweepSpec& spec) {
   if (spec.design.method == Method::kGrid) {
     if (s.contains("runs")) throw InputError("sampling.runs: a grid has as many runs as its levels' product");
     for (const SweepParameter& p : spec.parameters) {
-      if (!Discrete(p.axis)) {
+      if (!p.axis.Discrete()) {
         throw InputError(p.path + ": a grid needs \"values\" or a \"range\" with \"steps\" (a \"uniform\" or "
                                   "\"normal\" parameter needs sampling.method random, latin-hypercube or sobol)");
       }
@@ -338,13 +332,7 @@ SweepSpec ParseSweepSpec(const std::string& text, const std::string& path) {
   return spec;
 }
 
-SweepSpec LoadSweepSpec(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read the sweep spec " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return ParseSweepSpec(s.str(), path);
-}
+SweepSpec LoadSweepSpec(const std::string& path) { return ParseSweepSpec(ReadFile(path, "sweep spec"), path); }
 
 std::vector<SweepRun> PlanRuns(const SweepSpec& spec, int samples) {
   std::vector<int> faults;

@@ -7,9 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "core/errors.hpp"
@@ -51,7 +49,8 @@ class Recorder {
       : net_(net), metric_cols_(netlists::SelectColumns(net, "")), every_(spec.every) {
     Init(metrics_, metric_cols_);
     if (spec.traces != netlists::TraceKeep::kNone) {
-      trace_cols_ = netlists::SelectColumns(net, spec.outputs);
+      trace_is_metrics_ = spec.outputs.empty();  // the netlist's outputs: the values are the metrics' row
+      trace_cols_ = trace_is_metrics_ ? metric_cols_ : netlists::SelectColumns(net, spec.outputs);
       Init(trace_, trace_cols_);
       keep_trace_ = true;
     }
@@ -64,7 +63,9 @@ class Recorder {
       metrics_.columns[k].push_back(Value(metric_cols_, k, t, y, yp, d));
     }
     if (!keep_trace_) return;
-    for (size_t k = 0; k < last_row_.size(); ++k) last_row_[k] = Value(trace_cols_, k, t, y, yp, d);
+    for (size_t k = 0; k < last_row_.size(); ++k) {
+      last_row_[k] = trace_is_metrics_ ? metrics_.columns[k].back() : Value(trace_cols_, k, t, y, yp, d);
+    }
     last_t_ = t;
     if (rows_++ % every_ == 0) AppendLast();
   }
@@ -93,7 +94,7 @@ class Recorder {
   const netlists::LoadedNetlist& net_;
   netlists::ResultColumns metric_cols_, trace_cols_;
   Series metrics_, trace_;
-  bool keep_trace_ = false;
+  bool keep_trace_ = false, trace_is_metrics_ = false;
   int every_ = 1;
   long rows_ = 0;
   double last_t_ = 0.0;
@@ -114,7 +115,7 @@ void FillMetrics(const std::vector<MetricResult>& results, RunRecord& r) {
   for (const MetricResult& m : results) {
     const bool limited = !std::isnan(m.min) || !std::isnan(m.max);  // "" for a figure without limits
     const std::string status = limited ? StatusName(m.status) : "";
-    r.metrics.push_back({m.name, m.unit, status, std::isnan(m.value) ? std::nan("") : m.display});
+    r.metrics.push_back({m.name, m.unit, status, m.display});  // NaN when undefined
   }
   r.limits_met = AllLimitsMet(results);
 }
@@ -192,17 +193,12 @@ std::vector<std::vector<double>> Samples(const netlists::SweepSpec& spec) {
   }
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// What a resumed sweep must match: the spec and its scenarios' netlists.
 std::string SpecFingerprint(const netlists::SweepSpec& spec) {
   std::vector<std::string> texts{spec.text};
-  for (const netlists::SweepScenario& sc : spec.scenarios) texts.push_back(sc.netlist + "\n" + ReadFile(sc.netlist));
+  for (const netlists::SweepScenario& sc : spec.scenarios) {
+    texts.push_back(sc.netlist + "\n" + netlists::ReadFile(sc.netlist, "scenario " + sc.name));
+  }
   return Fingerprint(texts);
 }
 

@@ -124,8 +124,6 @@ void Axis::Validate() const {
   Fail(*this, "unknown kind");
 }
 
-bool Axis::Discrete() const { return kind == Kind::kValues || kind == Kind::kLinear || kind == Kind::kLog; }
-
 std::vector<double> Axis::Levels() const {
   if (!Discrete()) Fail(*this, "a continuous axis has no levels");
   Validate();

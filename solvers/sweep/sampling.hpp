@@ -27,7 +27,7 @@ struct Axis {
   /// its kind (no values, steps < 1, a log range through zero, a non-finite number, ...).
   void Validate() const;
   /// kValues, kLinear and kLog: the axes a grid can take.
-  bool Discrete() const;
+  bool Discrete() const { return kind == Kind::kValues || kind == Kind::kLinear || kind == Kind::kLog; }
   /// The discrete levels: the values as listed, or the linear / log grid from lo to hi with
   /// both ends exact (a log grid steps evenly in log10: 1 to 100 in 3 steps is 1, 10, 100).
   /// Throws std::invalid_argument for a continuous or an invalid axis.

@@ -17,14 +17,13 @@ namespace {
 
 using hdf5::Handle;
 
-/// The column named `name` in `columns`, added (NaN for the runs before) when new.
-TableColumn& ColumnOf(std::vector<TableColumn>& columns, const std::string& name, const std::string& unit,
-                      size_t runs) {
-  for (TableColumn& c : columns) {
-    if (c.name == name) return c;
+/// The index of the column named `name` in `columns`, added (NaN for every run) when new.
+size_t ColumnOf(std::vector<TableColumn>& columns, const std::string& name, const std::string& unit, size_t runs) {
+  for (size_t k = 0; k < columns.size(); ++k) {
+    if (columns[k].name == name) return k;
   }
   columns.push_back({name, unit, "", std::vector<double>(runs, std::nan(""))});
-  return columns.back();
+  return columns.size() - 1;
 }
 
 void AddRecord(SweepTable& t, size_t row, const RunRecord& r) {
@@ -34,15 +33,13 @@ void AddRecord(SweepTable& t, size_t row, const RunRecord& r) {
   t.verdict[row] = r.status != "ok" ? "error" : r.limits_met ? "pass" : "fail";
   t.trace[row] = r.trace;
   for (const MetricValue& m : r.metrics) {
-    const size_t before = t.metrics.size();
-    ColumnOf(t.metrics, m.name, m.unit, n).values[row] = m.value;
-    if (t.metrics.size() > before) t.metric_status.emplace_back(n, "");
-    for (size_t k = 0; k < t.metrics.size(); ++k) {
-      if (t.metrics[k].name == m.name) t.metric_status[k][row] = m.status;
-    }
+    const size_t k = ColumnOf(t.metrics, m.name, m.unit, n);
+    if (k == t.metric_status.size()) t.metric_status.emplace_back(n, "");
+    t.metrics[k].values[row] = m.value;
+    t.metric_status[k][row] = m.status;
   }
   for (const auto& [name, value] : r.stats) {
-    ColumnOf(t.solver, name, name == "wall_seconds" ? "s" : "", n).values[row] = value;
+    t.solver[ColumnOf(t.solver, name, name == "wall_seconds" ? "s" : "", n)].values[row] = value;
   }
 }
 
