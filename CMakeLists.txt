@@ -53,6 +53,7 @@ target_link_libraries(hydromech_components PUBLIC hydromech_core Eigen3::Eigen)
 add_library(hydromech_netlists STATIC
   netlists/catalog.cpp
   netlists/expression.cpp
+  netlists/fit_spec.cpp
   netlists/json_access.cpp
   netlists/library_dir.cpp
   netlists/loader.cpp
@@ -62,7 +63,8 @@ add_library(hydromech_netlists STATIC
   netlists/sweep_spec.cpp)
 target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_json::nlohmann_json)
 
-file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp solvers/sweep/*.cpp)
+file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp solvers/sweep/*.cpp
+  solvers/fit/*.cpp)
 add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
 target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists Eigen3::Eigen
   ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
@@ -70,6 +72,9 @@ target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists
 if(SUNDIALS_GENERIC)
   target_link_libraries(hydromech_solvers PUBLIC ${SUNDIALS_GENERIC})
 endif()
+# Parameter estimation (solvers/fit, docs/fitting.md): Ceres Solver (Debian libceres-dev).
+find_package(Ceres REQUIRED)
+target_link_libraries(hydromech_solvers PUBLIC Ceres::ceres)
 # Result files (solvers/results, docs/results.md): HDF5 (Debian libhdf5-dev, serial) and
 # MAT v5/v7.3 (libmatio-dev, through pkg-config).
 enable_language(C)  # FindHDF5 checks its C compiler wrapper

@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
+#include "core/units.hpp"
 
 namespace hydromech::netlists {
 
@@ -221,6 +222,35 @@ void CheckKeys(const Json& obj, const std::string& path, const std::set<std::str
     throw InputError(Member(path, key) + ": unknown key" +
                      core::DidYouMean(key, std::vector<std::string>(allowed.begin(), allowed.end())) +
                      " (expected one of:" + names + ")");
+  }
+}
+
+/// {"PS": "150 bar", "u.points": [[0, 0]]} -> --set overrides (a string as is, else its JSON).
+std::vector<Override> OverridesOf(const Json& set, const std::string& path) {
+  std::vector<Override> out;
+  ExpectObject(set, path, "an object {NAME: VALUE}");
+  for (const auto& [name, value] : set.items()) {
+    if (value.is_null() || value.is_object()) FailType(value, Member(path, name), "a number, quantity, string or array");
+    out.push_back({name, value.is_string() ? value.get<std::string>() : value.dump()});
+  }
+  return out;
+}
+
+/// A quantity in the spec: its SI value and the unit it is written in ("150 bar" -> "bar").
+Written WrittenQuantity(const Json& v, const std::string& path) {
+  if (v.is_number()) return Written{v.get<double>(), "", 1.0, {}};
+  if (!v.is_string()) FailType(v, path, "a number or a quantity (\"150 bar\")");
+  const std::string text = v.get<std::string>();
+  try {
+    const core::Quantity q = core::ParseQuantity(text);
+    char* end = nullptr;
+    std::strtod(text.c_str(), &end);
+    std::string unit(end);
+    unit.erase(0, unit.find_first_not_of(" \t"));
+    const double scale = unit.empty() ? 1.0 : core::ParseUnit(unit).scale;
+    return Written{q.si, unit, scale, q.dim};
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
   }
 }
 

@@ -9,6 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "core/units.hpp"
+#include "netlists/loader.hpp"
 
 namespace hydromech::netlists {
 
@@ -59,5 +63,19 @@ void CheckConnectionList(const Json& conns, const std::string& path);
 /// "<source>:<line>:<col>: malformed JSON: ..." for syntax, "<source>: <JSON path>: ..."
 /// for a number beyond the range of double or nesting deeper than kMaxJsonDepth.
 Json ParseJson(const std::string& text, const std::string& source);
+
+/// A "set" object {"PS": "150 bar", "u.points": [[0, 0]]} as --set overrides (a string as
+/// is, else its JSON text); a null or an object is bad input naming its path.
+std::vector<Override> OverridesOf(const Json& set, const std::string& path);
+
+/// A quantity as a spec writes it: its SI value and the unit it is written in ("150 bar":
+/// 1.5e7, "bar", 1e5); a bare number has no unit (scale 1).
+struct Written {
+  double si = 0.0;
+  std::string unit;
+  double scale = 1.0;
+  core::Dimension dim;
+};
+Written WrittenQuantity(const Json& v, const std::string& path);
 
 }  // namespace hydromech::netlists

@@ -30,42 +30,6 @@ std::string Absolute(const std::string& dir, const std::string& file) {
   return fs::absolute(fs::path(dir) / file).lexically_normal().string();
 }
 
-/// {"PS": "150 bar", "u.points": [[0, 0]]} -> --set overrides (a string as is, else its JSON).
-std::vector<Override> OverridesOf(const Json& set, const std::string& path) {
-  std::vector<Override> out;
-  ExpectObject(set, path, "an object {NAME: VALUE}");
-  for (const auto& [name, value] : set.items()) {
-    if (value.is_null() || value.is_object()) FailType(value, Member(path, name), "a number, quantity, string or array");
-    out.push_back({name, value.is_string() ? value.get<std::string>() : value.dump()});
-  }
-  return out;
-}
-
-/// A quantity in the spec: its SI value and the unit it is written in ("150 bar" -> "bar").
-struct Written {
-  double si = 0.0;
-  std::string unit;
-  double scale = 1.0;
-  core::Dimension dim;
-};
-
-Written WrittenQuantity(const Json& v, const std::string& path) {
-  if (v.is_number()) return Written{v.get<double>(), "", 1.0, {}};
-  if (!v.is_string()) FailType(v, path, "a number or a quantity (\"150 bar\")");
-  const std::string text = v.get<std::string>();
-  try {
-    const core::Quantity q = core::ParseQuantity(text);
-    char* end = nullptr;
-    std::strtod(text.c_str(), &end);
-    std::string unit(end);
-    unit.erase(0, unit.find_first_not_of(" \t"));
-    const double scale = unit.empty() ? 1.0 : core::ParseUnit(unit).scale;
-    return Written{q.si, unit, scale, q.dim};
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
-}
-
 /// Several quantities of one axis: same dimension; the first's unit is the axis's.
 std::vector<Written> WrittenList(const Json& list, const std::string& path, size_t count) {
   ExpectArray(list, path);

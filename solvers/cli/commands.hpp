@@ -64,6 +64,8 @@ solvers::RunMetadata RunMetadataOf(const RunArguments& a, const netlists::Loaded
 
 /// hydromech sweep (sweep_command.cpp, solvers/sweep).
 int Sweep(const std::vector<std::string>& args);
+/// hydromech fit (fit_command.cpp, solvers/fit).
+int Fit(const std::vector<std::string>& args);
 
 /// Linear analysis commands (solvers/linear_analysis).
 int Linearize(const std::vector<std::string>& args);

@@ -250,6 +250,8 @@ const std::vector<Command>& Commands() {
       {"schema", "[--subcircuit] > netlist.schema.json: the netlist format's JSON Schema, for editors", SchemaCommand},
       {"sweep", "SPEC.json [-o OUT.h5] [--jobs N] [--restart] [--check]: parameter sweeps, ensembles, fault campaigns",
        Sweep},
+      {"fit", "SPEC.json [-o DIR] [--jobs N]: netlist parameters estimated from measured data, standard errors, correlations",
+       Fit},
       {"linearize", "NETLIST --input NAME --output NAME [--at steady|T] [-o OUT.json]: E, A, B, C, D, poles", Linearize},
       {"freqresp", "NETLIST --input NAME --output NAME[:UNIT] --f-min F --f-max F -o bode.csv [--plot bode.png]",
        FrequencyResponse},

@@ -1,0 +1,310 @@
+#include "solvers/fit/estimator.hpp"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <limits>
+#include <mutex>
+
+#include "core/errors.hpp"
+#include "solvers/fit/model_runs.hpp"
+
+namespace hydromech::solvers::fit {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The residuals of every experiment in one Ceres cost function of the scaled parameters
+/// x_j = theta_j / s_j (s_j: ParameterScale), so that the trust region sees sizes near 1.
+/// A simulation that fails returns false: Ceres rejects the trial step and shrinks the region.
+class FitCost final : public ceres::CostFunction {
+ public:
+  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, int jobs)
+      : spec_(spec), models_(models), jobs_(jobs) {
+    int m = 0;
+    for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
+    set_num_residuals(m);
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.parameters.size()));
+    for (const netlists::FitParameter& p : spec.parameters) scale_.push_back(ParameterScale(p));
+  }
+
+  bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
+    const int n = static_cast<int>(scale_.size());
+    std::vector<double> theta(n);
+    for (int j = 0; j < n; ++j) theta[j] = x[0][j] * scale_[j];
+    const bool jac = jacobians != nullptr && jacobians[0] != nullptr;
+    std::vector<Prediction> p;
+    try {
+      p = PredictAll(theta, jac);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++failed_;
+      last_error_ = e.what();
+      return false;
+    }
+    int k0 = 0;
+    for (size_t e = 0; e < models_.size(); ++e) {
+      const MeasuredPoints& pts = models_[e].points();
+      for (size_t k = 0; k < pts.t.size(); ++k) {
+        residuals[k0 + k] = (p[e].value[k] - pts.value[k]) / pts.sigma[k];
+        for (int j = 0; jac && j < n; ++j) {
+          jacobians[0][(k0 + k) * n + j] = p[e].jacobian[k * n + j] * scale_[j] / pts.sigma[k];
+        }
+      }
+      k0 += static_cast<int>(pts.t.size());
+      steps_ += p[e].steps;
+    }
+    ++evaluations_;
+    return true;
+  }
+
+  double scale(int j) const { return scale_[j]; }
+  long evaluations() const { return evaluations_; }
+  long failed() const { return failed_; }
+  long steps() const { return steps_; }
+  const std::string& last_error() const { return last_error_; }
+
+ private:
+  std::vector<Prediction> PredictAll(const std::vector<double>& theta, bool jac) const {
+    std::vector<Prediction> out(models_.size());
+    if (jobs_ <= 1 || models_.size() == 1) {
+      for (size_t e = 0; e < models_.size(); ++e) out[e] = models_[e].Predict(theta, jac);
+      return out;
+    }
+    std::vector<std::future<Prediction>> running;
+    for (const ExperimentModel& m : models_) {
+      running.push_back(std::async(std::launch::async, [&m, &theta, jac] { return m.Predict(theta, jac); }));
+    }
+    for (size_t e = 0; e < running.size(); ++e) out[e] = running[e].get();  // rethrows a run's error
+    return out;
+  }
+
+  const netlists::FitSpec& spec_;
+  const std::vector<ExperimentModel>& models_;
+  int jobs_;
+  std::vector<double> scale_;
+  mutable std::mutex mutex_;
+  mutable long evaluations_ = 0, failed_ = 0, steps_ = 0;
+  mutable std::string last_error_;
+};
+
+/// Logs each iteration and ends the fit once an accepted step lowers the cost by less than
+/// kCostChange: the cost is half the weighted sum of squares, so the estimate is then within
+/// sqrt(2 kCostChange) = 0.045 standard errors of the optimum, and what is left is the
+/// simulations' own tolerance noise (a relative function tolerance cannot tell the two apart).
+class Iterations final : public ceres::IterationCallback {
+ public:
+  static constexpr double kCostChange = 1e-3;
+  explicit Iterations(const std::function<void(const std::string&)>& log) : log_(log) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (log_) {
+      char line[160];
+      std::snprintf(line, sizeof line, "iteration %2d: cost %.8g, |step| %.3g, %s, %.1f s", s.iteration, s.cost,
+                    s.step_norm, s.step_is_successful ? "accepted" : "rejected", s.cumulative_time_in_seconds);
+      log_(line);
+    }
+    if (s.iteration > 0 && s.step_is_successful && s.cost_change >= 0.0 && s.cost_change < kCostChange) {
+      settled_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+  bool settled() const { return settled_; }
+
+ private:
+  std::function<void(const std::string&)> log_;
+  bool settled_ = false;
+};
+
+ceres::Solver::Options SolverOptions(const netlists::FitSpec& spec) {
+  ceres::Solver::Options o;
+  o.minimizer_type = ceres::TRUST_REGION;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.linear_solver_type = ceres::DENSE_QR;
+  o.max_num_iterations = spec.max_iterations;
+  o.function_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-9;
+  o.gradient_tolerance = 1e-12;
+  o.num_threads = 1;
+  o.logging_type = ceres::SILENT;
+  o.minimizer_progress_to_stdout = false;
+  o.update_state_every_iteration = false;
+  return o;
+}
+
+void Residuals(const std::vector<ExperimentModel>& models, const std::vector<double>& r, FitResult& out) {
+  size_t k0 = 0;
+  for (const ExperimentModel& m : models) {
+    const MeasuredPoints& pts = m.points();
+    for (size_t c = 0; c < m.experiment().columns.size(); ++c) {
+      ColumnResidual cr;
+      cr.experiment = m.experiment().name;
+      cr.column = m.experiment().columns[c].column;
+      cr.unit = pts.display_unit[c];
+      double sum = 0.0, sum2 = 0.0, sum_n2 = 0.0;
+      for (size_t k = 0; k < pts.t.size(); ++k) {
+        if (pts.column[k] != static_cast<int>(c)) continue;
+        const double d = r[k0 + k] * pts.sigma[k] / pts.display_scale[c];
+        ++cr.points;
+        sum += d;
+        sum2 += d * d;
+        sum_n2 += r[k0 + k] * r[k0 + k];
+        cr.max_abs = std::max(cr.max_abs, std::abs(d));
+      }
+      if (cr.points > 0) {
+        cr.mean = sum / cr.points;
+        cr.rms = std::sqrt(sum2 / cr.points);
+        cr.rms_over_sigma = std::sqrt(sum_n2 / cr.points);
+      }
+      out.residuals.push_back(cr);
+    }
+    std::vector<double> fitted(pts.t.size());
+    for (size_t k = 0; k < pts.t.size(); ++k) fitted[k] = pts.value[k] + r[k0 + k] * pts.sigma[k];
+    out.fitted.push_back(std::move(fitted));
+    k0 += pts.t.size();
+  }
+}
+
+void Estimates(const netlists::FitSpec& spec, FitResult& out) {
+  for (size_t j = 0; j < spec.parameters.size(); ++j) {
+    const netlists::FitParameter& p = spec.parameters[j];
+    ParameterEstimate e{p.name, p.unit, p.scale, p.start, out.theta[j], out.covariance.se[j], p.lower, p.upper, p.truth};
+    const double tol = 1e-6 * ParameterScale(p);
+    e.at_bound = out.theta[j] - p.lower <= tol || p.upper - out.theta[j] <= tol;
+    if (e.at_bound) {
+      out.warnings.push_back(p.name + " is on its " + std::string(out.theta[j] - p.lower <= tol ? "lower" : "upper") +
+                             " bound: the data pull it further; its standard error assumes it is free");
+    }
+    out.parameters.push_back(e);
+  }
+}
+
+}  // namespace
+
+Covariance AnalyseCovariance(const Eigen::MatrixXd& jacobian, double s2, const std::vector<std::string>& names,
+                             double correlation_limit) {
+  const Eigen::Index n = jacobian.cols();
+  Covariance c;
+  Eigen::VectorXd d(n);  // column equilibration: the condition number of the shape, not of the units
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double norm = jacobian.col(j).norm();
+    d(j) = norm > 0.0 ? 1.0 / norm : 1.0;
+  }
+  const Eigen::MatrixXd js = jacobian * d.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(js.transpose() * js);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+  const double lmax = std::max(lambda(n - 1), 1e-300);
+  c.condition = lambda(0) > 0.0 ? lmax / lambda(0) : std::numeric_limits<double>::infinity();
+  Eigen::VectorXd inv = Eigen::VectorXd::Zero(n);
+  std::vector<char> undetermined(n, 0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (lambda(i) > 1e-12 * lmax) {
+      inv(i) = 1.0 / lambda(i);
+      continue;
+    }
+    for (Eigen::Index j = 0; j < n; ++j) undetermined[j] |= std::abs(eig.eigenvectors()(j, i)) > 1e-3;
+  }
+  const Eigen::MatrixXd vs = eig.eigenvectors();
+  c.covariance = s2 * d.asDiagonal() * (vs * inv.asDiagonal() * vs.transpose()) * d.asDiagonal();
+  c.correlation = Eigen::MatrixXd::Identity(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    c.se.push_back(undetermined[i] ? std::numeric_limits<double>::infinity() : std::sqrt(c.covariance(i, i)));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double den = std::sqrt(c.covariance(i, i) * c.covariance(j, j));
+      if (i != j) c.correlation(i, j) = den > 0.0 ? c.covariance(i, j) / den : 0.0;
+    }
+  }
+  if (c.condition > 1e8) {
+    std::string dir;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double v = vs(j, 0);
+      if (std::abs(v) < 0.1) continue;
+      char term[96];
+      std::snprintf(term, sizeof term, "%s%+.2f %s", dir.empty() ? "" : " ", v, names[j].c_str());
+      dir += term;
+    }
+    char msg[128];
+    std::snprintf(msg, sizeof msg, "J^T J is near-singular (condition number %.3g): ", c.condition);
+    c.warnings.push_back(msg + std::string("the data do not determine the combination") + dir +
+                         " (in units of each parameter's uncertainty); fix one of them or add an experiment that excites it");
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      if (std::abs(c.correlation(i, j)) <= correlation_limit) continue;
+      char msg[64];
+      std::snprintf(msg, sizeof msg, " (correlation %+.4f)", c.correlation(i, j));
+      c.warnings.push_back(names[i] + " and " + names[j] + " cannot be separated by these data" + msg);
+    }
+  }
+  return c;
+}
+
+FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, const FitOptions& options) {
+  const Clock::time_point start = Clock::now();
+  auto* cost = new FitCost(spec, models, options.jobs);  // owned by the problem
+  const int n = static_cast<int>(spec.parameters.size());
+  std::vector<double> x(n);
+  for (int j = 0; j < n; ++j) x[j] = spec.parameters[j].start / cost->scale(j);
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, x.data());
+  for (int j = 0; j < n; ++j) {
+    const netlists::FitParameter& p = spec.parameters[j];
+    if (p.lower > -1e300) problem.SetParameterLowerBound(x.data(), j, p.lower / cost->scale(j));
+    if (p.upper < 1e300) problem.SetParameterUpperBound(x.data(), j, p.upper / cost->scale(j));
+  }
+  ceres::Solver::Options o = SolverOptions(spec);
+  Iterations iterations(options.log);
+  o.callbacks.push_back(&iterations);
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problem, &summary);
+  if (summary.termination_type == ceres::FAILURE && summary.iterations.empty()) {
+    throw core::SolverError("fit: the model fails at the start values: " + cost->last_error());
+  }
+  FitResult out;
+  out.sensitivities = spec.sensitivities == netlists::SensitivityMethod::kForward ? "forward" : "central-differences";
+  for (int j = 0; j < n; ++j) out.theta.push_back(x[j] * cost->scale(j));
+  // The Jacobian at the estimate, for the covariance.
+  const int m = cost->num_residuals();
+  std::vector<double> r(m), jac(static_cast<size_t>(m) * n);
+  double* jacs[] = {jac.data()};
+  const double* xs[] = {x.data()};
+  if (!cost->Evaluate(xs, r.data(), jacs)) throw core::SolverError("fit: the model fails at the estimate: " + cost->last_error());
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::MatrixXd J_si = Eigen::Map<const RowMajor>(jac.data(), m, n);
+  for (int j = 0; j < n; ++j) J_si.col(j) /= cost->scale(j);  // dr/dx_j -> dr/dtheta_j
+  out.points = m;
+  out.dof = std::max(1, m - n);
+  out.cost = 0.5 * Eigen::Map<const Eigen::VectorXd>(r.data(), m).squaredNorm();
+  out.initial_cost = summary.initial_cost;
+  out.s2 = 2.0 * out.cost / out.dof;
+  std::vector<std::string> names;
+  for (const netlists::FitParameter& p : spec.parameters) names.push_back(p.name);
+  out.covariance = AnalyseCovariance(J_si, spec.errors_from_residuals ? out.s2 : 1.0, names, spec.correlation_limit);
+  out.warnings = out.covariance.warnings;
+  if (!spec.errors_from_residuals && (out.s2 > 2.0 || out.s2 < 0.5)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "the residuals are %.3g times the stated noise (s^2 = %.3g): the columns' sigma are not the noise "
+                  "levels, or the model misses something; the standard errors assume the sigma",
+                  std::sqrt(out.s2), out.s2);
+    out.warnings.push_back(msg);
+  }
+  Estimates(spec, out);
+  Residuals(models, r, out);
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.converged = summary.termination_type == ceres::CONVERGENCE || iterations.settled();
+  out.termination = iterations.settled() ? "the last accepted step lowered the cost by less than 0.001 (0.045 standard errors)"
+                                         : summary.message;
+  if (!out.converged) out.warnings.push_back("the fit did not converge: " + summary.message);
+  out.evaluations = cost->evaluations();
+  out.failed_evaluations = cost->failed();
+  out.steps = cost->steps();
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+}  // namespace hydromech::solvers::fit
