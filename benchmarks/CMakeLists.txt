@@ -3,6 +3,7 @@
 #   build/bin/bench_reduced_brake
 #   build/bin/bench_plant                         (the whole plant against real time)
 #   build/bin/stress_random --runs 100 --jobs 2   (a plain program, issue 9 item 6)
+#   build/bin/fit_study SPEC.json --seeds N       (the fit over seeds, issue 15)
 add_executable(bench_reduced_brake reduced_brake_benchmark.cpp)
 target_link_libraries(bench_reduced_brake PRIVATE hydromech_reference hydromech_solvers hydromech_netlists
                       hydromech_components benchmark::benchmark)
@@ -16,3 +17,7 @@ find_package(Threads REQUIRED)
 add_executable(stress_random stress_random.cpp)
 target_link_libraries(stress_random PRIVATE hydromech_stress Threads::Threads)
 target_compile_definitions(stress_random PRIVATE HYDROMECH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The fit's study over seeds and its timing (docs/fitting.md): build/bin/fit_study SPEC --seeds N
+add_executable(fit_study fit_study.cpp)
+target_link_libraries(fit_study PRIVATE hydromech_solvers hydromech_netlists hydromech_components)

@@ -143,8 +143,3 @@ void ExperimentModel::Trace(const std::vector<double>& theta, std::vector<double
 
 }  // namespace hydromech::solvers::fit
 
-namespace hydromech::solvers::fit {
-Prediction ExperimentModel::Forward(const std::vector<double>& theta) const {  // TEMPORARY until sens merges
-  return CentralDifferences(theta);
-}
-}  // namespace hydromech::solvers::fit

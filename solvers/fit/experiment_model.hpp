@@ -46,6 +46,8 @@ class ExperimentModel {
                   const SettingsFn& settings);
 
   const MeasuredPoints& points() const { return points_; }
+  /// A study's synthetic data: new measured values (SI) at the same points.
+  void ReplaceValues(const std::vector<double>& values) { points_.value = values; }
   const netlists::FitExperiment& experiment() const { return spec_.experiments[experiment_]; }
   int num_parameters() const { return static_cast<int>(spec_.parameters.size()); }
   const SimulationOptions& options() const { return options_; }

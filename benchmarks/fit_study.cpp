@@ -1,0 +1,141 @@
+// The fit's study over seeds (docs/fitting.md, issue 15): the experiments of a fit spec
+// simulated at the parameters' "truth", Gaussian noise of each column's sigma added at the
+// measurement points of the spec's data files, fitted from the spec's start values, once per
+// seed. Prints per parameter the share of seeds within 2 standard errors of the truth and the
+// mean standard error against the spread of the estimates, and the time per fit.
+//   build/bin/fit_study examples/fitting/reduced_brake_identification.json --seeds 20 \
+//       [--params R,x0,PA_x0,u0] [--sensitivities forward|central-differences] [--csv OUT.csv]
+// --params keeps those parameters (the others stay at the netlist's values, which are the truth
+// in the examples); --seeds 1 is the timing benchmark of one fit.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "components/register.hpp"
+#include "core/errors.hpp"
+#include "netlists/fit_spec.hpp"
+#include "netlists/result_columns.hpp"
+#include "solvers/fit/estimator.hpp"
+
+namespace {
+
+using namespace hydromech;
+
+struct Arguments {
+  std::string spec, params, csv, method;
+  int seeds = 10;
+};
+
+Arguments Parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw core::InputError(k + ": missing value");
+      return argv[++i];
+    };
+    if (k == "--seeds") a.seeds = std::stoi(value());
+    else if (k == "--params") a.params = value();
+    else if (k == "--csv") a.csv = value();
+    else if (k == "--sensitivities") a.method = value();
+    else if (a.spec.empty()) a.spec = k;
+    else throw core::InputError("unknown argument " + k);
+  }
+  if (a.spec.empty()) throw core::InputError("usage: fit_study SPEC.json [--seeds N] [--params a,b] [--csv OUT]");
+  return a;
+}
+
+/// The spec with only the parameters named in `keep` (all when empty); each must have a truth.
+void Select(netlists::FitSpec& spec, const Arguments& a) {
+  if (!a.params.empty()) {
+    std::vector<netlists::FitParameter> kept;
+    for (const std::string& name : netlists::SplitList(a.params)) {
+      bool found = false;
+      for (const netlists::FitParameter& p : spec.parameters) {
+        if (p.name == name) kept.push_back(p), found = true;
+      }
+      if (!found) throw core::InputError("--params: the spec has no parameter " + name);
+    }
+    spec.parameters = kept;
+  }
+  for (const netlists::FitParameter& p : spec.parameters) {
+    if (!std::isfinite(p.truth)) throw core::InputError(p.path + ": a study needs its \"truth\"");
+  }
+  if (a.method == "central-differences") spec.sensitivities = netlists::SensitivityMethod::kCentralDifferences;
+}
+
+int Study(const Arguments& a) {
+  netlists::FitSpec spec = netlists::LoadFitSpec(a.spec);
+  Select(spec, a);
+  for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
+  std::vector<solvers::fit::ExperimentModel> models;
+  for (size_t e = 0; e < spec.experiments.size(); ++e) models.emplace_back(spec, static_cast<int>(e), DefaultRegistry(), nullptr);
+  std::vector<double> truth;
+  for (const netlists::FitParameter& p : spec.parameters) truth.push_back(p.truth);
+  std::vector<std::vector<double>> clean;
+  for (const solvers::fit::ExperimentModel& m : models) clean.push_back(m.Predict(truth, false).value);
+  const size_t n = truth.size();
+  std::vector<int> inside(n, 0);
+  std::vector<std::vector<double>> est(n), se(n);
+  std::FILE* csv = a.csv.empty() ? nullptr : std::fopen(a.csv.c_str(), "w");
+  if (csv) std::fprintf(csv, "seed,parameter,estimate,se,truth,z,seconds,iterations\n");
+  double seconds = 0.0;
+  int converged = 0;
+  for (int seed = 1; seed <= a.seeds; ++seed) {
+    std::mt19937_64 rng(static_cast<unsigned>(seed));
+    std::normal_distribution<double> unit(0.0, 1.0);
+    for (size_t e = 0; e < models.size(); ++e) {
+      std::vector<double> v = clean[e];
+      for (size_t k = 0; k < v.size(); ++k) v[k] += models[e].points().sigma[k] * unit(rng);
+      models[e].ReplaceValues(v);
+    }
+    const solvers::fit::FitResult r = solvers::fit::RunFit(spec, models, {});
+    seconds += r.wall_seconds;
+    converged += r.converged;
+    for (size_t j = 0; j < n; ++j) {
+      const solvers::fit::ParameterEstimate& p = r.parameters[j];
+      const double z = (p.estimate - p.truth) / p.se;
+      inside[j] += std::abs(z) <= 2.0;
+      est[j].push_back(p.estimate);
+      se[j].push_back(p.se);
+      if (csv) std::fprintf(csv, "%d,%s,%.17g,%.17g,%.17g,%.6f,%.3f,%d\n", seed, p.name.c_str(), p.estimate, p.se, p.truth, z, r.wall_seconds, r.iterations);
+    }
+    std::printf("seed %3d: %.2f s, %d iterations, %s\n", seed, r.wall_seconds, r.iterations, r.converged ? "converged" : "NOT converged");
+    std::fflush(stdout);
+  }
+  if (csv) std::fclose(csv);
+  std::printf("\n%zu parameters, %d seeds, %d converged, %.2f s per fit (%s sensitivities)\n", n, a.seeds, converged,
+              seconds / a.seeds, spec.sensitivities == netlists::SensitivityMethod::kForward ? "forward" : "central-difference");
+  std::printf("parameter  within 2 SE  mean SE  spread (sd of estimates)  SE / spread\n");
+  int all = 0;
+  for (size_t j = 0; j < n; ++j) {
+    double mean = 0.0, var = 0.0, mse = 0.0;
+    for (double x : est[j]) mean += x / a.seeds;
+    for (double x : est[j]) var += (x - mean) * (x - mean) / std::max(1, a.seeds - 1);
+    for (double x : se[j]) mse += x / a.seeds;
+    all += inside[j];
+    std::printf("%-10s %5.1f %%  %.4g  %.4g  %.3f\n", spec.parameters[j].name.c_str(), 100.0 * inside[j] / a.seeds, mse,
+                std::sqrt(var), a.seeds > 1 ? mse / std::sqrt(var) : NAN);
+  }
+  std::printf("all        %5.1f %% within 2 SE\n", 100.0 * all / (a.seeds * static_cast<double>(n)));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Study(Parse(argc, argv));
+  } catch (const hydromech::core::InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
