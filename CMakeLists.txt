@@ -28,7 +28,7 @@ endif()
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 find_library(BTF_LIBRARY btf REQUIRED)
-find_library(SUNDIALS_IDA ida NAMES sundials_ida REQUIRED)
+find_library(SUNDIALS_IDAS NAMES sundials_idas REQUIRED)  # IDAS: IDA with forward sensitivities (solvers/sensitivity.hpp); not both, their symbols clash
 find_library(SUNDIALS_KINSOL NAMES sundials_kinsol REQUIRED)
 find_library(SUNDIALS_NVECSERIAL NAMES sundials_nvecserial REQUIRED)
 find_library(SUNDIALS_SUNLINSOLKLU NAMES sundials_sunlinsolklu REQUIRED)
@@ -65,7 +65,7 @@ target_link_libraries(hydromech_netlists PUBLIC hydromech_core PRIVATE nlohmann_
 file(GLOB HYDROMECH_SOLVER_SOURCES CONFIGURE_DEPENDS solvers/*.cpp solvers/results/*.cpp solvers/sweep/*.cpp)
 add_library(hydromech_solvers STATIC ${HYDROMECH_SOLVER_SOURCES})
 target_link_libraries(hydromech_solvers PUBLIC hydromech_core hydromech_netlists Eigen3::Eigen
-  ${SUNDIALS_IDA} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
+  ${SUNDIALS_IDAS} ${SUNDIALS_KINSOL} ${SUNDIALS_SUNLINSOLKLU} ${SUNDIALS_SUNMATRIXSPARSE}
   ${SUNDIALS_NVECSERIAL} ${KLU_LIBRARY} ${BTF_LIBRARY})
 if(SUNDIALS_GENERIC)
   target_link_libraries(hydromech_solvers PUBLIC ${SUNDIALS_GENERIC})

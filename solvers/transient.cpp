@@ -1,6 +1,6 @@
 #include "solvers/transient.hpp"
 
-#include <ida/ida.h>
+#include <idas/idas.h>
 
 #include <algorithm>
 #include <array>
