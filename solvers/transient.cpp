@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "solvers/forward_sensitivities.hpp"
+#include "solvers/sensitivity.hpp"
 #include "solvers/steady_state.hpp"
 #include "solvers/sundials_adapter.hpp"
 
@@ -22,7 +24,7 @@ namespace hydromech::solvers {
 namespace {
 
 int IdaResidual(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
-  const auto* ws = static_cast<const SundialsWorkspace*>(user);
+  const SundialsWorkspace* ws = static_cast<const IdaUserData*>(user)->workspace;
   ws->Residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   const double* f = N_VGetArrayPointer(r);
   for (sunindextype i = 0, n = N_VGetLength(r); i < n; ++i) {
@@ -33,7 +35,7 @@ int IdaResidual(double t, N_Vector y, N_Vector yp, N_Vector r, void* user) {
 
 int IdaJacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* user, N_Vector,
                 N_Vector, N_Vector) {
-  const auto* ws = static_cast<const SundialsWorkspace*>(user);
+  const SundialsWorkspace* ws = static_cast<const IdaUserData*>(user)->workspace;
   ws->FillJacobian(J, t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj);
   return 0;
 }
@@ -104,6 +106,12 @@ class TransientRun {
   /// Pseudo-transient continuation: inputs frozen at t0, no breakpoints, start values
   /// as given; Run stops once the state rests (every |y'_j| t / nominal_j < tol).
   void FreezeInputs() { pseudo_ = true; }
+  /// Forward sensitivities along (solvers/sensitivity.hpp): output through `output` instead of
+  /// the run's OutputFn. Both must outlive Run.
+  void WithSensitivities(const SensitivityRequest& request, const SensitivityOutputFn& output) {
+    sens_request_ = &request;
+    sens_output_ = &output;
+  }
   bool rested() const { return rested_; }
   /// The full state at the end of Run.
   const std::vector<double>& final_state() const { return y_full_; }
@@ -114,6 +122,8 @@ class TransientRun {
   void Integrate(double tb);
   bool TakeStep(double tb);
   void EmitUpTo(double t);
+  void Emit(double t, const double* y, bool interpolated);
+  void ReInit(double t);
   void Restart(double t, double t_next);
   void ConsistentIC(double t, double t_next);
   void AlgebraicDerivatives(double t, double t_next);
@@ -144,6 +154,10 @@ class TransientRun {
   std::optional<core::ReducedDae> dae_;
   std::optional<SundialsWorkspace> ws_;
   std::optional<Ida> ida_;
+  IdaUserData user_;  // IDAS's user data: the workspace, the sensitivities
+  const SensitivityRequest* sens_request_ = nullptr;
+  const SensitivityOutputFn* sens_output_ = nullptr;
+  std::unique_ptr<ForwardSensitivities> sens_;  // nullptr: a plain run (destroyed before ws_)
   int n_ = 0;
   N_Vector y_ = nullptr, yp_ = nullptr, yout_ = nullptr, ypout_ = nullptr, y2_ = nullptr, yp2_ = nullptr;
   N_Vector id_ = nullptr;
@@ -214,6 +228,11 @@ void TransientRun::Setup() {
   dae_->Reduce(yp0_full.data(), N_VGetArrayPointer(yp_));
   y_last_.assign(n_, 0.0);
   yp_last_.assign(n_, 0.0);
+  if (sens_request_ != nullptr) {
+    sens_ = std::make_unique<ForwardSensitivities>(*sens_request_, *sens_output_, *dae_, *ws_, discrete_);
+    sens_->Start(o_.t0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_), o_.init == InitMode::kSteady);
+  }
+  user_ = {&*ws_, sens_.get()};
   ida_.emplace(*ws_);
   ConfigureIda();
 }
@@ -227,7 +246,7 @@ void TransientRun::ConfigureIda() {
     N_VGetArrayPointer(id_)[j] = dae_->differential()[j];
   }
   Check(IDAInit(mem, IdaResidual, o_.t0, y_, yp_), "IDAInit", ida);
-  Check(IDASetUserData(mem, &*ws_), "IDASetUserData", ida);
+  Check(IDASetUserData(mem, &user_), "IDASetUserData", ida);
   Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);
   Check(IDASetLinearSolver(mem, ws_->klu(), ws_->matrix()), "IDASetLinearSolver", ida);
   Check(IDASetJacFn(mem, IdaJacobian), "IDASetJacFn", ida);
@@ -240,6 +259,13 @@ void TransientRun::ConfigureIda() {
   Check(IDASetMaxNumItersIC(mem, 30), "IDASetMaxNumItersIC", ida);
   Check(IDASetMaxNumJacsIC(mem, 12), "IDASetMaxNumJacsIC", ida);
   Check(IDASetMaxNumStepsIC(mem, 10), "IDASetMaxNumStepsIC", ida);
+  if (sens_) sens_->Attach(mem, &ida.error());
+}
+
+// Every restart of IDAS: the sensitivities restart with it from their current values.
+void TransientRun::ReInit(double t) {
+  Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+  if (sens_) sens_->ReInit();
 }
 
 void TransientRun::ConsistentIC(double t, double t_next) {
@@ -251,18 +277,22 @@ void TransientRun::ConsistentIC(double t, double t_next) {
   // A line search that backtracks to nothing (many valves and contacts switching at one
   // instant: the standstill of a four-channel brake) gets the full Newton steps once.
   if (flag == IDA_LINESEARCH_FAIL) {
-    Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+    ReInit(t);
     Check(IDASetLineSearchOffIC(ida_->get(), SUNTRUE), "IDASetLineSearchOffIC", *ida_);
     flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
     Check(IDASetLineSearchOffIC(ida_->get(), SUNFALSE), "IDASetLineSearchOffIC", *ida_);
   }
   for (int retry = 0; (flag == IDA_CONV_FAIL || flag == IDA_LINESEARCH_FAIL) && retry < 3; ++retry) {
     h *= 1e-2;
-    Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+    ReInit(t);
     flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
   }
-  if (flag < 0) throw core::SolverError(Describe("consistent initial conditions failed (" + FlagName(flag) + ")"));
+  if (flag < 0) {
+    if (sens_) sens_->RethrowCallbackFailure();
+    throw core::SolverError(Describe("consistent initial conditions failed (" + FlagName(flag) + ")"));
+  }
   Check(IDAGetConsistentIC(ida_->get(), y_, yp_), "IDAGetConsistentIC", *ida_);
+  if (sens_) sens_->TakeConsistent();
 }
 
 // IDACalcIC leaves y' of the algebraic variables as it was; IDA's first step
@@ -283,17 +313,19 @@ void TransientRun::AlgebraicDerivatives(double t, double t_next) {
   void* mem = ida_->get();
   N_VScale(1.0, yp_, yp2_);
   Check(IDAReInit(mem, t + delta, y2_, yp2_), "IDAReInit", *ida_);
+  if (sens_) sens_->ReInitAhead(delta, d);
   Check(IDACalcIC(mem, IDA_YA_YDP_INIT, t + 2.0 * delta), "IDACalcIC", *ida_);
   Check(IDAGetConsistentIC(mem, y2_, nullptr), "IDAGetConsistentIC", *ida_);
   for (int j = 0; j < n_; ++j) {
     if (d[j] == 0.0) ap[j] = (b[j] - a[j]) / delta;
   }
-  Check(IDAReInit(mem, t, y_, yp_), "IDAReInit", *ida_);
+  if (sens_) sens_->AlgebraicDerivatives(delta, d);
+  ReInit(t);
 }
 
 void TransientRun::Restart(double t, double t_next) {
   Accumulate();  // IDAReInit resets IDA's counters: add them up per segment
-  Check(IDAReInit(ida_->get(), t, y_, yp_), "IDAReInit", *ida_);
+  ReInit(t);
   ConsistentIC(t, t_next);
   AlgebraicDerivatives(t, t_next);
   Check(IDASetStopTime(ida_->get(), t_next), "IDASetStopTime", *ida_);
@@ -338,6 +370,7 @@ bool TransientRun::CrossedGuard(double t_prev) {
   if (hi < t_) {
     Check(IDAGetDky(ida_->get(), hi, 0, y_), "IDAGetDky", *ida_);
     Check(IDAGetDky(ida_->get(), hi, 1, yp_), "IDAGetDky", *ida_);
+    if (sens_) sens_->TakeAt(hi);
     t_ = hi;
   }
   for (int k = 0; k < m; ++k) crossed_now_[k] = g_prev_[k] > 0.0 && g_now_[k] < 0.0;
@@ -444,9 +477,18 @@ void TransientRun::EmitUpTo(double t) {
     const double to = std::min(OutputTime(o_, k_out_), t);
     Check(IDAGetDky(ida_->get(), to, 0, yout_), "IDAGetDky", *ida_);
     Check(IDAGetDky(ida_->get(), to, 1, ypout_), "IDAGetDky", *ida_);
-    const double* y = Full(to, N_VGetArrayPointer(yout_), N_VGetArrayPointer(ypout_));
-    output_(to, y, yp_full_.data(), discrete_);
+    Emit(to, Full(to, N_VGetArrayPointer(yout_), N_VGetArrayPointer(ypout_)), true);
     ++k_out_;
+  }
+}
+
+// y: the full state Full() expanded (its y' in yp_full_); interpolated: at an output time
+// within the last step (else the current state, whose sensitivities are the current ones).
+void TransientRun::Emit(double t, const double* y, bool interpolated) {
+  if (sens_) {
+    sens_->Emit(t, interpolated, y, yp_full_.data());
+  } else {
+    output_(t, y, yp_full_.data(), discrete_);
   }
 }
 
@@ -462,12 +504,13 @@ void TransientRun::Recover(double tb, const std::string& why) {
   // modes it no longer satisfies are settled.
   std::copy(y_last_.begin(), y_last_.end(), N_VGetArrayPointer(y_));
   std::copy(yp_last_.begin(), yp_last_.end(), N_VGetArrayPointer(yp_));
+  if (sens_) sens_->Restore();
   t_ = t_last_;
   ida_->ClearError();
   tiny_steps_ = 0;
   try {
     Accumulate();
-    Check(IDAReInit(ida_->get(), t_, y_, yp_), "IDAReInit", *ida_);
+    ReInit(t_);
     Check(IDASetStopTime(ida_->get(), tb), "IDASetStopTime", *ida_);
     LimitOrder(t_ + kReleaseDwell * Span());
     GuardsNow(g_prev_.data());
@@ -480,6 +523,7 @@ void TransientRun::Recover(double tb, const std::string& why) {
 void TransientRun::Snapshot() {
   std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, y_last_.begin());
   std::copy(N_VGetArrayPointer(yp_), N_VGetArrayPointer(yp_) + n_, yp_last_.begin());
+  if (sens_) sens_->Snapshot();
   t_last_ = t_;
 }
 
@@ -487,6 +531,8 @@ void TransientRun::Snapshot() {
 bool TransientRun::TakeStep(double tb) {
   void* mem = ida_->get();
   const int flag = IDASolve(mem, tb, &t_, y_, yp_, IDA_ONE_STEP);
+  if (flag < 0 && sens_) sens_->RethrowCallbackFailure();
+  if (flag >= 0 && sens_) sens_->TakeAt(t_);
   if (flag < 0) {
     Recover(tb, "IDA failed (" + FlagName(flag) + ")" + (ida_->error().empty() ? "" : ": " + ida_->error()));
     return t_ < tb - t_eps_;
@@ -597,6 +643,7 @@ void TransientRun::Accumulate() {
     get(ida_->get(), &v);
     stats_.*field += v;
   }
+  if (sens_) stats_.sensitivity_residual_evals += sens_->ResidualEvals();
 }
 
 std::string TransientRun::Describe(const std::string& headline) const {
@@ -652,7 +699,7 @@ SolverStats TransientRun::Run() {
   Settle(o_.t0, ends.front(), InvalidModes(o_.t0));
   GuardsNow(g_prev_.data());
   Snapshot();
-  output_(o_.t0, Full(o_.t0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), yp_full_.data(), discrete_);
+  Emit(o_.t0, Full(o_.t0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), false);
   k_out_ = 1;
   for (size_t s = 0; s < ends.size(); ++s) {
     const bool is_break = s + 1 < ends.size();
@@ -666,7 +713,7 @@ SolverStats TransientRun::Run() {
     Snapshot();
   }
   if (end_extra && !rested_) {
-    output_(o_.t_end, Full(o_.t_end, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), yp_full_.data(), discrete_);
+    Emit(o_.t_end, Full(o_.t_end, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_)), false);
   }
   Accumulate();
   stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -765,6 +812,19 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
                      const ProgressFn& progress) {
   Validate(options);
   TransientRun run(net, options, output, progress);
+  return run.Run();
+}
+
+SolverStats SimulateWithSensitivities(const core::Network& net, const SimulationOptions& options,
+                                      const SensitivityRequest& request, const SensitivityOutputFn& output) {
+  Validate(options);
+  if (options.reduce) {
+    throw core::InputError("sensitivities: simulation.reduce (--reduce) must be off (dy/dp of every unknown "
+                           "of the network is integrated)");
+  }
+  const OutputFn unused = [](double, const double*, const double*, const core::Discrete&) {};
+  TransientRun run(net, options, unused, nullptr);
+  run.WithSensitivities(request, output);
   return run.Run();
 }
 

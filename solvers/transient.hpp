@@ -23,6 +23,7 @@ struct SolverStats {
   long reinitialisations = 0;  // at breakpoints and events
   long events = 0;             // mode changes (docs/events.md)
   long recoveries = 0;         // restarts from the last accepted step after a failure
+  long sensitivity_residual_evals = 0;  // IDAS's sensitivity residuals (SimulateWithSensitivities)
   long releases = 0;           // chattering components run on their free law for a dwell
   long low_order_dwells = 0;   // stalls integrated at BDF order <= 2 for a dwell
   std::vector<std::string> warnings;  // at the initial state (Network::TerminationWarnings)
