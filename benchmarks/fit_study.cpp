@@ -67,6 +67,7 @@ void Select(netlists::FitSpec& spec, const Arguments& a) {
     if (!std::isfinite(p.truth)) throw core::InputError(p.path + ": a study needs its \"truth\"");
   }
   if (a.method == "central-differences") spec.sensitivities = netlists::SensitivityMethod::kCentralDifferences;
+  if (a.method == "forward") spec.sensitivities = netlists::SensitivityMethod::kForward;
 }
 
 int Study(const Arguments& a) {
@@ -78,7 +79,7 @@ int Study(const Arguments& a) {
   std::vector<double> truth;
   for (const netlists::FitParameter& p : spec.parameters) truth.push_back(p.truth);
   std::vector<std::vector<double>> clean;
-  for (const solvers::fit::ExperimentModel& m : models) clean.push_back(m.Predict(truth, false).value);
+  for (const solvers::fit::ExperimentModel& m : models) clean.push_back(m.Predict(truth).value);
   const size_t n = truth.size();
   std::vector<int> inside(n, 0);
   std::vector<std::vector<double>> est(n), se(n);
@@ -86,6 +87,7 @@ int Study(const Arguments& a) {
   if (csv) std::fprintf(csv, "seed,parameter,estimate,se,truth,z,seconds,iterations\n");
   double seconds = 0.0;
   int converged = 0;
+  std::string sensitivities;
   for (int seed = 1; seed <= a.seeds; ++seed) {
     std::mt19937_64 rng(static_cast<unsigned>(seed));
     std::normal_distribution<double> unit(0.0, 1.0);
@@ -96,6 +98,7 @@ int Study(const Arguments& a) {
     }
     const solvers::fit::FitResult r = solvers::fit::RunFit(spec, models, {});
     seconds += r.wall_seconds;
+    sensitivities = r.sensitivities;
     converged += r.converged;
     for (size_t j = 0; j < n; ++j) {
       const solvers::fit::ParameterEstimate& p = r.parameters[j];
@@ -109,8 +112,8 @@ int Study(const Arguments& a) {
     std::fflush(stdout);
   }
   if (csv) std::fclose(csv);
-  std::printf("\n%zu parameters, %d seeds, %d converged, %.2f s per fit (%s sensitivities)\n", n, a.seeds, converged,
-              seconds / a.seeds, spec.sensitivities == netlists::SensitivityMethod::kForward ? "forward" : "central-difference");
+  std::printf("\n%zu parameters, %d seeds, %d converged, %.2f s per fit (sensitivities %s)\n", n, a.seeds, converged,
+              seconds / a.seeds, sensitivities.c_str());
   std::printf("parameter  within 2 SE  mean SE  spread (sd of estimates)  SE / spread\n");
   int all = 0;
   for (size_t j = 0; j < n; ++j) {

@@ -85,11 +85,14 @@ FitExperiment ParseExperiment(const Json& entry, const std::string& path, const 
 }
 
 void ParseSettings(const Json& root, FitSpec& spec) {
-  const std::string method = OptionalString(root, "sensitivities", "", "forward");
-  if (method != "forward" && method != "central-differences") {
-    throw InputError("sensitivities: expected \"forward\" (IDAS) or \"central-differences\", got \"" + method + "\"");
+  const std::string method = OptionalString(root, "sensitivities", "", "auto");
+  if (method != "auto" && method != "forward" && method != "central-differences") {
+    throw InputError("sensitivities: expected \"auto\", \"forward\" (IDAS) or \"central-differences\", got \"" + method +
+                     "\"");
   }
-  spec.sensitivities = method == "forward" ? SensitivityMethod::kForward : SensitivityMethod::kCentralDifferences;
+  spec.sensitivities = method == "auto"      ? SensitivityMethod::kAuto
+                       : method == "forward" ? SensitivityMethod::kForward
+                                             : SensitivityMethod::kCentralDifferences;
   const std::string errors = OptionalString(root, "standard_errors", "", "sigma");
   if (errors != "sigma" && errors != "residuals") {
     throw InputError("standard_errors: expected \"sigma\" (the columns' sigma are the noise levels) or \"residuals\" "

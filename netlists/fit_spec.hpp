@@ -40,7 +40,9 @@ struct FitExperiment {
   double from = -1e300, to = 1e300;  // the time window used (s)
 };
 
-enum class SensitivityMethod { kForward, kCentralDifferences };
+/// kAuto: forward where it agrees with central differences at the start values (within
+/// kAutoAgreement), else central differences, per experiment (solvers/fit/sensitivity_check).
+enum class SensitivityMethod { kAuto, kForward, kCentralDifferences };
 
 struct FitSpec {
   std::string path, dir, text;
@@ -50,7 +52,7 @@ struct FitSpec {
   std::string simulation;           // "simulation" JSON object text over the netlist's ("" none)
   std::vector<FitParameter> parameters;
   std::vector<FitExperiment> experiments;
-  SensitivityMethod sensitivities = SensitivityMethod::kForward;
+  SensitivityMethod sensitivities = SensitivityMethod::kAuto;
   int max_iterations = 50;
   double correlation_limit = 0.95;  // |correlation| above it: the pair is reported as not separable
   /// "standard_errors": "sigma" (default): the columns' sigma are the noise levels, cov = (J^T J)^-1

@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "solvers/fit/model_runs.hpp"
+#include "solvers/fit/sensitivity_check.hpp"
 
 namespace hydromech::solvers::fit {
 
@@ -23,8 +24,9 @@ using Clock = std::chrono::steady_clock;
 /// A simulation that fails returns false: Ceres rejects the trial step and shrinks the region.
 class FitCost final : public ceres::CostFunction {
  public:
-  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, int jobs)
-      : spec_(spec), models_(models), jobs_(jobs) {
+  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models,
+          std::vector<netlists::SensitivityMethod> methods, int jobs)
+      : spec_(spec), models_(models), methods_(std::move(methods)), jobs_(jobs) {
     int m = 0;
     for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
     set_num_residuals(m);
@@ -72,19 +74,24 @@ class FitCost final : public ceres::CostFunction {
   std::vector<Prediction> PredictAll(const std::vector<double>& theta, bool jac) const {
     std::vector<Prediction> out(models_.size());
     if (jobs_ <= 1 || models_.size() == 1) {
-      for (size_t e = 0; e < models_.size(); ++e) out[e] = models_[e].Predict(theta, jac);
+      for (size_t e = 0; e < models_.size(); ++e) out[e] = PredictOne(e, theta, jac);
       return out;
     }
     std::vector<std::future<Prediction>> running;
-    for (const ExperimentModel& m : models_) {
-      running.push_back(std::async(std::launch::async, [&m, &theta, jac] { return m.Predict(theta, jac); }));
+    for (size_t e = 0; e < models_.size(); ++e) {
+      running.push_back(std::async(std::launch::async, [this, e, &theta, jac] { return PredictOne(e, theta, jac); }));
     }
     for (size_t e = 0; e < running.size(); ++e) out[e] = running[e].get();  // rethrows a run's error
     return out;
   }
 
+  Prediction PredictOne(size_t e, const std::vector<double>& theta, bool jac) const {
+    return jac ? models_[e].PredictWith(theta, methods_[e]) : models_[e].Predict(theta);
+  }
+
   const netlists::FitSpec& spec_;
   const std::vector<ExperimentModel>& models_;
+  std::vector<netlists::SensitivityMethod> methods_;  // per experiment: forward or central differences
   int jobs_;
   std::vector<double> scale_;
   mutable std::mutex mutex_;
@@ -245,8 +252,11 @@ Covariance AnalyseCovariance(const Eigen::MatrixXd& jacobian, double s2, const s
 
 FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, const FitOptions& options) {
   const Clock::time_point start = Clock::now();
-  auto* cost = new FitCost(spec, models, options.jobs);  // owned by the problem
   const int n = static_cast<int>(spec.parameters.size());
+  std::vector<double> theta0;
+  for (const netlists::FitParameter& p : spec.parameters) theta0.push_back(p.start);
+  const MethodChoice choice = ChooseMethods(spec, models, theta0);
+  auto* cost = new FitCost(spec, models, choice.methods, options.jobs);  // owned by the problem
   std::vector<double> x(n);
   for (int j = 0; j < n; ++j) x[j] = spec.parameters[j].start / cost->scale(j);
   ceres::Problem problem;
@@ -265,7 +275,10 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
     throw core::SolverError("fit: the model fails at the start values: " + cost->last_error());
   }
   FitResult out;
-  out.sensitivities = spec.sensitivities == netlists::SensitivityMethod::kForward ? "forward" : "central-differences";
+  for (size_t e = 0; e < models.size(); ++e) {
+    const bool forward = choice.methods[e] == netlists::SensitivityMethod::kForward;
+    out.sensitivities += (e ? ", " : "") + models[e].experiment().name + ": " + (forward ? "forward" : "central differences");
+  }
   for (int j = 0; j < n; ++j) out.theta.push_back(x[j] * cost->scale(j));
   // The Jacobian at the estimate, for the covariance.
   const int m = cost->num_residuals();
@@ -285,6 +298,7 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
   for (const netlists::FitParameter& p : spec.parameters) names.push_back(p.name);
   out.covariance = AnalyseCovariance(J_si, spec.errors_from_residuals ? out.s2 : 1.0, names, spec.correlation_limit);
   out.warnings = out.covariance.warnings;
+  out.warnings.insert(out.warnings.end(), choice.notes.begin(), choice.notes.end());
   if (!spec.errors_from_residuals && (out.s2 > 2.0 || out.s2 < 0.5)) {
     char msg[256];
     std::snprintf(msg, sizeof msg,

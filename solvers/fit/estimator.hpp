@@ -64,7 +64,7 @@ struct FitResult {
   std::string termination;            // Ceres's message
   long evaluations = 0, failed_evaluations = 0, steps = 0;
   double wall_seconds = 0.0;
-  std::string sensitivities;          // "forward" or "central-differences"
+  std::string sensitivities;          // per experiment: "steps: forward, static: central differences"
 };
 
 /// Builds the experiments (their data read), runs the estimation, analyses the result.

@@ -91,11 +91,8 @@ ExperimentModel::ExperimentModel(const netlists::FitSpec& spec, int experiment, 
   options_.reduce = false;  // the sensitivities are of the whole network
 }
 
-Prediction ExperimentModel::Predict(const std::vector<double>& theta, bool jacobian) const {
-  return jacobian ? PredictWith(theta, spec_.sensitivities) : Plain(theta);
-}
-
 Prediction ExperimentModel::PredictWith(const std::vector<double>& theta, netlists::SensitivityMethod method) const {
+  if (method == netlists::SensitivityMethod::kAuto) throw core::InputError("fit: sensitivities \"auto\" is resolved per experiment first");
   return method == netlists::SensitivityMethod::kForward ? Forward(theta) : CentralDifferences(theta);
 }
 

@@ -52,9 +52,10 @@ class ExperimentModel {
   int num_parameters() const { return static_cast<int>(spec_.parameters.size()); }
   const SimulationOptions& options() const { return options_; }
 
-  /// Simulates at theta (SI). Throws core::SolverError or core::InputError when a run fails.
-  Prediction Predict(const std::vector<double>& theta, bool jacobian) const;
-  /// The prediction with its Jacobian by a given method (the spec's, or the other to compare).
+  /// The values at theta (SI). Throws core::SolverError or core::InputError when a run fails.
+  Prediction Predict(const std::vector<double>& theta) const { return Plain(theta); }
+  /// The values and the Jacobian by kForward or kCentralDifferences (sensitivity_check's
+  /// ChooseMethods resolves kAuto).
   Prediction PredictWith(const std::vector<double>& theta, netlists::SensitivityMethod method) const;
   /// The model's trace of each fitted column at the simulation's output times (for the plots):
   /// times and, per FitColumn, SI values.

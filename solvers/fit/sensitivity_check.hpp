@@ -1,7 +1,10 @@
 #pragma once
-// `hydromech fit --compare-sensitivities`: the Jacobian of every experiment at the start values
-// by forward sensitivities (IDAS) and by central differences of whole simulations, compared
-// per parameter and column (the check of the fallback, and of the exact scheme).
+// Forward sensitivities (IDAS) against central differences of whole simulations: the check of
+// the exact scheme and of the fallback. `hydromech fit --compare-sensitivities` prints it; the
+// default "sensitivities": "auto" decides by it, per experiment, at the start values.
+// Forward sensitivities neglect the jump terms of events where y' jumps (stick-slip friction,
+// a valve snapping open: solvers/sensitivity.hpp); where an experiment has such events, its
+// forward Jacobian disagrees and the fit takes central differences there.
 #include <string>
 #include <vector>
 
@@ -10,8 +13,30 @@
 
 namespace hydromech::solvers::fit {
 
-/// The largest |forward - central| relative to the largest |forward| of each (experiment,
-/// column, parameter), and each method's time, as a table.
+/// Largest relative disagreement accepted for "auto" to keep forward sensitivities: central
+/// differences at rtol 1e-6 are themselves good to ~1e-3 (cbrt(rtol) steps).
+inline constexpr double kAutoAgreement = 1e-2;
+
+/// Per column and parameter: max |forward - central| / max |forward| over the column's points.
+struct Disagreement {
+  std::vector<std::vector<double>> relative;  // [column][parameter]
+  std::vector<std::vector<double>> largest;   // max |forward|
+  double forward_seconds = 0.0, central_seconds = 0.0;
+  long forward_steps = 0, central_steps = 0;
+  double worst = 0.0;
+  int worst_column = 0, worst_parameter = 0;
+};
+Disagreement CompareOne(const ExperimentModel& m, const std::vector<double>& theta);
+
+/// The table of CompareOne for every experiment at the start values.
 std::string CompareSensitivities(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models);
+
+struct MethodChoice {
+  std::vector<netlists::SensitivityMethod> methods;  // per experiment: kForward or kCentralDifferences
+  std::vector<std::string> notes;                    // why an experiment left forward sensitivities
+};
+/// The spec's method for every experiment, or for "auto" each experiment's by CompareOne at theta.
+MethodChoice ChooseMethods(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models,
+                           const std::vector<double>& theta);
 
 }  // namespace hydromech::solvers::fit
