@@ -18,6 +18,11 @@
 // continuous across the event (a contact whose force starts at zero, a hard stop's
 // max(0, -K (x - s)), an orifice changing flow direction), not where a mode change makes y'
 // jump (a valve that snaps open, friction that sticks at a nonzero force).
+//
+// Cost: the sensitivities' error test resolves what the state's lets pass (the reduced brake
+// system's ringing of the piston on the oil and on its rear stop): its scenario 1 (24 s, rtol
+// 1e-6, five parameters, dF/dp from two residuals each) takes 5.8x the steps and 45x the time
+// of the plain run.
 #include <functional>
 #include <vector>
 
@@ -29,6 +34,11 @@ namespace hydromech::solvers {
 
 /// dF/dp_i at (t, y, y') with the held modes d, written to dfdp (network size). The caller's
 /// (the fit: central differences of the residual between networks built at p_i +- h).
+/// Its noise matters: round-off of a difference quotient, ~1e-16 |F's terms| / h, reaches the
+/// algebraic unknowns' sensitivities undamped and the error test sees it. The reduced brake
+/// system's first 3 s with h = 1e-6 |p|: 112k steps at rtol 1e-9, 1.3M at 1e-10, the step
+/// collapses to 1e-14 s at 1e-11; with h = 1e-4 |p| (its h^2 truncation is smooth in t and y):
+/// 88k and 148k steps.
 using ParameterDerivativeFn = std::function<void(int i, double t, const double* y, const double* yp,
                                                  const core::Discrete& d, double* dfdp)>;
 
