@@ -4,7 +4,7 @@
 // seed. Prints per parameter the share of seeds within 2 standard errors of the truth and the
 // mean standard error against the spread of the estimates, and the time per fit.
 //   build/bin/fit_study examples/fitting/reduced_brake_identification.json --seeds 20 \
-//       [--params R,x0,PA_x0,u0] [--sensitivities forward|central-differences] [--csv OUT.csv]
+//       [--params R,x0,PA_x0,u0] [--sensitivities auto|forward|central-differences] [--rtol X] [--csv OUT.csv]
 // --params keeps those parameters (the others stay at the netlist's values, which are the truth
 // in the examples); --seeds 1 is the timing benchmark of one fit.
 #include <chrono>
@@ -29,6 +29,7 @@ using namespace hydromech;
 struct Arguments {
   std::string spec, params, csv, method;
   int seeds = 10;
+  double rtol = 0.0;  // > 0: rtol and atol of every experiment
 };
 
 Arguments Parse(int argc, char** argv) {
@@ -43,6 +44,7 @@ Arguments Parse(int argc, char** argv) {
     else if (k == "--params") a.params = value();
     else if (k == "--csv") a.csv = value();
     else if (k == "--sensitivities") a.method = value();
+    else if (k == "--rtol") a.rtol = std::stod(value());
     else if (a.spec.empty()) a.spec = k;
     else throw core::InputError("unknown argument " + k);
   }
@@ -75,7 +77,14 @@ int Study(const Arguments& a) {
   Select(spec, a);
   for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
   std::vector<solvers::fit::ExperimentModel> models;
-  for (size_t e = 0; e < spec.experiments.size(); ++e) models.emplace_back(spec, static_cast<int>(e), DefaultRegistry(), nullptr);
+  solvers::fit::SettingsFn settings;
+  if (a.rtol > 0.0) {
+    settings = [rtol = a.rtol](solvers::SimulationOptions o) {
+      o.rtol = o.atol = rtol;
+      return o;
+    };
+  }
+  for (size_t e = 0; e < spec.experiments.size(); ++e) models.emplace_back(spec, static_cast<int>(e), DefaultRegistry(), settings);
   std::vector<double> truth;
   for (const netlists::FitParameter& p : spec.parameters) truth.push_back(p.truth);
   std::vector<std::vector<double>> clean;

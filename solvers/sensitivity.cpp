@@ -126,15 +126,17 @@ void ForwardSensitivities::Attach(void* mem, const std::string* error) {
   Check(IDASensInit(mem, ns_, IDA_STAGGERED, &ForwardSensitivities::Residual, yS_, ypS_), "IDASensInit");
   Check(IDASensEEtolerances(mem), "IDASensEEtolerances");
   Check(IDASetSensParams(mem, nullptr, pbar_.data(), nullptr), "IDASetSensParams");
-  Check(IDASetSensErrCon(mem, SUNTRUE), "IDASetSensErrCon");
+  Check(IDASetSensErrCon(mem, request_.error_control ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
 }
 
 void ForwardSensitivities::ReInit() { ReInitFrom(yS_, ypS_); }
 
-// IDASensReInit puts pbar back to 1: the scales are set again every time.
+// IDASensReInit puts pbar back to 1: the scales (and, to be sure, the error test's choice) are
+// set again every time.
 void ForwardSensitivities::ReInitFrom(N_Vector* yS, N_Vector* ypS) {
   Check(IDASensReInit(mem_, IDA_STAGGERED, yS, ypS), "IDASensReInit");
   Check(IDASetSensParams(mem_, nullptr, pbar_.data(), nullptr), "IDASetSensParams");
+  Check(IDASetSensErrCon(mem_, request_.error_control ? SUNTRUE : SUNFALSE), "IDASetSensErrCon");
 }
 
 void ForwardSensitivities::TakeConsistent() {

@@ -46,6 +46,10 @@ struct SensitivityRequest {
   int num_parameters = 0;
   ParameterDerivativeFn dfdp;
   std::vector<double> scale;  // |p_i| typical size (IDAS pbar, for the sensitivities' error weights); empty: 1
+  /// The sensitivities in IDAS's error test (exact to the tolerance, 28-45x a plain run on the
+  /// brake system) or not (their accuracy follows the state's steps: 2e-4 to 2e-3 relative on
+  /// the brake system at rtol 1e-6, about 5x a plain run; ample for a fit's Jacobian).
+  bool error_control = true;
 };
 
 /// At every output time: y, y', the held modes, and for each parameter i

@@ -103,9 +103,12 @@ class FitCost final : public ceres::CostFunction {
 /// kCostChange: the cost is half the weighted sum of squares, so the estimate is then within
 /// sqrt(2 kCostChange) = 0.045 standard errors of the optimum, and what is left is the
 /// simulations' own tolerance noise (a relative function tolerance cannot tell the two apart).
+/// kRejections steps rejected in a row after the cost has fallen by 99 % end it too: the
+/// trust region is then probing that noise.
 class Iterations final : public ceres::IterationCallback {
  public:
   static constexpr double kCostChange = 1e-3;
+  static constexpr int kRejections = 3;
   explicit Iterations(const std::function<void(const std::string&)>& log) : log_(log) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (log_) {
@@ -114,7 +117,10 @@ class Iterations final : public ceres::IterationCallback {
                     s.step_norm, s.step_is_successful ? "accepted" : "rejected", s.cumulative_time_in_seconds);
       log_(line);
     }
-    if (s.iteration > 0 && s.step_is_successful && s.cost_change >= 0.0 && s.cost_change < kCostChange) {
+    if (s.iteration == 0) initial_ = s.cost;
+    rejected_ = s.step_is_successful ? 0 : rejected_ + 1;
+    const bool small = s.iteration > 0 && s.step_is_successful && s.cost_change >= 0.0 && s.cost_change < kCostChange;
+    if (small || (rejected_ >= kRejections && s.cost < 0.01 * initial_)) {
       settled_ = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
@@ -125,6 +131,8 @@ class Iterations final : public ceres::IterationCallback {
  private:
   std::function<void(const std::string&)> log_;
   bool settled_ = false;
+  int rejected_ = 0;
+  double initial_ = 0.0;
 };
 
 ceres::Solver::Options SolverOptions(const netlists::FitSpec& spec) {
@@ -311,7 +319,8 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
   Residuals(models, r, out);
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   out.converged = summary.termination_type == ceres::CONVERGENCE || iterations.settled();
-  out.termination = iterations.settled() ? "the last accepted step lowered the cost by less than 0.001 (0.045 standard errors)"
+  out.termination = iterations.settled() ? "the cost no longer falls by 0.001 (0.045 standard errors) beyond the "
+                                           "simulations' tolerance noise"
                                          : summary.message;
   if (!out.converged) out.warnings.push_back("the fit did not converge: " + summary.message);
   out.evaluations = cost->evaluations();

@@ -16,7 +16,7 @@ namespace hydromech::solvers::fit {
 
 namespace {
 
-constexpr double kResidualStep = 1e-6;  // relative: central differences of the residual
+constexpr double kResidualStep = 1e-4;  // relative: smooth h^2 truncation; 1e-6 feeds round-off to the error test (sensitivity.hpp)
 
 /// The networks at theta_j + h_j and theta_j - h_j; a side the netlist refuses (a parameter on a
 /// component's bound) is the base network, and the difference one-sided.
@@ -74,6 +74,7 @@ Prediction ExperimentModel::Forward(const std::vector<double>& theta) const {
   std::vector<double> fa(size), fb(size), ya(size), yb(size), ypa(size), ypb(size);
   SensitivityRequest request;
   request.num_parameters = n;
+  request.error_control = false;  // a Jacobian for Gauss-Newton: 1e-3 is ample, at a sixth of the cost
   for (int j = 0; j < n; ++j) request.scale.push_back(std::max(std::abs(theta[j]), ParameterScale(spec_.parameters[j])));
   request.dfdp = [&](int j, double t, const double* y, const double* yp, const core::Discrete& d, double* out) {
     side[j].up->Residual(t, y, yp, fa.data(), &d);

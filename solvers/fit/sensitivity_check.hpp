@@ -13,9 +13,11 @@
 
 namespace hydromech::solvers::fit {
 
-/// Largest relative disagreement accepted for "auto" to keep forward sensitivities: central
-/// differences at rtol 1e-6 are themselves good to ~1e-3 (cbrt(rtol) steps).
-inline constexpr double kAutoAgreement = 1e-2;
+/// Largest relative disagreement accepted for "auto" to keep forward sensitivities. Central
+/// differences at rtol 1e-6 are themselves only good to a few per cent where a parameter moves
+/// the outputs little (the air content R: cbrt(rtol) steps against the runs' tolerance noise);
+/// what the check is for is a disagreement of order one (an impact, stick-slip: docs/fitting.md).
+inline constexpr double kAutoAgreement = 0.1;
 
 /// Per column and parameter: max |forward - central| / max |forward| over the column's points.
 struct Disagreement {

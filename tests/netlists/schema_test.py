@@ -5,7 +5,8 @@ usage: schema_test.py HYDROMECH SOURCE_DIR   (ctest: NetlistSchema.*; Debian's p
 Which files: every *.json the repository tracks (git ls-files; without git, a walk that skips
 .git, build folders and out/), except under fuzz/: the fuzz corpora and findings are
 deliberately malformed inputs of the loader, not netlists; and examples/sweeps/: sweep specs
-(docs/sweeps.md), which name netlists and are checked by `hydromech sweep` and its tests. A file that some netlist names
+(docs/sweeps.md), which name netlists and are checked by `hydromech sweep` and its tests, and
+examples/fitting/: fit specs (docs/fitting.md), checked by `hydromech fit` and its tests. A file that some netlist names
 as a subcircuit file ("subcircuits": {"T": "path"}), or any file in netlists/library/, is a
 subcircuit file and is validated against `hydromech schema --subcircuit`; every other one
 against `hydromech schema`. Comments are stripped as the loader's parser skips them (// to the end of the line,
@@ -67,7 +68,7 @@ def json_files(src):
             dirs[:] = [d for d in dirs if d not in (".git", "out") and
                        not os.path.exists(os.path.join(root, d, "CMakeCache.txt"))]
             files += [os.path.relpath(os.path.join(root, n), src) for n in names if n.endswith(".json")]
-    return sorted(f for f in files if not f.startswith(("fuzz/", "examples/sweeps/")))
+    return sorted(f for f in files if not f.startswith(("fuzz/", "examples/sweeps/", "examples/fitting/")))
 
 
 def subcircuit_files(src, files, docs):

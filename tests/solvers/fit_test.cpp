@@ -68,7 +68,7 @@ TEST(FitSpec, MistakesNameTheirJsonPath) {
        "experiments[0].data: expected a CSV file name, got 3"},
       {R"({"netlist": "a.json", "parameters": {"G": {"start": 1}}, "sensitivities": "adjoint",
            "experiments": [{"data": "d.csv", "columns": {"p": {"sigma": 1}}}]})",
-       "sensitivities: expected \"forward\""},
+       "sensitivities: expected \"auto\", \"forward\""},
       {R"({"netlist": "a.json", "parameters": {"G": {"start": 1}}, "max_iterations": 2.5,
            "experiments": [{"data": "d.csv", "columns": {"p": {"sigma": 1}}}]})",
        "max_iterations: expected a whole number"},
@@ -205,6 +205,45 @@ TEST(FitReport, FilesAndAFittedNetlistThatReproducesTheFit) {
   text << json.rdbuf();
   EXPECT_NE(text.str().find("\"standard_error\""), std::string::npos);
   EXPECT_NE(text.str().find("\"rms_over_sigma\""), std::string::npos);
+}
+
+TEST(FitRobustness, AFailedTrialStepIsRejectedAndTheFitGoesOn) {
+  // G unbounded below, from 10x its value: Levenberg-Marquardt's first steps propose G < 0,
+  // which hydraulic.LaminarRestriction refuses; those trial points fail and are rejected.
+  const std::string dir = Scratch("rejected");
+  WriteChargeData(dir + "/d.csv", {}, 0.5, 5);
+  Fitted f;
+  FitFile(ChargeSpec(dir, R"({"G": {"start": 1e-10}, "P": {"start": "150 bar"}})"), f);
+  EXPECT_GT(f.result.failed_evaluations, 0);
+  EXPECT_TRUE(f.result.converged) << f.result.termination;
+  EXPECT_NEAR(f.result.theta[0], 1e-11, 3.0 * f.result.parameters[0].se);
+  EXPECT_NEAR(f.result.theta[1], 1e7, 3.0 * f.result.parameters[1].se);
+}
+
+TEST(FitSensitivities, AutoKeepsForwardWhereItAgreesAndBothMethodsFitAlike) {
+  const std::string dir = Scratch("auto");
+  WriteChargeData(dir + "/d.csv", {}, 0.5, 9);
+  Fitted a, c;
+  FitFile(ChargeSpec(dir, kPG, "auto"), a);
+  EXPECT_EQ(a.result.sensitivities, "charge: forward");
+  FitFile(ChargeSpec(dir, kPG, "central-differences"), c);
+  EXPECT_EQ(c.result.sensitivities, "charge: central differences");
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_NEAR(a.result.theta[j], c.result.theta[j], 0.05 * a.result.parameters[j].se) << j;
+    EXPECT_NEAR(a.result.parameters[j].se, c.result.parameters[j].se, 1e-3 * a.result.parameters[j].se) << j;
+  }
+}
+
+TEST(FitExamples, SpecsDataAndStartValuesLoad) {
+  for (const char* name : {"reduced_brake_identification.json", "static_characteristic_fit.json"}) {
+    netlists::FitSpec spec = netlists::LoadFitSpec(kSource + "/examples/fitting/" + name);
+    for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
+    for (size_t e = 0; e < spec.experiments.size(); ++e) {
+      const solvers::fit::ExperimentModel m(spec, static_cast<int>(e), DefaultRegistry(), nullptr);
+      EXPECT_GT(m.points().t.size(), 500u) << name;
+    }
+    for (const netlists::FitParameter& p : spec.parameters) EXPECT_TRUE(std::isfinite(p.truth)) << name << " " << p.name;
+  }
 }
 
 TEST(FitCli, FitsWritesAndRefusesBadInputWithExitTwo) {
