@@ -24,14 +24,23 @@ using Clock = std::chrono::steady_clock;
 /// A simulation that fails returns false: Ceres rejects the trial step and shrinks the region.
 class FitCost final : public ceres::CostFunction {
  public:
-  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models,
-          std::vector<netlists::SensitivityMethod> methods, int jobs)
-      : spec_(spec), models_(models), methods_(std::move(methods)), jobs_(jobs) {
+  /// `choice`: each experiment's method, and (auto) its prediction at the start values, which
+  /// the first Jacobian takes instead of simulating again.
+  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, MethodChoice choice, int jobs)
+      : spec_(spec), models_(models), methods_(std::move(choice.methods)), at_start_(std::move(choice.at_theta)),
+        jobs_(jobs) {
     int m = 0;
     for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
     set_num_residuals(m);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.parameters.size()));
     for (const netlists::FitParameter& p : spec.parameters) scale_.push_back(ParameterScale(p));
+  }
+
+  /// The start values as Evaluate computes them from the scaled x (so that they compare equal).
+  std::vector<double> StartTheta() const {
+    std::vector<double> theta;
+    for (size_t j = 0; j < scale_.size(); ++j) theta.push_back(spec_.parameters[j].start / scale_[j] * scale_[j]);
+    return theta;
   }
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
@@ -86,12 +95,14 @@ class FitCost final : public ceres::CostFunction {
   }
 
   Prediction PredictOne(size_t e, const std::vector<double>& theta, bool jac) const {
+    if (jac && e < at_start_.size() && theta == StartTheta()) return at_start_[e];
     return jac ? models_[e].PredictWith(theta, methods_[e]) : models_[e].Predict(theta);
   }
 
   const netlists::FitSpec& spec_;
   const std::vector<ExperimentModel>& models_;
   std::vector<netlists::SensitivityMethod> methods_;  // per experiment: forward or central differences
+  std::vector<Prediction> at_start_;
   int jobs_;
   std::vector<double> scale_;
   mutable std::mutex mutex_;
@@ -262,9 +273,11 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
   const Clock::time_point start = Clock::now();
   const int n = static_cast<int>(spec.parameters.size());
   std::vector<double> theta0;
-  for (const netlists::FitParameter& p : spec.parameters) theta0.push_back(p.start);
-  const MethodChoice choice = ChooseMethods(spec, models, theta0);
-  auto* cost = new FitCost(spec, models, choice.methods, options.jobs);  // owned by the problem
+  for (const netlists::FitParameter& p : spec.parameters) theta0.push_back(p.start / ParameterScale(p) * ParameterScale(p));
+  MethodChoice choice = ChooseMethods(spec, models, theta0);
+  const std::vector<netlists::SensitivityMethod> methods = choice.methods;
+  const std::vector<std::string> notes = choice.notes;
+  auto* cost = new FitCost(spec, models, std::move(choice), options.jobs);  // owned by the problem
   std::vector<double> x(n);
   for (int j = 0; j < n; ++j) x[j] = spec.parameters[j].start / cost->scale(j);
   ceres::Problem problem;
@@ -284,7 +297,7 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
   }
   FitResult out;
   for (size_t e = 0; e < models.size(); ++e) {
-    const bool forward = choice.methods[e] == netlists::SensitivityMethod::kForward;
+    const bool forward = methods[e] == netlists::SensitivityMethod::kForward;
     out.sensitivities += (e ? ", " : "") + models[e].experiment().name + ": " + (forward ? "forward" : "central differences");
   }
   for (int j = 0; j < n; ++j) out.theta.push_back(x[j] * cost->scale(j));
@@ -306,7 +319,7 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
   for (const netlists::FitParameter& p : spec.parameters) names.push_back(p.name);
   out.covariance = AnalyseCovariance(J_si, spec.errors_from_residuals ? out.s2 : 1.0, names, spec.correlation_limit);
   out.warnings = out.covariance.warnings;
-  out.warnings.insert(out.warnings.end(), choice.notes.begin(), choice.notes.end());
+  out.warnings.insert(out.warnings.end(), notes.begin(), notes.end());
   if (!spec.errors_from_residuals && (out.s2 > 2.0 || out.s2 < 0.5)) {
     char msg[256];
     std::snprintf(msg, sizeof msg,

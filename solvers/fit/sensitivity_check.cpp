@@ -18,10 +18,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 Disagreement CompareOne(const ExperimentModel& m, const std::vector<double>& theta) {
   Disagreement d;
   auto t0 = std::chrono::steady_clock::now();
-  const Prediction f = m.PredictWith(theta, netlists::SensitivityMethod::kForward);
+  d.forward = m.PredictWith(theta, netlists::SensitivityMethod::kForward);
+  const Prediction& f = d.forward;
   d.forward_seconds = Seconds(t0);
   t0 = std::chrono::steady_clock::now();
-  const Prediction c = m.PredictWith(theta, netlists::SensitivityMethod::kCentralDifferences);
+  d.central = m.PredictWith(theta, netlists::SensitivityMethod::kCentralDifferences);
+  const Prediction& c = d.central;
   d.central_seconds = Seconds(t0);
   d.forward_steps = f.steps;
   d.central_steps = c.steps;
@@ -77,8 +79,9 @@ MethodChoice ChooseMethods(const netlists::FitSpec& spec, const std::vector<Expe
       choice.methods.push_back(spec.sensitivities);
       continue;
     }
-    const Disagreement d = CompareOne(m, theta);
+    Disagreement d = CompareOne(m, theta);
     const bool forward = d.worst <= kAutoAgreement;
+    choice.at_theta.push_back(std::move(forward ? d.forward : d.central));
     choice.methods.push_back(forward ? netlists::SensitivityMethod::kForward
                                      : netlists::SensitivityMethod::kCentralDifferences);
     if (!forward) {

@@ -27,6 +27,7 @@ struct Disagreement {
   long forward_steps = 0, central_steps = 0;
   double worst = 0.0;
   int worst_column = 0, worst_parameter = 0;
+  Prediction forward, central;  // the two predictions compared
 };
 Disagreement CompareOne(const ExperimentModel& m, const std::vector<double>& theta);
 
@@ -36,6 +37,9 @@ std::string CompareSensitivities(const netlists::FitSpec& spec, const std::vecto
 struct MethodChoice {
   std::vector<netlists::SensitivityMethod> methods;  // per experiment: kForward or kCentralDifferences
   std::vector<std::string> notes;                    // why an experiment left forward sensitivities
+  /// "auto": the chosen method's prediction at theta, per experiment (the fit's first Jacobian);
+  /// empty otherwise.
+  std::vector<Prediction> at_theta;
 };
 /// The spec's method for every experiment, or for "auto" each experiment's by CompareOne at theta.
 MethodChoice ChooseMethods(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models,
