@@ -18,6 +18,8 @@ $hm run $reduced -q --t-end 10 --output-interval 10ms --output p_brake:bar,x_pis
   --set 'u.points=[[0,0],[1,0.05],[6,-0.15],[8,0]]' -o "$tmp/steps.csv"
 $hm run $reduced -q --t-end 10 --output-interval 10ms --output p_brake:bar,x_piston:mm \
   --set 'u.points=[[0,0],[1,0.02],[3,-0.03],[5,0.01],[7,-0.01],[9,0]]' -o "$tmp/small_steps.csv"
+$hm run $reduced -q --t-end 10 --output-interval 10ms --output p_brake:bar,x_piston:mm \
+  --set 'u.points=[[0,0],[0.5,0.03],[2,-0.02],[4,0.015],[6,-0.04],[7,0.005],[9,-0.01]]' -o "$tmp/small_steps_b.csv"
 # The static characteristic (scenario 3) with disc-spring edge friction: a 30 s ramp to 145 bar and back.
 $hm run examples/static_characteristic.json -q --t-end 60 --output-interval 100ms --output p_brake:bar,x_piston:mm \
   --set wR=0.04 --set T_ramp=30s -o "$tmp/static.csv"
@@ -26,7 +28,7 @@ import sys
 import numpy as np
 tmp, data, seed = sys.argv[1], sys.argv[2], int(sys.argv[3])
 sigma = {"p_brake": 0.1, "x_piston": 0.01}  # bar, mm: a pressure transducer and an LVDT
-for k, name in enumerate(["steps", "small_steps", "static"]):
+for k, name in enumerate(["steps", "small_steps", "static", "small_steps_b"]):
     rng = np.random.default_rng(seed * 100 + k)
     lines = open(f"{tmp}/{name}.csv").read().splitlines()
     header = lines[0].split(",")
@@ -37,4 +39,4 @@ for k, name in enumerate(["steps", "small_steps", "static"]):
         out.append(",".join("%.10g" % x for x in noisy))
     open(f"{data}/{name}.csv", "w").write("\n".join(out) + "\n")
 PY
-echo "wrote $data/steps.csv, $data/small_steps.csv, $data/static.csv (seed $seed)"
+echo "wrote $data/steps.csv, $data/small_steps.csv, $data/small_steps_b.csv, $data/static.csv (seed $seed)"
