@@ -235,7 +235,8 @@ TEST(FitSensitivities, AutoKeepsForwardWhereItAgreesAndBothMethodsFitAlike) {
 }
 
 TEST(FitExamples, SpecsDataAndStartValuesLoad) {
-  for (const char* name : {"reduced_brake_identification.json", "static_characteristic_fit.json"}) {
+  for (const char* name : {"reduced_brake_identification.json", "reduced_brake_small_steps.json",
+                           "static_characteristic_fit.json"}) {
     netlists::FitSpec spec = netlists::LoadFitSpec(kSource + "/examples/fitting/" + name);
     for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
     for (size_t e = 0; e < spec.experiments.size(); ++e) {
