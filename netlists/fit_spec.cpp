@@ -15,10 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using core::InputError;
 
-std::string Absolute(const std::string& dir, const std::string& file) {
-  return fs::absolute(fs::path(dir) / file).lexically_normal().string();
-}
-
 /// A bound or truth of a parameter: same dimension as its start value.
 double SameDimension(const Json& v, const std::string& path, const Written& start) {
   const Written w = WrittenQuantity(v, path);
@@ -76,7 +72,7 @@ FitExperiment ParseExperiment(const Json& entry, const std::string& path, const 
   e.path = path;
   e.name = OptionalString(entry, "name", path, "experiment" + std::to_string(index + 1));
   if (const Json* set = Find(entry, "set")) e.overrides = OverridesOf(*set, Member(path, "set"));
-  e.data = Absolute(dir, ExpectString(Require(entry, "data", path), Member(path, "data"), "a CSV file name"));
+  e.data = PathIn(dir, ExpectString(Require(entry, "data", path), Member(path, "data"), "a CSV file name"));
   e.columns = ParseColumns(Require(entry, "columns", path), Member(path, "columns"));
   if (const Json* v = Find(entry, "from")) e.from = WrittenQuantity(*v, Member(path, "from")).si;
   if (const Json* v = Find(entry, "to")) e.to = WrittenQuantity(*v, Member(path, "to")).si;
@@ -125,7 +121,7 @@ FitSpec ParseFitSpec(const std::string& text, const std::string& path) {
   spec.dir = fs::absolute(fs::path(path)).parent_path().string();
   spec.text = text;
   spec.name = OptionalString(root, "name", "", fs::path(path).stem().string());
-  spec.netlist = Absolute(spec.dir, ExpectString(Require(root, "netlist", ""), "netlist", "a netlist file name"));
+  spec.netlist = PathIn(spec.dir, ExpectString(Require(root, "netlist", ""), "netlist", "a netlist file name"));
   if (const Json* set = Find(root, "set")) spec.overrides = OverridesOf(*set, "set");
   if (const Json* sim = Find(root, "simulation")) spec.simulation = ExpectObject(*sim, "simulation").dump();
   const Json& params = ExpectObject(Require(root, "parameters", ""), "parameters");

@@ -1,6 +1,7 @@
 #include "netlists/json_access.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <unordered_set>
 #include <vector>
 
@@ -252,6 +253,10 @@ Written WrittenQuantity(const Json& v, const std::string& path) {
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
+}
+
+std::string PathIn(const std::string& dir, const std::string& file) {
+  return std::filesystem::absolute(std::filesystem::path(dir) / file).lexically_normal().string();
 }
 
 }  // namespace hydromech::netlists

@@ -64,6 +64,9 @@ void CheckConnectionList(const Json& conns, const std::string& path);
 /// for a number beyond the range of double or nesting deeper than kMaxJsonDepth.
 Json ParseJson(const std::string& text, const std::string& source);
 
+/// A file a spec names, relative to the spec's folder `dir`: its absolute, normalised path.
+std::string PathIn(const std::string& dir, const std::string& file);
+
 /// A "set" object {"PS": "150 bar", "u.points": [[0, 0]]} as --set overrides (a string as
 /// is, else its JSON text); a null or an object is bad input naming its path.
 std::vector<Override> OverridesOf(const Json& set, const std::string& path);

@@ -26,10 +26,6 @@ const std::set<std::string>& SpecKeys() {
   return keys;
 }
 
-std::string Absolute(const std::string& dir, const std::string& file) {
-  return fs::absolute(fs::path(dir) / file).lexically_normal().string();
-}
-
 /// Several quantities of one axis: same dimension; the first's unit is the axis's.
 std::vector<Written> WrittenList(const Json& list, const std::string& path, size_t count) {
   ExpectArray(list, path);
@@ -178,7 +174,7 @@ void ParseScenarios(const Json& root, SweepSpec& spec) {
   }
   if (const Json* n = Find(root, "netlist")) {
     const std::string file = ExpectString(*n, "netlist", "a netlist file, relative to the spec");
-    spec.scenarios.push_back({fs::path(file).stem().string(), Absolute(spec.dir, file), {}});
+    spec.scenarios.push_back({fs::path(file).stem().string(), PathIn(spec.dir, file), {}});
     return;
   }
   const Json& all = ExpectObject(root["scenarios"], "scenarios", "an object {name: netlist or {\"netlist\", \"set\"}}");
@@ -187,11 +183,11 @@ void ParseScenarios(const Json& root, SweepSpec& spec) {
     const std::string path = Member("scenarios", name);
     SweepScenario sc{name, "", {}};
     if (entry.is_string()) {
-      sc.netlist = Absolute(spec.dir, entry.get<std::string>());
+      sc.netlist = PathIn(spec.dir, entry.get<std::string>());
     } else {
       ExpectObject(entry, path, "a netlist file or {\"netlist\": FILE, \"set\": {...}}");
       CheckKeys(entry, path, {"netlist", "set", "doc"});
-      sc.netlist = Absolute(spec.dir, ExpectString(Require(entry, "netlist", path), Member(path, "netlist")));
+      sc.netlist = PathIn(spec.dir, ExpectString(Require(entry, "netlist", path), Member(path, "netlist")));
       if (const Json* set = Find(entry, "set")) sc.overrides = OverridesOf(*set, Member(path, "set"));
     }
     spec.scenarios.push_back(std::move(sc));

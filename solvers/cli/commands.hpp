@@ -22,6 +22,9 @@ bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, Simulat
 /// The flags over the netlist's options, then solvers::Validate.
 solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const SimulationFlags& flags);
 
+/// `--jobs N`: a whole number 1-1024 (InputError otherwise).
+int ParseJobs(const std::string& text);
+
 /// A quantity argument in SI (`--t-end 250ms`, `--f-min 0.1Hz`); errors name the flag.
 double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit);
 using netlists::SplitList;  // netlists/result_columns.hpp

@@ -1,6 +1,7 @@
 // What the CLI's commands share: the simulation flags of solvers::SimulationOptionTable(),
 // quantity arguments, JSON text.
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <sstream>
 
@@ -9,6 +10,13 @@
 #include "solvers/cli/commands.hpp"
 
 namespace hydromech::cli {
+
+int ParseJobs(const std::string& text) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 1 || n > 1024) throw core::InputError("--jobs: expected 1 to 1024, got " + text);
+  return static_cast<int>(n);
+}
 
 double ParseQuantityArgument(const std::string& flag, const std::string& text, const char* unit) {
   try {

@@ -35,12 +35,7 @@ const CommandSpec<FitArguments>& FitSpec() {
       "fitted.json (an extends of the netlist with the estimates), one CSV and PNG per experiment (docs/fitting.md)",
       {{{"-o", "--out"}, "DIR", "the results' folder (default SPEC's name _fit)", [](A& a, const std::string& v) { a.out = v; }},
        {{"-j", "--jobs"}, "N", "experiments simulated in parallel (default 1)",
-        [](A& a, const std::string& v) {
-          char* end = nullptr;
-          const long n = std::strtol(v.c_str(), &end, 10);
-          if (v.empty() || *end != '\0' || n < 1 || n > 1024) throw core::InputError("--jobs: expected 1 to 1024, got " + v);
-          a.jobs = static_cast<int>(n);
-        }},
+        [](A& a, const std::string& v) { a.jobs = ParseJobs(v); }},
        {{"--compare-sensitivities"}, "",
         "no fit: the sensitivities at the start values by IDAS and by central differences, side by side",
         [](A& a, const std::string&) { a.compare = true; }},

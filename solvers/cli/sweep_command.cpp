@@ -38,10 +38,7 @@ const CommandSpec<SweepArguments>& SweepSpec() {
         [](A& a, const std::string& v) { a.out = v; }},
        {{"-j", "--jobs"}, "N", "worker threads per process (default: the cores; 1 per MPI rank)",
         [](A& a, const std::string& v) {
-          char* end = nullptr;
-          const long n = std::strtol(v.c_str(), &end, 10);
-          if (v.empty() || *end != '\0' || n < 1 || n > 1024) throw core::InputError("--jobs: expected 1 to 1024, got " + v);
-          a.jobs = static_cast<int>(n);
+          a.jobs = ParseJobs(v);
           a.jobs_given = true;
         }},
        {{"--restart"}, "", "discard the runs recorded by an earlier start of this sweep", [](A& a, const std::string&) { a.restart = true; }},

@@ -33,14 +33,10 @@ class FitCost final : public ceres::CostFunction {
     for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
     set_num_residuals(m);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.parameters.size()));
-    for (const netlists::FitParameter& p : spec.parameters) scale_.push_back(ParameterScale(p));
-  }
-
-  /// The start values as Evaluate computes them from the scaled x (so that they compare equal).
-  std::vector<double> StartTheta() const {
-    std::vector<double> theta;
-    for (size_t j = 0; j < scale_.size(); ++j) theta.push_back(spec_.parameters[j].start / scale_[j] * scale_[j]);
-    return theta;
+    for (const netlists::FitParameter& p : spec.parameters) {
+      scale_.push_back(ParameterScale(p));
+      start_.push_back(p.start / scale_.back() * scale_.back());  // as Evaluate computes it from x
+    }
   }
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
@@ -95,7 +91,7 @@ class FitCost final : public ceres::CostFunction {
   }
 
   Prediction PredictOne(size_t e, const std::vector<double>& theta, bool jac) const {
-    if (jac && e < at_start_.size() && theta == StartTheta()) return at_start_[e];
+    if (jac && e < at_start_.size() && theta == start_) return at_start_[e];
     return jac ? models_[e].PredictWith(theta, methods_[e]) : models_[e].Predict(theta);
   }
 
@@ -104,7 +100,7 @@ class FitCost final : public ceres::CostFunction {
   std::vector<netlists::SensitivityMethod> methods_;  // per experiment: forward or central differences
   std::vector<Prediction> at_start_;
   int jobs_;
-  std::vector<double> scale_;
+  std::vector<double> scale_, start_;  // start_: the start values theta (SI)
   mutable std::mutex mutex_;
   mutable long evaluations_ = 0, failed_ = 0, steps_ = 0;
   mutable std::string last_error_;

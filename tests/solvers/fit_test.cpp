@@ -28,13 +28,6 @@ using netlists::ParseFitSpec;
 
 const std::string kSource = HYDROMECH_SOURCE_DIR;
 
-std::string Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hydromech_fit_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
 std::string SpecError(const std::string& text) {
   try {
     ParseFitSpec(text, kSource + "/examples/fitting/spec.json");
@@ -139,7 +132,8 @@ TEST(FitStudy, SeedsAreRecoveredWithinTwoStandardErrorsAndTheErrorsMatchTheSprea
   // 400 seeds x 2 parameters (7 s), each fit from 20-50 % off. The coverage of +-2 SE is 95.4 %
   // for a linear model; over the first 60 seeds it is 94.2 % (sampling noise +-2.7 %), over
   // 400 95.6 %, over 1000 95.1 % (FIT_SEEDS=1000 prints each z; docs/fitting.md).
-  const std::string dir = Scratch("study");
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
   const std::string spec = ChargeSpec(dir, kPG);
   const int seeds = std::getenv("FIT_SEEDS") ? std::atoi(std::getenv("FIT_SEEDS")) : 400;
   int inside = 0;
@@ -170,7 +164,8 @@ TEST(FitStudy, SeedsAreRecoveredWithinTwoStandardErrorsAndTheErrorsMatchTheSprea
 
 TEST(FitStudy, AProductPairIsFlaggedAsNotSeparable) {
   // tau = V / (G beta): V and G only enter as a ratio.
-  const std::string dir = Scratch("pair");
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
   WriteChargeData(dir + "/d.csv", {}, 0.5, 7);
   Fitted f;
   FitFile(ChargeSpec(dir, R"({"V": {"start": "1.3 L", "lower": "0.1 L", "upper": "10 L"},
@@ -187,7 +182,8 @@ TEST(FitStudy, AProductPairIsFlaggedAsNotSeparable) {
 }
 
 TEST(FitReport, FilesAndAFittedNetlistThatReproducesTheFit) {
-  const std::string dir = Scratch("report");
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
   WriteChargeData(dir + "/d.csv", {}, 0.5, 3);
   Fitted f;
   FitFile(ChargeSpec(dir, kPG, "central-differences"), f);
@@ -210,7 +206,8 @@ TEST(FitReport, FilesAndAFittedNetlistThatReproducesTheFit) {
 TEST(FitRobustness, AFailedTrialStepIsRejectedAndTheFitGoesOn) {
   // G unbounded below, from 10x its value: Levenberg-Marquardt's first steps propose G < 0,
   // which hydraulic.LaminarRestriction refuses; those trial points fail and are rejected.
-  const std::string dir = Scratch("rejected");
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
   WriteChargeData(dir + "/d.csv", {}, 0.5, 5);
   Fitted f;
   FitFile(ChargeSpec(dir, R"({"G": {"start": 1e-10}, "P": {"start": "150 bar"}})"), f);
@@ -221,7 +218,8 @@ TEST(FitRobustness, AFailedTrialStepIsRejectedAndTheFitGoesOn) {
 }
 
 TEST(FitSensitivities, AutoKeepsForwardWhereItAgreesAndBothMethodsFitAlike) {
-  const std::string dir = Scratch("auto");
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
   WriteChargeData(dir + "/d.csv", {}, 0.5, 9);
   Fitted a, c;
   FitFile(ChargeSpec(dir, kPG, "auto"), a);
