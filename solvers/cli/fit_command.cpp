@@ -45,8 +45,8 @@ const CommandSpec<FitArguments>& FitSpec() {
 }
 
 void PrintEstimates(const solvers::fit::FitResult& r) {
-  std::fprintf(stderr, "%s after %d iterations (%ld evaluations, %ld failed trial steps), %.2f s, s^2 = %.4g\n",
-               r.converged ? "converged" : "NOT converged", r.iterations, r.evaluations, r.failed_evaluations,
+  std::fprintf(stderr, "%s after %d iterations (%ld evaluations, %ld Jacobians, %ld failed trial steps), %.2f s, s^2 = %.4g\n",
+               r.converged ? "converged" : "NOT converged", r.iterations, r.evaluations, r.jacobians, r.failed_evaluations,
                r.wall_seconds, r.s2);
   for (const solvers::fit::ParameterEstimate& p : r.parameters) {
     std::fprintf(stderr, "  %-14s = %-14.8g +- %-10.3g %s\n", p.name.c_str(), p.estimate / p.scale, p.se / p.scale,

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <future>
 #include <limits>
-#include <mutex>
+#include <memory>
 
 #include "core/errors.hpp"
 #include "solvers/fit/model_runs.hpp"
@@ -27,16 +27,17 @@ class FitCost final : public ceres::CostFunction {
   /// `choice`: each experiment's method, and (auto) its prediction at the start values, which
   /// the first Jacobian takes instead of simulating again.
   FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, MethodChoice choice, int jobs)
-      : spec_(spec), models_(models), methods_(std::move(choice.methods)), at_start_(std::move(choice.at_theta)),
-        jobs_(jobs) {
+      : spec_(spec), models_(models), methods_(std::move(choice.methods)), jobs_(jobs) {
     int m = 0;
     for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
     set_num_residuals(m);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.parameters.size()));
+    std::vector<double> start;
     for (const netlists::FitParameter& p : spec.parameters) {
       scale_.push_back(ParameterScale(p));
-      start_.push_back(p.start / scale_.back() * scale_.back());  // as Evaluate computes it from x
+      start.push_back(p.start / scale_.back() * scale_.back());  // as Evaluate computes it from x
     }
+    if (choice.at_theta.size() == models.size()) known_.push_back({start, std::move(choice.at_theta)});
   }
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
@@ -48,7 +49,6 @@ class FitCost final : public ceres::CostFunction {
     try {
       p = PredictAll(theta, jac);
     } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mutex_);
       ++failed_;
       last_error_ = e.what();
       return false;
@@ -63,46 +63,53 @@ class FitCost final : public ceres::CostFunction {
         }
       }
       k0 += static_cast<int>(pts.t.size());
-      steps_ += p[e].steps;
     }
-    ++evaluations_;
     return true;
   }
 
   double scale(int j) const { return scale_[j]; }
   long evaluations() const { return evaluations_; }
+  long jacobians() const { return jacobians_; }
   long failed() const { return failed_; }
   long steps() const { return steps_; }
   const std::string& last_error() const { return last_error_; }
 
  private:
+  /// The predictions at theta: a Jacobian already computed there (the start's, from auto; the
+  /// estimate's, which Ceres computed at its last accepted step) is taken, not simulated again.
   std::vector<Prediction> PredictAll(const std::vector<double>& theta, bool jac) const {
+    for (const auto& [at, predictions] : known_) {
+      if (jac && at == theta) return predictions;
+    }
     std::vector<Prediction> out(models_.size());
     if (jobs_ <= 1 || models_.size() == 1) {
       for (size_t e = 0; e < models_.size(); ++e) out[e] = PredictOne(e, theta, jac);
-      return out;
+    } else {
+      std::vector<std::future<Prediction>> running;
+      for (size_t e = 0; e < models_.size(); ++e) {
+        running.push_back(std::async(std::launch::async, [this, e, &theta, jac] { return PredictOne(e, theta, jac); }));
+      }
+      for (size_t e = 0; e < running.size(); ++e) out[e] = running[e].get();  // rethrows a run's error
     }
-    std::vector<std::future<Prediction>> running;
-    for (size_t e = 0; e < models_.size(); ++e) {
-      running.push_back(std::async(std::launch::async, [this, e, &theta, jac] { return PredictOne(e, theta, jac); }));
-    }
-    for (size_t e = 0; e < running.size(); ++e) out[e] = running[e].get();  // rethrows a run's error
+    ++evaluations_;
+    jacobians_ += jac;
+    for (const Prediction& p : out) steps_ += p.steps;
+    if (jac) known_.push_back({theta, out});  // a few dozen at most: one per accepted step
     return out;
   }
 
   Prediction PredictOne(size_t e, const std::vector<double>& theta, bool jac) const {
-    if (jac && e < at_start_.size() && theta == start_) return at_start_[e];
     return jac ? models_[e].PredictWith(theta, methods_[e]) : models_[e].Predict(theta);
   }
 
   const netlists::FitSpec& spec_;
   const std::vector<ExperimentModel>& models_;
   std::vector<netlists::SensitivityMethod> methods_;  // per experiment: forward or central differences
-  std::vector<Prediction> at_start_;
   int jobs_;
-  std::vector<double> scale_, start_;  // start_: the start values theta (SI)
-  mutable std::mutex mutex_;
-  mutable long evaluations_ = 0, failed_ = 0, steps_ = 0;
+  std::vector<double> scale_;
+  // Ceres evaluates one point at a time (num_threads = 1): no lock is needed.
+  mutable std::vector<std::pair<std::vector<double>, std::vector<Prediction>>> known_;  // theta, its Jacobians
+  mutable long evaluations_ = 0, jacobians_ = 0, failed_ = 0, steps_ = 0;
   mutable std::string last_error_;
 };
 
@@ -147,6 +154,10 @@ ceres::Solver::Options SolverOptions(const netlists::FitSpec& spec) {
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   o.linear_solver_type = ceres::DENSE_QR;
+  // No projected line search on the bounded problem: it evaluates the Jacobian (a forward run)
+  // at every trial point, the rejected ones too, and Ceres's own source calls it "not terribly
+  // effective" (ceres-solver issue 187). The box still holds: each trial point is projected onto it.
+  o.max_num_line_search_step_size_iterations = 0;
   o.max_num_iterations = spec.max_iterations;
   o.function_tolerance = 1e-10;
   o.parameter_tolerance = 1e-9;
@@ -265,67 +276,180 @@ Covariance AnalyseCovariance(const Eigen::MatrixXd& jacobian, double s2, const s
   return c;
 }
 
-FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, const FitOptions& options) {
-  const Clock::time_point start = Clock::now();
-  const int n = static_cast<int>(spec.parameters.size());
-  std::vector<double> theta0;
-  for (const netlists::FitParameter& p : spec.parameters) theta0.push_back(p.start / ParameterScale(p) * ParameterScale(p));
-  MethodChoice choice = ChooseMethods(spec, models, theta0);
-  const std::vector<netlists::SensitivityMethod> methods = choice.methods;
-  const std::vector<std::string> notes = choice.notes;
-  auto* cost = new FitCost(spec, models, std::move(choice), options.jobs);  // owned by the problem
-  std::vector<double> x(n);
-  for (int j = 0; j < n; ++j) x[j] = spec.parameters[j].start / cost->scale(j);
-  ceres::Problem problem;
-  problem.AddResidualBlock(cost, nullptr, x.data());
-  for (int j = 0; j < n; ++j) {
-    const netlists::FitParameter& p = spec.parameters[j];
-    if (p.lower > -1e300) problem.SetParameterLowerBound(x.data(), j, p.lower / cost->scale(j));
-    if (p.upper < 1e300) problem.SetParameterUpperBound(x.data(), j, p.upper / cost->scale(j));
-  }
-  ceres::Solver::Options o = SolverOptions(spec);
-  Iterations iterations(options.log);
-  o.callbacks.push_back(&iterations);
-  ceres::Solver::Summary summary;
-  ceres::Solve(o, &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE && summary.iterations.empty()) {
-    throw core::SolverError("fit: the model fails at the start values: " + cost->last_error());
-  }
-  FitResult out;
-  for (size_t e = 0; e < models.size(); ++e) {
-    const bool forward = methods[e] == netlists::SensitivityMethod::kForward;
-    out.sensitivities += (e ? ", " : "") + models[e].experiment().name + ": " + (forward ? "forward" : "central differences");
-  }
-  for (int j = 0; j < n; ++j) out.theta.push_back(x[j] * cost->scale(j));
-  // The Jacobian at the estimate, for the covariance.
-  const int m = cost->num_residuals();
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The weighted residuals and their Jacobian in the scaled parameters x.
+struct Linearised {
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J;
+  double cost() const { return 0.5 * r.squaredNorm(); }
+};
+
+bool Linearise(const FitCost& cost, const std::vector<double>& x, Linearised& out) {
+  const int m = cost.num_residuals(), n = static_cast<int>(x.size());
   std::vector<double> r(m), jac(static_cast<size_t>(m) * n);
   double* jacs[] = {jac.data()};
   const double* xs[] = {x.data()};
-  if (!cost->Evaluate(xs, r.data(), jacs)) throw core::SolverError("fit: the model fails at the estimate: " + cost->last_error());
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::MatrixXd J_si = Eigen::Map<const RowMajor>(jac.data(), m, n);
-  for (int j = 0; j < n; ++j) J_si.col(j) /= cost->scale(j);  // dr/dx_j -> dr/dtheta_j
+  if (!cost.Evaluate(xs, r.data(), jacs)) return false;
+  out.r = Eigen::Map<const Eigen::VectorXd>(r.data(), m);
+  out.J = Eigen::Map<const RowMajor>(jac.data(), m, n);
+  return true;
+}
+
+/// The Gauss-Newton step from `at`, kept inside the box; its predicted cost decrease in `decrease`.
+/// Columns are equilibrated and a direction the data do not determine (eigenvalue below 1e-12
+/// of the largest) gets no step.
+Eigen::VectorXd GaussNewtonStep(const Linearised& at, const std::vector<double>& x, const std::vector<double>& lower,
+                                const std::vector<double>& upper, double& decrease) {
+  const Eigen::Index n = at.J.cols();
+  Eigen::VectorXd d(n);
+  for (Eigen::Index j = 0; j < n; ++j) d(j) = at.J.col(j).norm() > 0.0 ? 1.0 / at.J.col(j).norm() : 1.0;
+  const Eigen::MatrixXd js = at.J * d.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(js.transpose() * js);
+  const Eigen::VectorXd g = js.transpose() * at.r;
+  const double lmax = std::max(eig.eigenvalues()(n - 1), 1e-300);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double l = eig.eigenvalues()(i);
+    if (l > 1e-12 * lmax) z -= eig.eigenvectors().col(i) * (eig.eigenvectors().col(i).dot(g) / l);
+  }
+  Eigen::VectorXd step = d.asDiagonal() * z;
+  for (Eigen::Index j = 0; j < n; ++j) step(j) = std::clamp(x[j] + step(j), lower[j], upper[j]) - x[j];
+  decrease = at.cost() - 0.5 * (at.r + at.J * step).squaredNorm();
+  return step;
+}
+
+/// Near the optimum the trust region's acceptance test compares costs of different simulations
+/// whose tolerance noise (0.1 in a cost of 2000 for the reduced brake system at rtol 1e-6) exceeds
+/// the decrease of a step of a third of a standard error: it rejects good steps and stops short,
+/// towards the start values (a 0.3-SE bias over 100 seeds). Within kPolishReach of the optimum
+/// the linear model is the better judge: one Gauss-Newton step is taken without the test when it
+/// predicts a decrease of at least kCostChange, and undone if the cost then rises by more than
+/// kPolishNoise. Returns whether it was taken; `at` is then the new point's linearisation.
+constexpr double kPolishReach = 2.0;  // predicted decrease: the estimate within 2 SE of the optimum
+constexpr double kPolishNoise = 1.0;  // a cost increase read as nonlinearity, not noise
+constexpr double kOffsetWarning = 0.5;  // standard errors
+bool Polish(const FitCost& cost, const std::vector<double>& lower, const std::vector<double>& upper,
+            std::vector<double>& x, Linearised& at, const std::function<void(const std::string&)>& log) {
+  double decrease = 0.0;
+  const Eigen::VectorXd step = GaussNewtonStep(at, x, lower, upper, decrease);
+  if (!(decrease >= Iterations::kCostChange && decrease <= kPolishReach)) return false;
+  std::vector<double> next(x);
+  for (size_t j = 0; j < x.size(); ++j) next[j] += step(static_cast<Eigen::Index>(j));
+  Linearised there;
+  if (!Linearise(cost, next, there) || there.cost() > at.cost() + kPolishNoise) return false;
+  if (log) {
+    char line[160];
+    std::snprintf(line, sizeof line, "polish: cost %.8g (predicted decrease %.3g), a Gauss-Newton step", there.cost(),
+                  decrease);
+    log(line);
+  }
+  x = std::move(next);
+  at = std::move(there);
+  return true;
+}
+
+/// How far the linear model at the estimate puts its optimum, in standard errors: sqrt(2 x its
+/// predicted decrease). What remains after the polish is the simulations' tolerance noise.
+double OptimumOffset(const Linearised& at, const std::vector<double>& x, const std::vector<double>& lower,
+                     const std::vector<double>& upper) {
+  double decrease = 0.0;
+  GaussNewtonStep(at, x, lower, upper, decrease);
+  return std::sqrt(2.0 * std::max(0.0, decrease));
+}
+
+}  // namespace
+
+namespace {
+
+/// The trust region from x (scaled parameters) to Ceres's estimate, with the bounds as a box.
+ceres::Solver::Summary Minimise(const netlists::FitSpec& spec, FitCost& cost, std::vector<double>& x,
+                                Iterations& iterations) {
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(&cost, nullptr, x.data());
+  for (size_t j = 0; j < x.size(); ++j) {
+    const netlists::FitParameter& p = spec.parameters[j];
+    const int k = static_cast<int>(j);
+    if (p.lower > -1e300) problem.SetParameterLowerBound(x.data(), k, p.lower / cost.scale(k));
+    if (p.upper < 1e300) problem.SetParameterUpperBound(x.data(), k, p.upper / cost.scale(k));
+  }
+  ceres::Solver::Options o = SolverOptions(spec);
+  o.callbacks.push_back(&iterations);
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, &problem, &summary);
+  return summary;
+}
+
+/// The estimate's statistics: covariance at the Jacobian `at`, residuals, and the warnings.
+void Analyse(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, const FitCost& cost,
+             const Linearised& at, FitResult& out) {
+  const int n = static_cast<int>(spec.parameters.size()), m = cost.num_residuals();
+  Eigen::MatrixXd J_si = at.J;
+  for (int j = 0; j < n; ++j) J_si.col(j) /= cost.scale(j);  // dr/dx_j -> dr/dtheta_j
   out.points = m;
   out.dof = std::max(1, m - n);
-  out.cost = 0.5 * Eigen::Map<const Eigen::VectorXd>(r.data(), m).squaredNorm();
-  out.initial_cost = summary.initial_cost;
+  out.cost = at.cost();
   out.s2 = 2.0 * out.cost / out.dof;
   std::vector<std::string> names;
   for (const netlists::FitParameter& p : spec.parameters) names.push_back(p.name);
   out.covariance = AnalyseCovariance(J_si, spec.errors_from_residuals ? out.s2 : 1.0, names, spec.correlation_limit);
-  out.warnings = out.covariance.warnings;
-  out.warnings.insert(out.warnings.end(), notes.begin(), notes.end());
+  out.warnings.insert(out.warnings.begin(), out.covariance.warnings.begin(), out.covariance.warnings.end());
+  char msg[256];
   if (!spec.errors_from_residuals && (out.s2 > 2.0 || out.s2 < 0.5)) {
-    char msg[256];
     std::snprintf(msg, sizeof msg,
                   "the residuals are %.3g times the stated noise (s^2 = %.3g): the columns' sigma are not the noise "
                   "levels, or the model misses something; the standard errors assume the sigma",
                   std::sqrt(out.s2), out.s2);
     out.warnings.push_back(msg);
   }
+  if (out.optimum_offset > kOffsetWarning) {
+    std::snprintf(msg, sizeof msg,
+                  "the simulations' tolerance noise moves the optimum by about %.2g standard errors (the linear model "
+                  "at the estimate): tighten rtol for estimates as precise as their errors",
+                  out.optimum_offset);
+    out.warnings.push_back(msg);
+  }
   Estimates(spec, out);
-  Residuals(models, r, out);
+  Residuals(models, std::vector<double>(at.r.data(), at.r.data() + m), out);
+}
+
+}  // namespace
+
+FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, const FitOptions& options) {
+  const Clock::time_point start = Clock::now();
+  const int n = static_cast<int>(spec.parameters.size());
+  std::vector<double> theta0;
+  for (const netlists::FitParameter& p : spec.parameters) theta0.push_back(p.start / ParameterScale(p) * ParameterScale(p));
+  MethodChoice choice = ChooseMethods(spec, models, theta0);
+  FitResult out;
+  out.warnings = choice.notes;
+  for (size_t e = 0; e < models.size(); ++e) {
+    const bool forward = choice.methods[e] == netlists::SensitivityMethod::kForward;
+    out.sensitivities += (e ? ", " : "") + models[e].experiment().name + ": " + (forward ? "forward" : "central differences");
+  }
+  const auto cost = std::make_unique<FitCost>(spec, models, std::move(choice), options.jobs);
+  std::vector<double> x(n), lower, upper;  // scaled parameters and their box
+  for (int j = 0; j < n; ++j) {
+    x[j] = spec.parameters[j].start / cost->scale(j);
+    lower.push_back(spec.parameters[j].lower / cost->scale(j));
+    upper.push_back(spec.parameters[j].upper / cost->scale(j));
+  }
+  Iterations iterations(options.log);
+  const ceres::Solver::Summary summary = Minimise(spec, *cost, x, iterations);
+  if (summary.termination_type == ceres::FAILURE && summary.iterations.empty()) {
+    throw core::SolverError("fit: the model fails at the start values: " + cost->last_error());
+  }
+  Linearised at;  // at Ceres's estimate: the Jacobian of its accepted step, not simulated again
+  if (!Linearise(*cost, x, at)) throw core::SolverError("fit: the model fails at the estimate: " + cost->last_error());
+  out.polished = Polish(*cost, lower, upper, x, at, options.log);
+  out.optimum_offset = OptimumOffset(at, x, lower, upper);
+  for (int j = 0; j < n; ++j) out.theta.push_back(x[j] * cost->scale(j));
+  Analyse(spec, models, *cost, at, out);
+  out.initial_cost = summary.initial_cost;
   out.iterations = static_cast<int>(summary.iterations.size()) - 1;
   out.converged = summary.termination_type == ceres::CONVERGENCE || iterations.settled();
   out.termination = iterations.settled() ? "the cost no longer falls by 0.001 (0.045 standard errors) beyond the "
@@ -333,6 +457,8 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
                                          : summary.message;
   if (!out.converged) out.warnings.push_back("the fit did not converge: " + summary.message);
   out.evaluations = cost->evaluations();
+  out.jacobians = cost->jacobians();
+  out.accepted = summary.num_successful_steps;
   out.failed_evaluations = cost->failed();
   out.steps = cost->steps();
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();

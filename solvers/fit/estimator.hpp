@@ -60,9 +60,13 @@ struct FitResult {
   double s2 = 0.0;                    // residual variance (reduced chi-square when sigma is the noise)
   int points = 0, dof = 0;
   int iterations = 0;
+  bool polished = false;      // a Gauss-Newton step after the trust region (estimator.cpp Polish)
+  double optimum_offset = 0;  // the linear model's optimum from the estimate, in standard errors
   bool converged = false;
   std::string termination;            // Ceres's message
-  long evaluations = 0, failed_evaluations = 0, steps = 0;
+  long evaluations = 0, failed_evaluations = 0, steps = 0;  // evaluations: the sets of simulations run
+  long jacobians = 0;  // of those, the Jacobians (forward or central differences), the auto check's excluded
+  int accepted = 0;    // points the trust region accepted, the start included: one Jacobian each
   double wall_seconds = 0.0;
   std::string sensitivities;          // per experiment: "steps: forward, static: central differences"
 };

@@ -67,7 +67,8 @@ std::string ResultJson(const netlists::FitSpec& spec, const FitResult& r) {
     << ",\n  \"initial_cost\": " << Number(r.initial_cost) << ", \"cost\": " << Number(r.cost) << ", \"iterations\": " << r.iterations
     << ", \"converged\": " << (r.converged ? "true" : "false") << ",\n  \"termination\": " << JsonString(r.termination)
     << ",\n  \"sensitivities\": " << JsonString(r.sensitivities) << ", \"evaluations\": " << r.evaluations
-    << ", \"failed_evaluations\": " << r.failed_evaluations << ", \"solver_steps\": " << r.steps
+    << ", \"jacobians\": " << r.jacobians << ", \"polished\": " << (r.polished ? "true" : "false")
+    << ", \"optimum_offset_se\": " << Number(r.optimum_offset) << ", \"failed_evaluations\": " << r.failed_evaluations << ", \"solver_steps\": " << r.steps
     << ", \"wall_seconds\": " << Number(r.wall_seconds) << "\n}\n";
   return o.str();
 }
@@ -79,9 +80,11 @@ std::string ResultMarkdown(const netlists::FitSpec& spec, const FitResult& r, co
   o << "# Fit: " << spec.name << "\n\nNetlist `" << fs::path(spec.netlist).filename().string() << "`, " << r.points
     << " measured points, " << r.parameters.size() << " parameters, sensitivities: " << r.sensitivities << ".\n"
     << (r.converged ? "Converged" : "**Not converged**") << " in " << r.iterations << " iterations (" << r.evaluations
-    << " model evaluations, " << r.failed_evaluations << " failed trial steps), " << Short(r.wall_seconds) << " s; cost "
+    << " model evaluations, " << r.jacobians << " of them Jacobians, " << r.failed_evaluations << " failed trial steps), " << Short(r.wall_seconds) << " s; cost "
     << Short(r.initial_cost) << " -> " << Short(r.cost) << ", residual variance s^2 = " << Short(r.s2)
-    << " (about 1 when each sigma is the noise level).\n\n"
+    << " (about 1 when each sigma is the noise level).\n"
+    << "The linear model at the estimate puts the optimum " << Short(r.optimum_offset)
+    << " standard errors away (the simulations' tolerance noise).\n\n"
     << "| parameter | estimate | standard error | relative | start | truth |\n|---|---|---|---|---|---|\n";
   for (const ParameterEstimate& p : r.parameters) {
     std::snprintf(line, sizeof line, "| %s | %.6g %s | %.3g | %.2g %% | %.6g | %s |\n", p.name.c_str(), p.estimate / p.scale,

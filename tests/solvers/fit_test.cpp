@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +216,51 @@ TEST(FitRobustness, AFailedTrialStepIsRejectedAndTheFitGoesOn) {
   EXPECT_TRUE(f.result.converged) << f.result.termination;
   EXPECT_NEAR(f.result.theta[0], 1e-11, 3.0 * f.result.parameters[0].se);
   EXPECT_NEAR(f.result.theta[1], 1e7, 3.0 * f.result.parameters[1].se);
+}
+
+TEST(FitCost, AJacobianOnlyAtAcceptedPointsAndNeverTwiceAtOne) {
+  // Bounded parameters: Ceres's projected line search would evaluate a Jacobian (a forward run)
+  // at every trial point, the rejected ones too; the estimate's covariance takes the Jacobian
+  // of its accepted step.
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
+  WriteChargeData(dir + "/d.csv", {}, 0.5, 11);
+  Fitted f, a;
+  FitFile(ChargeSpec(dir, R"({"P": {"start": "60 bar", "lower": "1 bar", "upper": "500 bar"},
+                               "G": {"start": 3e-11, "lower": 1e-13, "upper": 1e-9}})"), f);
+  ASSERT_TRUE(f.result.converged) << f.result.termination;
+  EXPECT_GT(f.result.evaluations, f.result.accepted);  // trial points evaluated as well
+  EXPECT_EQ(f.result.jacobians, f.result.accepted + f.result.polished);  // the start's, each accepted step's, the polish's
+  FitFile(ChargeSpec(dir, kPG, "auto"), a);
+  EXPECT_EQ(a.result.jacobians, a.result.accepted - 1 + a.result.polished);  // the start's is the auto check's
+}
+
+TEST(FitPolish, AFitCutShortNearItsOptimumEndsOnIt) {
+  // Near the optimum the trust region's acceptance test reads the simulations' tolerance noise;
+  // the final Gauss-Newton step (estimator.cpp Polish) does not. Here the trust region takes no
+  // step at all (max_iterations 0) from 1-1.5 SE beside the optimum.
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
+  WriteChargeData(dir + "/d.csv", {}, 0.5, 13);
+  Fitted full;
+  FitFile(ChargeSpec(dir, kPG), full);
+  ASSERT_TRUE(full.result.converged) << full.result.termination;
+  EXPECT_LT(full.result.optimum_offset, 0.05);
+  const double P = full.result.theta[0], G = full.result.theta[1];
+  const double sP = full.result.parameters[0].se, sG = full.result.parameters[1].se;
+  char params[256];
+  std::snprintf(params, sizeof params, R"({"P": {"start": %.17g, "lower": 1e5}, "G": {"start": %.17g, "lower": 1e-13}})",
+                P + 1.5 * sP, G - 1.0 * sG);
+  const std::string text = R"({"name": "charge", "netlist": ")" + kSource + R"(/examples/charge_volume.json",
+    "parameters": )" + std::string(params) + R"(, "sensitivities": "forward", "max_iterations": 0,
+    "experiments": [{"name": "charge", "data": "d.csv", "columns": {"p": {"sigma": "0.5 bar"}}}]})";
+  std::ofstream(dir + "/short.json") << text;
+  Fitted cut;
+  FitFile(dir + "/short.json", cut);
+  EXPECT_TRUE(cut.result.polished);
+  EXPECT_NEAR(cut.result.theta[0], P, 0.05 * sP);
+  EXPECT_NEAR(cut.result.theta[1], G, 0.05 * sG);
+  EXPECT_LT(cut.result.optimum_offset, 0.05);
 }
 
 TEST(FitSensitivities, AutoKeepsForwardWhereItAgreesAndBothMethodsFitAlike) {
