@@ -3,17 +3,25 @@
 // measurement points of the spec's data files, fitted from the spec's start values, once per
 // seed. Prints per parameter the share of seeds within 2 standard errors of the truth and the
 // mean standard error against the spread of the estimates, and the time per fit.
-//   build/bin/fit_study examples/fitting/reduced_brake_identification.json --seeds 20 \
+//   build/bin/fit_study examples/fitting/reduced_brake_identification.json --seeds 20
 //       [--params R,x0,PA_x0,u0] [--sensitivities auto|forward|central-differences] [--rtol X] [--csv OUT.csv]
+//       [--jobs N] [--sigma-scale F]
 // --params keeps those parameters (the others stay at the netlist's values, which are the truth
-// in the examples); --seeds 1 is the timing benchmark of one fit.
+// in the examples); --seeds 1 is the timing benchmark of one fit; --jobs runs N seeds at once
+// (each fit on one core; the per-fit times are then those of a shared machine); --sigma-scale
+// multiplies every column's sigma (the noise drawn and the weights): a bias that shrinks with it
+// relative to the standard errors is the model's curvature (order sigma^2), not the method's.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "components/register.hpp"
@@ -29,6 +37,8 @@ using namespace hydromech;
 struct Arguments {
   std::string spec, params, csv, method;
   int seeds = 10;
+  int jobs = 1;
+  double sigma_scale = 1.0;
   double rtol = 0.0;  // > 0: rtol and atol of every experiment
 };
 
@@ -45,6 +55,8 @@ Arguments Parse(int argc, char** argv) {
     else if (k == "--csv") a.csv = value();
     else if (k == "--sensitivities") a.method = value();
     else if (k == "--rtol") a.rtol = std::stod(value());
+    else if (k == "--jobs") a.jobs = std::max(1, std::stoi(value()));
+    else if (k == "--sigma-scale") a.sigma_scale = std::stod(value());
     else if (a.spec.empty()) a.spec = k;
     else throw core::InputError("unknown argument " + k);
   }
@@ -68,15 +80,15 @@ void Select(netlists::FitSpec& spec, const Arguments& a) {
   for (const netlists::FitParameter& p : spec.parameters) {
     if (!std::isfinite(p.truth)) throw core::InputError(p.path + ": a study needs its \"truth\"");
   }
+  for (netlists::FitExperiment& e : spec.experiments) {
+    for (netlists::FitColumn& c : e.columns) c.sigma *= a.sigma_scale;
+  }
   if (a.method == "central-differences") spec.sensitivities = netlists::SensitivityMethod::kCentralDifferences;
   if (a.method == "forward") spec.sensitivities = netlists::SensitivityMethod::kForward;
 }
 
-int Study(const Arguments& a) {
-  netlists::FitSpec spec = netlists::LoadFitSpec(a.spec);
-  Select(spec, a);
-  for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
-  std::vector<solvers::fit::ExperimentModel> models;
+/// One worker's experiments: each seed replaces their measured values.
+std::vector<solvers::fit::ExperimentModel> Models(const netlists::FitSpec& spec, const Arguments& a) {
   solvers::fit::SettingsFn settings;
   if (a.rtol > 0.0) {
     settings = [rtol = a.rtol](solvers::SimulationOptions o) {
@@ -84,11 +96,69 @@ int Study(const Arguments& a) {
       return o;
     };
   }
+  std::vector<solvers::fit::ExperimentModel> models;
   for (size_t e = 0; e < spec.experiments.size(); ++e) models.emplace_back(spec, static_cast<int>(e), DefaultRegistry(), settings);
+  return models;
+}
+
+/// The fit of one seed's synthetic data: the clean predictions plus N(0, sigma) noise.
+solvers::fit::FitResult FitSeed(const netlists::FitSpec& spec, std::vector<solvers::fit::ExperimentModel>& models,
+                                const std::vector<std::vector<double>>& clean, int seed) {
+  std::mt19937_64 rng(static_cast<unsigned>(seed));
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (size_t e = 0; e < models.size(); ++e) {
+    std::vector<double> v = clean[e];
+    for (size_t k = 0; k < v.size(); ++k) v[k] += models[e].points().sigma[k] * unit(rng);
+    models[e].ReplaceValues(v);
+  }
+  return solvers::fit::RunFit(spec, models, {});
+}
+
+/// Every seed's fit, in seed order; `jobs` workers take the seeds in turn.
+std::vector<solvers::fit::FitResult> FitSeeds(const netlists::FitSpec& spec, const Arguments& a,
+                                              const std::vector<std::vector<double>>& clean) {
+  std::vector<solvers::fit::FitResult> results(a.seeds);
+  std::mutex mutex;
+  int next = 1;
+  std::exception_ptr failure;
+  const auto work = [&] {
+    try {
+      std::vector<solvers::fit::ExperimentModel> models = Models(spec, a);
+      for (;;) {
+        int seed = 0;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (next > a.seeds || failure) return;
+          seed = next++;
+        }
+        solvers::fit::FitResult r = FitSeed(spec, models, clean, seed);
+        std::lock_guard<std::mutex> lock(mutex);
+        std::printf("seed %3d: %.2f s, %d iterations, %s\n", seed, r.wall_seconds, r.iterations,
+                    r.converged ? "converged" : "NOT converged");
+        std::fflush(stdout);
+        results[seed - 1] = std::move(r);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int w = 0; w < std::min(a.jobs, a.seeds); ++w) workers.emplace_back(work);
+  for (std::thread& w : workers) w.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+int Study(const Arguments& a) {
+  netlists::FitSpec spec = netlists::LoadFitSpec(a.spec);
+  Select(spec, a);
+  for (netlists::FitExperiment& e : spec.experiments) solvers::fit::ReadExperimentData(e);
   std::vector<double> truth;
   for (const netlists::FitParameter& p : spec.parameters) truth.push_back(p.truth);
   std::vector<std::vector<double>> clean;
-  for (const solvers::fit::ExperimentModel& m : models) clean.push_back(m.Predict(truth).value);
+  for (const solvers::fit::ExperimentModel& m : Models(spec, a)) clean.push_back(m.Predict(truth).value);
+  const std::vector<solvers::fit::FitResult> results = FitSeeds(spec, a, clean);
   const size_t n = truth.size();
   std::vector<int> inside(n, 0);
   std::vector<std::vector<double>> est(n), se(n);
@@ -96,18 +166,9 @@ int Study(const Arguments& a) {
   if (csv) std::fprintf(csv, "seed,parameter,estimate,se,truth,z,seconds,iterations\n");
   double seconds = 0.0;
   int converged = 0;
-  std::string sensitivities;
   for (int seed = 1; seed <= a.seeds; ++seed) {
-    std::mt19937_64 rng(static_cast<unsigned>(seed));
-    std::normal_distribution<double> unit(0.0, 1.0);
-    for (size_t e = 0; e < models.size(); ++e) {
-      std::vector<double> v = clean[e];
-      for (size_t k = 0; k < v.size(); ++k) v[k] += models[e].points().sigma[k] * unit(rng);
-      models[e].ReplaceValues(v);
-    }
-    const solvers::fit::FitResult r = solvers::fit::RunFit(spec, models, {});
+    const solvers::fit::FitResult& r = results[seed - 1];
     seconds += r.wall_seconds;
-    sensitivities = r.sensitivities;
     converged += r.converged;
     for (size_t j = 0; j < n; ++j) {
       const solvers::fit::ParameterEstimate& p = r.parameters[j];
@@ -117,12 +178,10 @@ int Study(const Arguments& a) {
       se[j].push_back(p.se);
       if (csv) std::fprintf(csv, "%d,%s,%.17g,%.17g,%.17g,%.6f,%.3f,%d\n", seed, p.name.c_str(), p.estimate, p.se, p.truth, z, r.wall_seconds, r.iterations);
     }
-    std::printf("seed %3d: %.2f s, %d iterations, %s\n", seed, r.wall_seconds, r.iterations, r.converged ? "converged" : "NOT converged");
-    std::fflush(stdout);
   }
   if (csv) std::fclose(csv);
   std::printf("\n%zu parameters, %d seeds, %d converged, %.2f s per fit (sensitivities %s)\n", n, a.seeds, converged,
-              seconds / a.seeds, sensitivities.c_str());
+              seconds / a.seeds, results.back().sensitivities.c_str());
   std::printf("parameter  within 2 SE  mean SE  spread (sd of estimates)  SE / spread\n");
   int all = 0;
   for (size_t j = 0; j < n; ++j) {
