@@ -37,7 +37,10 @@ class FitCost final : public ceres::CostFunction {
       scale_.push_back(ParameterScale(p));
       start.push_back(p.start / scale_.back() * scale_.back());  // as Evaluate computes it from x
     }
-    if (choice.at_theta.size() == models.size()) known_.push_back({start, std::move(choice.at_theta)});
+    if (choice.at_theta.size() == models.size()) {
+      for (size_t e = 0; e < models.size(); ++e) WithPlainValues(e, start, choice.at_theta[e]);
+      known_.push_back({start, std::move(choice.at_theta)});
+    }
   }
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
@@ -95,11 +98,31 @@ class FitCost final : public ceres::CostFunction {
     jacobians_ += jac;
     for (const Prediction& p : out) steps_ += p.steps;
     if (jac) known_.push_back({theta, out});  // a few dozen at most: one per accepted step
+    if (!jac) plain_ = {theta, out};
     return out;
   }
 
   Prediction PredictOne(size_t e, const std::vector<double>& theta, bool jac) const {
-    return jac ? models_[e].PredictWith(theta, methods_[e]) : models_[e].Predict(theta);
+    if (!jac) return models_[e].Predict(theta);
+    Prediction p = models_[e].PredictWith(theta, methods_[e]);
+    WithPlainValues(e, theta, p);
+    return p;
+  }
+
+  /// A forward run is another simulation than the plain runs at the trial points: its own step
+  /// sequence and tolerance error (the small-steps fit's cost differs by 0.01-0.1 between the
+  /// two at one point). So that the trust region compares one cost function with itself, every
+  /// residual is a plain run's: the trial point's (Ceres evaluates the cost there just before
+  /// the Jacobian), or one run more.
+  void WithPlainValues(size_t e, const std::vector<double>& theta, Prediction& p) const {
+    if (methods_[e] != netlists::SensitivityMethod::kForward) return;  // central differences: a plain centre
+    if (plain_.first == theta) {
+      p.value = plain_.second[e].value;
+      return;
+    }
+    Prediction plain = models_[e].Predict(theta);
+    p.value = std::move(plain.value);
+    p.steps += plain.steps;
   }
 
   const netlists::FitSpec& spec_;
@@ -109,6 +132,7 @@ class FitCost final : public ceres::CostFunction {
   std::vector<double> scale_;
   // Ceres evaluates one point at a time (num_threads = 1): no lock is needed.
   mutable std::vector<std::pair<std::vector<double>, std::vector<Prediction>>> known_;  // theta, its Jacobians
+  mutable std::pair<std::vector<double>, std::vector<Prediction>> plain_;  // the last plain evaluation
   mutable long evaluations_ = 0, jacobians_ = 0, failed_ = 0, steps_ = 0;
   mutable std::string last_error_;
 };

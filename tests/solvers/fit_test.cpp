@@ -235,6 +235,32 @@ TEST(FitCost, AJacobianOnlyAtAcceptedPointsAndNeverTwiceAtOne) {
   EXPECT_EQ(a.result.jacobians, a.result.accepted - 1 + a.result.polished);  // the start's is the auto check's
 }
 
+TEST(FitCost, EveryResidualIsAPlainRunsAtJacobianPointsToo) {
+  // The reduced brake system's first 1.5 s of small steps: its forward runs take other steps
+  // than its plain runs, so their values differ at the tolerance. The reported cost must be the
+  // plain run's at the estimate, to the last bits.
+  const testing::TempDir scratch;
+  const std::string dir = scratch.path();
+  std::ifstream in(kSource + "/examples/fitting/data/small_steps.csv");
+  std::ofstream out(dir + "/d.csv");
+  std::string line;
+  for (int k = 0; k <= 151 && std::getline(in, line); ++k) out << line << "\n";
+  out.close();
+  const std::string text = R"({"name": "steps", "netlist": ")" + kSource + R"(/netlists/reduced_brake_system.json",
+    "parameters": {"R": {"start": "0.4 %", "lower": "0 %", "upper": "5 %"}, "u0": {"start": -0.018}},
+    "sensitivities": "forward", "max_iterations": 2,
+    "experiments": [{"name": "steps", "set": {"u.points": [[0, 0], [1, 0.02], [3, -0.03]]}, "data": "d.csv",
+                     "columns": {"p_brake": {"sigma": "0.1 bar"}, "x_piston": {"sigma": "0.01 mm"}}}]})";
+  std::ofstream(dir + "/spec.json") << text;
+  Fitted f;
+  FitFile(dir + "/spec.json", f);
+  const solvers::fit::ExperimentModel& m = f.models[0];
+  const std::vector<double> v = m.Predict(f.result.theta).value;
+  double cost = 0.0;
+  for (size_t k = 0; k < v.size(); ++k) cost += 0.5 * std::pow((v[k] - m.points().value[k]) / m.points().sigma[k], 2);
+  EXPECT_NEAR(f.result.cost, cost, 1e-12 * cost);
+}
+
 TEST(FitPolish, AFitCutShortNearItsOptimumEndsOnIt) {
   // Near the optimum the trust region's acceptance test reads the simulations' tolerance noise;
   // the final Gauss-Newton step (estimator.cpp Polish) does not. Here the trust region takes no
