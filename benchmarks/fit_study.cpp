@@ -5,12 +5,13 @@
 // mean standard error against the spread of the estimates, and the time per fit.
 //   build/bin/fit_study examples/fitting/reduced_brake_identification.json --seeds 20
 //       [--params R,x0,PA_x0,u0] [--sensitivities auto|forward|central-differences] [--rtol X] [--csv OUT.csv]
-//       [--jobs N] [--sigma-scale F]
+//       [--jobs N] [--sigma-scale F] [--noise-scale F] [--verbose]
 // --params keeps those parameters (the others stay at the netlist's values, which are the truth
 // in the examples); --seeds 1 is the timing benchmark of one fit; --jobs runs N seeds at once
 // (each fit on one core; the per-fit times are then those of a shared machine); --sigma-scale
 // multiplies every column's sigma (the noise drawn and the weights): a bias that shrinks with it
-// relative to the standard errors is the model's curvature (order sigma^2), not the method's.
+// relative to the standard errors is the model's curvature (order sigma^2), not the method's;
+// --noise-scale multiplies the noise drawn only (0: the clean data, whose optimum is the truth).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,7 +39,8 @@ struct Arguments {
   std::string spec, params, csv, method;
   int seeds = 10;
   int jobs = 1;
-  double sigma_scale = 1.0;
+  double sigma_scale = 1.0, noise_scale = 1.0;
+  bool verbose = false;  // each fit's iterations
   double rtol = 0.0;  // > 0: rtol and atol of every experiment
 };
 
@@ -57,6 +59,8 @@ Arguments Parse(int argc, char** argv) {
     else if (k == "--rtol") a.rtol = std::stod(value());
     else if (k == "--jobs") a.jobs = std::max(1, std::stoi(value()));
     else if (k == "--sigma-scale") a.sigma_scale = std::stod(value());
+    else if (k == "--noise-scale") a.noise_scale = std::stod(value());
+    else if (k == "--verbose") a.verbose = true;
     else if (a.spec.empty()) a.spec = k;
     else throw core::InputError("unknown argument " + k);
   }
@@ -103,15 +107,17 @@ std::vector<solvers::fit::ExperimentModel> Models(const netlists::FitSpec& spec,
 
 /// The fit of one seed's synthetic data: the clean predictions plus N(0, sigma) noise.
 solvers::fit::FitResult FitSeed(const netlists::FitSpec& spec, std::vector<solvers::fit::ExperimentModel>& models,
-                                const std::vector<std::vector<double>>& clean, int seed) {
+                                const std::vector<std::vector<double>>& clean, int seed, const Arguments& a) {
   std::mt19937_64 rng(static_cast<unsigned>(seed));
   std::normal_distribution<double> unit(0.0, 1.0);
   for (size_t e = 0; e < models.size(); ++e) {
     std::vector<double> v = clean[e];
-    for (size_t k = 0; k < v.size(); ++k) v[k] += models[e].points().sigma[k] * unit(rng);
+    for (size_t k = 0; k < v.size(); ++k) v[k] += a.noise_scale * models[e].points().sigma[k] * unit(rng);
     models[e].ReplaceValues(v);
   }
-  return solvers::fit::RunFit(spec, models, {});
+  solvers::fit::FitOptions options;
+  if (a.verbose) options.log = [seed](const std::string& line) { std::printf("seed %3d %s\n", seed, line.c_str()); };
+  return solvers::fit::RunFit(spec, models, options);
 }
 
 /// Every seed's fit, in seed order; `jobs` workers take the seeds in turn.
@@ -131,7 +137,7 @@ std::vector<solvers::fit::FitResult> FitSeeds(const netlists::FitSpec& spec, con
           if (next > a.seeds || failure) return;
           seed = next++;
         }
-        solvers::fit::FitResult r = FitSeed(spec, models, clean, seed);
+        solvers::fit::FitResult r = FitSeed(spec, models, clean, seed, a);
         std::lock_guard<std::mutex> lock(mutex);
         std::printf("seed %3d: %.2f s, %d iterations, %s\n", seed, r.wall_seconds, r.iterations,
                     r.converged ? "converged" : "NOT converged");
