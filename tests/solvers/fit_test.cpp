@@ -249,7 +249,7 @@ TEST(FitCost, EveryResidualIsAPlainRunsAtJacobianPointsToo) {
   const std::string text = R"({"name": "steps", "netlist": ")" + kSource + R"(/netlists/reduced_brake_system.json",
     "parameters": {"R": {"start": "0.4 %", "lower": "0 %", "upper": "5 %"}, "u0": {"start": -0.018}},
     "sensitivities": "forward", "max_iterations": 2,
-    "experiments": [{"name": "steps", "set": {"u.points": [[0, 0], [1, 0.02], [3, -0.03]]}, "data": "d.csv",
+    "experiments": [{"name": "steps", "set": {"u.points": [[0, 0], [1, 0.025], [3, -0.03]]}, "data": "d.csv",
                      "columns": {"p_brake": {"sigma": "0.1 bar"}, "x_piston": {"sigma": "0.01 mm"}}}]})";
   std::ofstream(dir + "/spec.json") << text;
   Fitted f;
