@@ -8,7 +8,8 @@
 //       [--jobs N] [--sigma-scale F] [--noise-scale F] [--verbose]
 // --params keeps those parameters (the others stay at the netlist's values, which are the truth
 // in the examples); --seeds 1 is the timing benchmark of one fit; --jobs runs N seeds at once
-// (each fit on one core; the per-fit times are then those of a shared machine); --sigma-scale
+// (each fit on one core; the per-fit times are then those of a shared machine). The data are
+// simulated at rtol = atol = 1e-10 (the plant's exact response) before the noise is added; --sigma-scale
 // multiplies every column's sigma (the noise drawn and the weights): a bias that shrinks with it
 // relative to the standard errors is the model's curvature (order sigma^2), not the method's;
 // --noise-scale multiplies the noise drawn only (0: the clean data, whose optimum is the truth).
@@ -34,6 +35,8 @@
 namespace {
 
 using namespace hydromech;
+
+constexpr double kExact = 1e-10;  // rtol and atol of the synthetic data's simulations
 
 struct Arguments {
   std::string spec, params, csv, method;
@@ -91,11 +94,12 @@ void Select(netlists::FitSpec& spec, const Arguments& a) {
   if (a.method == "forward") spec.sensitivities = netlists::SensitivityMethod::kForward;
 }
 
-/// One worker's experiments: each seed replaces their measured values.
-std::vector<solvers::fit::ExperimentModel> Models(const netlists::FitSpec& spec, const Arguments& a) {
+/// One worker's experiments: each seed replaces their measured values. rtol > 0: rtol and atol
+/// of every experiment.
+std::vector<solvers::fit::ExperimentModel> Models(const netlists::FitSpec& spec, double rtol) {
   solvers::fit::SettingsFn settings;
-  if (a.rtol > 0.0) {
-    settings = [rtol = a.rtol](solvers::SimulationOptions o) {
+  if (rtol > 0.0) {
+    settings = [rtol](solvers::SimulationOptions o) {
       o.rtol = o.atol = rtol;
       return o;
     };
@@ -129,7 +133,7 @@ std::vector<solvers::fit::FitResult> FitSeeds(const netlists::FitSpec& spec, con
   std::exception_ptr failure;
   const auto work = [&] {
     try {
-      std::vector<solvers::fit::ExperimentModel> models = Models(spec, a);
+      std::vector<solvers::fit::ExperimentModel> models = Models(spec, a.rtol);
       for (;;) {
         int seed = 0;
         {
@@ -163,7 +167,9 @@ int Study(const Arguments& a) {
   std::vector<double> truth;
   for (const netlists::FitParameter& p : spec.parameters) truth.push_back(p.truth);
   std::vector<std::vector<double>> clean;
-  for (const solvers::fit::ExperimentModel& m : Models(spec, a)) clean.push_back(m.Predict(truth).value);
+  // The plant's exact response: a run far tighter than the fits', so that their own tolerance
+  // error is a model error, as it is against real measurements.
+  for (const solvers::fit::ExperimentModel& m : Models(spec, kExact)) clean.push_back(m.Predict(truth).value);
   const std::vector<solvers::fit::FitResult> results = FitSeeds(spec, a, clean);
   const size_t n = truth.size();
   std::vector<int> inside(n, 0);
