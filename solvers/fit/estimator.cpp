@@ -24,23 +24,17 @@ using Clock = std::chrono::steady_clock;
 /// A simulation that fails returns false: Ceres rejects the trial step and shrinks the region.
 class FitCost final : public ceres::CostFunction {
  public:
-  /// `choice`: each experiment's method, and (auto) its prediction at the start values, which
-  /// the first Jacobian takes instead of simulating again.
-  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, MethodChoice choice, int jobs)
-      : spec_(spec), models_(models), methods_(std::move(choice.methods)), jobs_(jobs) {
+  /// `choice`: each experiment's method, and (auto) its prediction at `theta0` (the start values
+  /// as Evaluate computes them from x), which the first Jacobian takes instead of simulating again.
+  FitCost(const netlists::FitSpec& spec, const std::vector<ExperimentModel>& models, MethodChoice choice,
+          const std::vector<double>& theta0, int jobs)
+      : models_(models), methods_(std::move(choice.methods)), jobs_(jobs) {
     int m = 0;
     for (const ExperimentModel& e : models) m += static_cast<int>(e.points().t.size());
     set_num_residuals(m);
     mutable_parameter_block_sizes()->push_back(static_cast<int>(spec.parameters.size()));
-    std::vector<double> start;
-    for (const netlists::FitParameter& p : spec.parameters) {
-      scale_.push_back(ParameterScale(p));
-      start.push_back(p.start / scale_.back() * scale_.back());  // as Evaluate computes it from x
-    }
-    if (choice.at_theta.size() == models.size()) {
-      for (size_t e = 0; e < models.size(); ++e) WithPlainValues(e, start, choice.at_theta[e]);
-      known_.push_back({start, std::move(choice.at_theta)});
-    }
+    for (const netlists::FitParameter& p : spec.parameters) scale_.push_back(ParameterScale(p));
+    if (choice.at_theta.size() == models.size()) known_.push_back({theta0, std::move(choice.at_theta)});
   }
 
   bool Evaluate(double const* const* x, double* residuals, double** jacobians) const override {
@@ -125,7 +119,6 @@ class FitCost final : public ceres::CostFunction {
     p.steps += plain.steps;
   }
 
-  const netlists::FitSpec& spec_;
   const std::vector<ExperimentModel>& models_;
   std::vector<netlists::SensitivityMethod> methods_;  // per experiment: forward or central differences
   int jobs_;
@@ -384,22 +377,18 @@ double OptimumOffset(const Linearised& at, const std::vector<double>& x, const s
   return std::sqrt(2.0 * std::max(0.0, decrease));
 }
 
-}  // namespace
-
-namespace {
-
-/// The trust region from x (scaled parameters) to Ceres's estimate, with the bounds as a box.
-ceres::Solver::Summary Minimise(const netlists::FitSpec& spec, FitCost& cost, std::vector<double>& x,
-                                Iterations& iterations) {
+/// The trust region from x (scaled parameters) to Ceres's estimate, in the box [lower, upper].
+ceres::Solver::Summary Minimise(const netlists::FitSpec& spec, FitCost& cost, const std::vector<double>& lower,
+                                const std::vector<double>& upper, std::vector<double>& x, Iterations& iterations) {
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   problem.AddResidualBlock(&cost, nullptr, x.data());
   for (size_t j = 0; j < x.size(); ++j) {
-    const netlists::FitParameter& p = spec.parameters[j];
+    const netlists::FitParameter& p = spec.parameters[j];  // +-1e300: no bound
     const int k = static_cast<int>(j);
-    if (p.lower > -1e300) problem.SetParameterLowerBound(x.data(), k, p.lower / cost.scale(k));
-    if (p.upper < 1e300) problem.SetParameterUpperBound(x.data(), k, p.upper / cost.scale(k));
+    if (p.lower > -1e300) problem.SetParameterLowerBound(x.data(), k, lower[j]);
+    if (p.upper < 1e300) problem.SetParameterUpperBound(x.data(), k, upper[j]);
   }
   ceres::Solver::Options o = SolverOptions(spec);
   o.callbacks.push_back(&iterations);
@@ -455,7 +444,7 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
     const bool forward = choice.methods[e] == netlists::SensitivityMethod::kForward;
     out.sensitivities += (e ? ", " : "") + models[e].experiment().name + ": " + (forward ? "forward" : "central differences");
   }
-  const auto cost = std::make_unique<FitCost>(spec, models, std::move(choice), options.jobs);
+  const auto cost = std::make_unique<FitCost>(spec, models, std::move(choice), theta0, options.jobs);
   std::vector<double> x(n), lower, upper;  // scaled parameters and their box
   for (int j = 0; j < n; ++j) {
     x[j] = spec.parameters[j].start / cost->scale(j);
@@ -463,7 +452,7 @@ FitResult RunFit(const netlists::FitSpec& spec, const std::vector<ExperimentMode
     upper.push_back(spec.parameters[j].upper / cost->scale(j));
   }
   Iterations iterations(options.log);
-  const ceres::Solver::Summary summary = Minimise(spec, *cost, x, iterations);
+  const ceres::Solver::Summary summary = Minimise(spec, *cost, lower, upper, x, iterations);
   if (summary.termination_type == ceres::FAILURE && summary.iterations.empty()) {
     throw core::SolverError("fit: the model fails at the start values: " + cost->last_error());
   }

@@ -81,6 +81,7 @@ MethodChoice ChooseMethods(const netlists::FitSpec& spec, const std::vector<Expe
     }
     Disagreement d = CompareOne(m, theta);
     const bool forward = d.worst <= kAutoAgreement;
+    if (forward) d.forward.value = std::move(d.central.value);  // the plain run at theta (FitCost's residuals)
     choice.at_theta.push_back(std::move(forward ? d.forward : d.central));
     choice.methods.push_back(forward ? netlists::SensitivityMethod::kForward
                                      : netlists::SensitivityMethod::kCentralDifferences);

@@ -37,8 +37,8 @@ std::string CompareSensitivities(const netlists::FitSpec& spec, const std::vecto
 struct MethodChoice {
   std::vector<netlists::SensitivityMethod> methods;  // per experiment: kForward or kCentralDifferences
   std::vector<std::string> notes;                    // why an experiment left forward sensitivities
-  /// "auto": the chosen method's prediction at theta, per experiment (the fit's first Jacobian);
-  /// empty otherwise.
+  /// "auto": the chosen method's prediction at theta, per experiment (the fit's first Jacobian),
+  /// its values those of the plain run (the central differences' centre); empty otherwise.
   std::vector<Prediction> at_theta;
 };
 /// The spec's method for every experiment, or for "auto" each experiment's by CompareOne at theta.
