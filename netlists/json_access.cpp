@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 #include <unordered_set>
 #include <vector>
 
@@ -114,8 +115,9 @@ class DomBuilder {
   bool end_object() { return Close(); }
   bool end_array() { return Close(); }
   bool key(std::string& k) {
-    const bool repeated = !frames_.back().keys.insert(k).second;
-    frames_.back().key = std::move(k);
+    Frame& f = frames_.back();
+    const bool repeated = Repeated(f, k);
+    f.key = std::move(k);
     if (repeated) throw InputError(source_ + ": " + Path() + ": the key appears twice in its object");
     return true;
   }
@@ -147,13 +149,35 @@ class DomBuilder {
   }
 
  private:
+  // An object's members are collected in `members` and moved into the object when it
+  // closes: ordered_map is a vector of pair<const key, value>, whose growth copies every
+  // member (the whole subtree) instead of moving it, since the const key cannot move.
   struct Frame {
     Json* value;
     bool array;
     std::string key;
     std::size_t count = 0;
-    std::unordered_set<std::string> keys;
+    std::vector<std::pair<std::string, Json>> members;
   };
+  static constexpr std::size_t kScan = 16;  // objects up to this size: a repeated key is found by a scan
+  /// Whether the open object has the key already (a small object; a large one is checked when it closes).
+  static bool Repeated(const Frame& f, const std::string& k) {
+    if (f.members.size() >= kScan) return false;
+    for (const auto& m : f.members) {
+      if (m.first == k) return true;
+    }
+    return false;
+  }
+  /// A large object's repeated key, once all members are in (their keys no longer move).
+  const std::string* RepeatedInLarge(const Frame& f) const {
+    if (f.members.size() <= kScan) return nullptr;
+    std::unordered_set<std::string_view> seen;
+    seen.reserve(f.members.size());
+    for (const auto& m : f.members) {
+      if (!seen.insert(m.first).second) return &m.first;
+    }
+    return nullptr;
+  }
   /// Appends v to the open array or object (or makes it the document); returns where it went.
   Json* Place(Json&& v) {
     if (frames_.empty()) {
@@ -166,9 +190,8 @@ class DomBuilder {
       a.push_back(std::move(v));
       return &a.back();
     }
-    auto& o = f.value->get_ref<Json::object_t&>();
-    o.emplace_back(f.key, std::move(v));  // the vector's own: no search (keys are checked in key())
-    return &o.back().second;
+    f.members.emplace_back(f.key, std::move(v));  // f.key stays for Path(); no search (keys are checked in key())
+    return &f.members.back().second;
   }
   /// A scalar: placed, and the array's index moves on.
   bool Put(Json&& v) {
@@ -186,6 +209,16 @@ class DomBuilder {
     return true;
   }
   bool Close() {
+    Frame& f = frames_.back();
+    if (const std::string* k = f.array ? nullptr : RepeatedInLarge(f)) {
+      f.key = *k;  // for Path()
+      throw InputError(source_ + ": " + Path() + ": the key appears twice in its object");
+    }
+    if (!f.array) {
+      auto& o = f.value->get_ref<Json::object_t&>();
+      o.reserve(f.members.size());
+      for (auto& [k, v] : f.members) o.emplace_back(std::move(k), std::move(v));
+    }
     frames_.pop_back();
     if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
     return true;

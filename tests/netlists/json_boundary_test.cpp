@@ -46,6 +46,13 @@ std::vector<BoundaryCase> Cases() {
       {"duplicate_key",
        {{"test.json", R"({"components": {"src": {"type": "hydraulic.Tank"}, "v": {}, "src": {"type": "hydraulic.Tank"}}})"}},
        "test.json: components.src: the key appears twice in its object"},
+      {"duplicate_key_in_a_large_object",  // found when the object closes, not by a scan
+       {{"test.json", [] {
+          std::string comps;
+          for (int i = 0; i < 40; ++i) comps += "\"t" + std::to_string(i) + "\": {\"type\": \"hydraulic.Tank\"}, ";
+          return R"({"components": {)" + comps + R"("t17": {"type": "hydraulic.Tank"}}})";
+        }()}},
+       "test.json: components.t17: the key appears twice in its object"},
       {"duplicate_key_in_an_array_element",
        {{"test.json", R"({"outputs": [{"name": "a", "var": "x"}, {"name": "b", "name": "c"}]})"}},
        "test.json: outputs[1].name: the key appears twice in its object"},
