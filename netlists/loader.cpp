@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
@@ -186,7 +187,7 @@ struct Builder {
   std::map<std::string, core::Fluid> fluids;
   std::map<std::string, Json> subcircuits;  // name -> definition
   std::vector<core::InstanceSpec> instances;
-  std::map<std::string, int> instance_index;         // flattened name -> index
+  std::unordered_map<std::string, int> instance_index;  // flattened name -> index
   std::map<std::string, std::string> exposed;        // "cal.p" -> "cal.piston.a"
   std::vector<std::pair<std::vector<std::string>, std::string>> connections;  // flattened port names, path
   std::vector<std::string> chain;                     // the subcircuit types being expanded, outermost first
@@ -214,13 +215,28 @@ struct Builder {
     if (const Json* conns = Find(circuit, "connections")) AddConnections(*conns, Member(path, "connections"), prefix);
   }
 
+  /// The netlist's own circuit: as AddCircuit, each component's JSON freed once it is an
+  /// instance (the document and the instances are not held in full at the same time).
+  void AddTopCircuit(Json& root, const Scope& scope) {
+    const Json& comps = Require(root, "components", "");
+    ExpectObject(comps, "components", "an object {name: {type, params}}");
+    for (auto& member : root["components"].items()) {
+      AddComponent(member.key(), member.value(), Member("components", member.key()), "", scope, 1.0, "");
+      member.value() = nullptr;
+    }
+    if (const Json* conns = Find(root, "connections")) AddConnections(*conns, "connections", "");
+    root.erase("components");
+    root.erase("connections");
+  }
+
   void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
                     const Scope& scope, double count, const std::string& fluid) {
     if (name.empty() || name.find('.') != std::string::npos) {
       throw InputError(cpath + ": instance names must be non-empty and contain no '.'");
     }
     ExpectObject(comp, cpath, "an object with \"type\"");
-    CheckKeys(comp, cpath, KeyNames(ComponentKeys()));
+    static const std::set<std::string> kKeys = KeyNames(ComponentKeys());  // once, not per instance
+    CheckKeys(comp, cpath, kKeys);
     const std::string type = ExpectString(Require(comp, "type", cpath), cpath + ".type");
     const double n = Multiplicity(comp, cpath, scope, count);
     const Json& params = OptionalObject(comp, "params", cpath);
@@ -372,7 +388,9 @@ struct Builder {
     if (it == instance_index.end()) {
       std::string names;
       std::vector<std::string> known;
-      for (const auto& [k, v] : instance_index) names += (names.empty() ? "" : ", ") + k, known.push_back(k);
+      for (const auto& [k, v] : instance_index) known.push_back(k);
+      std::sort(known.begin(), known.end());
+      for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
       throw InputError(path + ": no component named '" + inst + "'" + core::DidYouMean(inst, known) +
                        " (components: " + names + ")");
     }
@@ -690,6 +708,7 @@ std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
       if (b.ResolveExposed(raw[k]) != raw[k]) via_exposed.insert({conns[c].ports[k].instance, conns[c].ports[k].port});
     }
   }
+  if (via_exposed.empty()) return conns;  // no subcircuit port: every connection is a node
   std::vector<size_t> parent(conns.size());
   for (size_t c = 0; c < conns.size(); ++c) parent[c] = c;
   const auto root = [&](size_t c) {
@@ -817,6 +836,7 @@ std::string ReadFile(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + ": cannot read " + path);
   std::string text;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size <= kMaxFileBytes) text.reserve(size);
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     text.append(chunk, static_cast<size_t>(in.gcount()));
@@ -848,16 +868,33 @@ Override ParseOverride(const std::string& arg) {
   return Override{arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
+namespace {
+
+LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector<Override>& overrides,
+                         const core::Registry& registry, const std::string& base_dir);
+
+}  // namespace
+
 LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Override>& overrides,
                               const core::Registry& registry) {
-  const std::string text = ReadFile(path, "netlist");
+  Json root;
+  {  // the text is parsed and gone before the network is built
+    const std::string text = ReadFile(path, "netlist");
+    root = ParseJson(text, path);
+  }
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return LoadNetlistText(text, path, overrides, registry, dir.empty() ? "." : dir);
+  return LoadParsed(std::move(root), path, overrides, registry, dir.empty() ? "." : dir);
 }
 
 LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                               const core::Registry& registry, const std::string& base_dir) {
-  Json root = ParseJson(text, source);
+  return LoadParsed(ParseJson(text, source), source, overrides, registry, base_dir);
+}
+
+namespace {
+
+LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector<Override>& overrides,
+                         const core::Registry& registry, const std::string& base_dir) {
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
   if (root.contains("ports")) {
     throw InputError(source + ": ports: this is a subcircuit definition, not a netlist: name the file in a netlist's "
@@ -876,8 +913,10 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}, {}};
   LoadFluids(root, top, b.fluids);
   LoadSubcircuits(root, base_dir, b.subcircuits);
-  b.AddCircuit(root, "", "", top, 1.0, "");
+  b.AddTopCircuit(root, top);
   std::vector<core::ConnectionSpec> nodes = NodesOf(b);  // before the instances move into the network
+  b.subcircuits.clear();
+  b.connections = {};
   out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes));
   out.simulation = LoadSimulation(root, top);
   out.outputs = LoadOutputs(root, top, *out.network);
@@ -890,5 +929,7 @@ LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source
   out.report = LoadReportSpec(root);
   return out;
 }
+
+}  // namespace
 
 }  // namespace hydromech::netlists
