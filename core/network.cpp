@@ -94,6 +94,10 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
   }
+  by_name_.resize(num_instances());
+  for (int i = 0; i < num_instances(); ++i) by_name_[i] = i;
+  std::sort(by_name_.begin(), by_name_.end(),
+            [&](int a, int b) { return instances_[a].component->name() < instances_[b].component->name(); });
   BuildNodes(connections);
   for (int i = 0; i < num_instances(); ++i) {
     if (instances_[i].component->UsesModes()) guarded_.push_back(i);  // after the connections are known
@@ -107,44 +111,50 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
   num_nodes_ = static_cast<int>(node_ports_.size());
   NameNodes();
   MapLocals();
+  port_node_ = {};  // in maps_ from here on
+  port_begin_ = {};
 }
 
 // One node per connection; ports left unconnected get a node of their own (a blocked
 // hydraulic port, a free flange, an unused signal output).
 void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
   const int n_inst = num_instances();
-  port_node_.resize(n_inst);
-  std::vector<std::vector<std::string>> connected_at(n_inst);
-  for (int i = 0; i < n_inst; ++i) {
-    port_node_[i].assign(instances_[i].component->num_ports(), -1);
-    connected_at[i].resize(instances_[i].component->num_ports());
-  }
-
+  port_begin_.assign(n_inst + 1, 0);
+  for (int i = 0; i < n_inst; ++i) port_begin_[i + 1] = port_begin_[i] + instances_[i].component->num_ports();
+  port_node_.assign(port_begin_.back(), -1);
+  node_ports_.reserve(connections.size());
+  // Where a port was connected: its node is the connection of that index, at its position there.
+  const auto connected_at = [&](const PortRef& ref) {
+    const int node = PortNode(ref.instance, ref.port);
+    const auto& ports = node_ports_[node];
+    const auto k = std::find_if(ports.begin(), ports.end(),
+                                [&](const PortRef& q) { return q.instance == ref.instance && q.port == ref.port; });
+    return connections[node].path + "[" + std::to_string(k - ports.begin()) + "]";
+  };
   for (const ConnectionSpec& conn : connections) {
     const int node = static_cast<int>(node_ports_.size());
     node_ports_.emplace_back();
+    node_ports_.back().reserve(conn.ports.size());
     Domain domain{};
     for (size_t k = 0; k < conn.ports.size(); ++k) {
       const PortRef& ref = conn.ports[k];
       ComponentBase& c = *instances_[ref.instance].component;
       const Domain d = c.declaration().ports[ref.port].domain;
-      const std::string where = conn.path + "[" + std::to_string(k) + "]";
-      if (port_node_[ref.instance][ref.port] >= 0) {
-        throw InputError(where + ": port " + PortName(c, ref.port) + " is already connected at " +
-                         connected_at[ref.instance][ref.port] +
-                         "; list all ports of one node in a single connection");
+      const auto where = [&] { return conn.path + "[" + std::to_string(k) + "]"; };
+      if (PortNode(ref.instance, ref.port) >= 0) {
+        throw InputError(where() + ": port " + PortName(c, ref.port) + " is already connected at " +
+                         connected_at(ref) + "; list all ports of one node in a single connection");
       }
       const auto signalish = [](Domain x) { return !IsPhysical(x); };
       if (k == 0) {
         domain = d;
       } else if (signalish(d) != signalish(domain) || (IsPhysical(d) && d != domain)) {
         const PortRef& first = conn.ports[0];
-        throw InputError(where + ": cannot connect " + PortName(c, ref.port) + " (" + DomainName(d) + ") to " +
+        throw InputError(where() + ": cannot connect " + PortName(c, ref.port) + " (" + DomainName(d) + ") to " +
                          PortName(*instances_[first.instance].component, first.port) + " (" +
                          DomainName(domain) + ")");
       }
-      port_node_[ref.instance][ref.port] = node;
-      connected_at[ref.instance][ref.port] = where;
+      PortNode(ref.instance, ref.port) = node;
       c.SetConnected(ref.port, true);
       node_ports_[node].push_back(ref);
     }
@@ -152,14 +162,14 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
   for (int i = 0; i < n_inst; ++i) {
     ComponentBase& c = *instances_[i].component;
     for (int p = 0; p < c.num_ports(); ++p) {
-      if (port_node_[i][p] >= 0) continue;
+      if (PortNode(i, p) >= 0) continue;
       const PortDecl& decl = c.declaration().ports[p];
       if (decl.domain == Domain::kSignalIn) {
         if (decl.optional) continue;  // the component falls back to its parameter
         throw InputError(instances_[i].path + ": signal input '" + decl.name +
                          "' is not connected (connect it to a signal output)");
       }
-      port_node_[i][p] = static_cast<int>(node_ports_.size());
+      PortNode(i, p) = static_cast<int>(node_ports_.size());
       node_ports_.push_back({PortRef{i, p}});
     }
     c.CheckAlternatives();  // an alternative that is a signal input: now known
@@ -175,32 +185,27 @@ void Network::NameNodes() {
     const PortRef& first = node_ports_[node][0];
     const ComponentBase& c0 = *instances_[first.instance].component;
     const Domain d = c0.declaration().ports[first.port].domain;
-    std::string owners;
     for (const PortRef& r : node_ports_[node]) {
-      owners += (owners.empty() ? "" : ", ") + PortName(*instances_[r.instance].component, r.port);
       if (instances_[r.instance].component->declaration().ports[r.port].domain == Domain::kSignalOut) {
         if (signal_producer[node] >= 0) {
-          throw InputError("connections: signal node (" + owners + ") has more than one output driving it");
+          throw InputError("connections: signal node (" + NodePorts(node) + ") has more than one output driving it");
         }
         signal_producer[node] = static_cast<int>(&r - node_ports_[node].data());
       }
     }
     if (!IsPhysical(d) && signal_producer[node] < 0) {
-      throw InputError("connections: signal node (" + owners + ") has no output driving it");
+      throw InputError("connections: signal node (" + NodePorts(node) + ") has no output driving it");
     }
     const PortRef& named = IsPhysical(d) ? first : node_ports_[node][signal_producer[node]];
     const ComponentBase& cn = *instances_[named.instance].component;
     const Domain dn = cn.declaration().ports[named.port].domain;
     var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
-    var_owners_.push_back("node " + owners);
     var_units_.push_back(IsPhysical(dn) ? AcrossUnit(dn) : "");
     const double out_nominal = IsPhysical(dn) ? std::nan("") : cn.OutputNominal(named.port);
     const bool given = std::isfinite(out_nominal) && out_nominal > 0.0;
     nominal_.push_back(given ? out_nominal : AcrossNominal(dn));
     signal_nominal_given_.push_back(given);
     if (!IsPhysical(dn)) signal_nodes_.push_back(node);
-    eq_names_.push_back(IsPhysical(dn) ? "sum of " + std::string(ThroughName(dn)) + " at node (" + owners + ")"
-                                       : "output equation of " + PortName(cn, named.port));
   }
 
 }
@@ -209,37 +214,38 @@ void Network::NameNodes() {
 void Network::MapLocals() {
   const int n_inst = num_instances();
   maps_.resize(n_inst);
+  size_t slots = 0;
+  for (int i = 0; i < n_inst; ++i) slots += instances_[i].component->num_locals();
+  var_store_.resize(slots);
+  row_store_.resize(slots);
+  weight_store_.resize(slots);
+  size_t at = 0;
   for (int i = 0; i < n_inst; ++i) {
     ComponentBase& c = *instances_[i].component;
     LocalMap& m = maps_[i];
-    const int np = c.num_ports();
+    const int np = c.num_ports(), nl = c.num_locals();
+    m.var = {var_store_.data() + at, nl};
+    m.row = {row_store_.data() + at, nl};
+    m.weight = {weight_store_.data() + at, nl};
+    at += nl;
     for (int p = 0; p < np; ++p) {
-      const int node = port_node_[i][p];
-      m.var.push_back(node);
+      const int node = PortNode(i, p);
       const Domain d = c.declaration().ports[p].domain;
-      if (IsPhysical(d)) {
-        m.row.push_back(node);
-        m.weight.push_back(instances_[i].count);
-      } else if (d == Domain::kSignalOut) {
-        m.row.push_back(node);
-        m.weight.push_back(1.0);
-      } else {
-        m.row.push_back(-1);
-        m.weight.push_back(0.0);
-      }
+      m.var[p] = node;
+      m.row[p] = IsPhysical(d) || d == Domain::kSignalOut ? node : -1;
+      m.weight[p] = IsPhysical(d) ? instances_[i].count : d == Domain::kSignalOut ? 1.0 : 0.0;
     }
-    for (const VarDecl& v : c.vars()) {
+    for (int k = np; k < nl; ++k) {
+      const VarDecl& v = c.vars()[k - np];
       const int j = static_cast<int>(var_names_.size());
-      m.var.push_back(j);
-      m.row.push_back(j);
-      m.weight.push_back(1.0);
+      m.var[k] = m.row[k] = j;
+      m.weight[k] = 1.0;
       var_names_.push_back(c.name() + "." + v.name);
-      var_owners_.push_back("component " + c.name());
+      var_instance_.push_back(i);
       var_units_.push_back(v.unit == "1" ? "1" : v.unit);
       nominal_.push_back(v.nominal);
-      eq_names_.push_back(c.name() + ": equation of " + v.name);
     }
-    max_locals_ = std::max(max_locals_, c.num_locals());
+    max_locals_ = std::max(max_locals_, nl);
   }
   ly_.resize(max_locals_);
   lyp_.resize(max_locals_);
@@ -248,17 +254,21 @@ void Network::MapLocals() {
   jf_.resize(max_locals_);
 }
 
-
 void Network::BuildPattern() {
   const int n = size();
-  std::vector<std::set<int>> cols(n);  // column -> rows
+  std::vector<std::vector<int>> cols(n);  // column -> rows (sorted and made unique below)
+  size_t entries = 0;
+  for (int i = 0; i < num_instances(); ++i) entries += maps_[i].var.size() * maps_[i].var.size();
+  pos_store_.assign(entries, kNoEntry);
+  size_t at = 0;
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     LocalMap& m = maps_[i];
     const Pattern pattern = c.LocalPattern();
     const int nl = c.num_locals();
     m.weak.clear();
-    m.pos.assign(static_cast<size_t>(nl) * nl, kNoEntry);
+    m.pos = {pos_store_.data() + at, nl * nl};
+    at += static_cast<size_t>(nl) * nl;
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
         if (pattern.IsWeak(r, k)) m.weak.push_back(r * nl + k);
@@ -267,7 +277,7 @@ void Network::BuildPattern() {
           m.pos[r * nl + k] = kOutsidePattern;
           continue;
         }
-        cols[m.var[k]].insert(m.row[r]);
+        cols[m.var[k]].push_back(m.row[r]);
         m.pos[r * nl + k] = kInPattern;
       }
     }
@@ -275,6 +285,8 @@ void Network::BuildPattern() {
   col_ptr_.assign(n + 1, 0);
   row_index_.clear();
   for (int j = 0; j < n; ++j) {
+    std::sort(cols[j].begin(), cols[j].end());
+    cols[j].erase(std::unique(cols[j].begin(), cols[j].end()), cols[j].end());
     row_index_.insert(row_index_.end(), cols[j].begin(), cols[j].end());
     col_ptr_[j + 1] = static_cast<Index>(row_index_.size());
   }
@@ -348,6 +360,7 @@ void Network::Residual(double t, const double* y, const double* yp, double* f, c
   for (int r = 0; r < n; ++r) f[r] = 0.0;
   for (int i = 0; i < num_instances(); ++i) {
     const LocalMap& m = maps_[i];
+    Prefetch(i + kPrefetchAhead);
     Gather(i, y, yp);
     instances_[i].component->EvalResidual(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), lf_.data());
     const int nl = static_cast<int>(m.var.size());
@@ -365,6 +378,7 @@ void Network::Jacobian(double t, const double* y, const double* yp, double alpha
     const LocalMap& m = maps_[i];
     const ComponentBase& c = *instances_[i].component;
     const int nl = c.num_locals();
+    Prefetch(i + kPrefetchAhead);
     Gather(i, y, yp);
     for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
       c.EvalJets(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), alpha, beta, col0, jwork_.data(), jf_.data());
@@ -396,7 +410,6 @@ void Network::ProbeStructure() {
       nominal_[j] = std::max(1.0, std::abs(y[j]));
     }
   }
-  std::vector<std::set<int>> pattern(n);  // column -> rows
   std::vector<char> has_derivative(n, 0);
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -413,7 +426,6 @@ void Network::ProbeStructure() {
       for (int j = 0; j < n; ++j) {
         for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
           if (vals[k] != 0.0 && std::isfinite(vals[k])) {
-            pattern[j].insert(static_cast<int>(row_index_[k]));
             (pass == 0 ? nz_y : nz_yp)[k] = 1;
             if (pass == 1) has_derivative[j] = 1;
           }
@@ -426,23 +438,23 @@ void Network::ProbeStructure() {
   struct_cols_.assign(n, {});
   row_has_derivative_.assign(n, 0);
   for (int j = 0; j < n; ++j) {
-    struct_cols_[j].assign(pattern[j].begin(), pattern[j].end());
-    for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
+    for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {  // rows in order, as the CSC pattern's
+      if (nz_y[k] || nz_yp[k]) struct_cols_[j].push_back(static_cast<int>(row_index_[k]));
       if (nz_yp[k]) row_has_derivative_[row_index_[k]] = 1;
     }
   }
 
-  CheckStructuralRank(pattern);
+  CheckStructuralRank(struct_cols_);
   CheckIndexAndTerminations(nz_y, nz_yp);
 }
 
 // Every node determined by some equation, and the sampled pattern structurally
 // nonsingular; else an InputError naming the variables and equations left over.
-void Network::CheckStructuralRank(const std::vector<std::set<int>>& pattern) const {
+void Network::CheckStructuralRank(const std::vector<std::vector<int>>& pattern) const {
   const int n = size();
   for (int j = 0; j < num_nodes_; ++j) {
     if (pattern[j].empty()) {
-      throw InputError("floating " + var_owners_[j] + ": no equation determines " + var_names_[j] +
+      throw InputError("floating " + variable_owners(j) + ": no equation determines " + var_names_[j] +
                        "; connect it to a component that sets it (a source, a tank, a volume, a fixed flange)");
     }
   }
@@ -463,11 +475,11 @@ void Network::CheckStructuralRank(const std::vector<std::set<int>>& pattern) con
       if (match[r] >= 0 && match[r] < n) {
         col_matched[match[r]] = 1;
       } else if (shown_rows++ < 8) {
-        rows << "\n    " << eq_names_[r];
+        rows << "\n    " << equation_name(r);
       }
     }
     for (int j = 0; j < n; ++j) {
-      if (!col_matched[j] && shown_cols++ < 8) cols << "\n    " << var_names_[j] << "  (" << var_owners_[j] << ")";
+      if (!col_matched[j] && shown_cols++ < 8) cols << "\n    " << var_names_[j] << "  (" << variable_owners(j) << ")";
     }
     throw InputError("structurally singular netlist: " + std::to_string(n) + " equations and unknowns, structural rank " +
                      std::to_string(rank) + ".\n  variables no equation determines:" + cols.str() +
@@ -525,7 +537,7 @@ void Network::MarkSuspectNodes(const std::vector<char>& singular) {
     }
     const int i = internal_owner[j];
     for (int p = 0; i >= 0 && p < instances_[i].component->num_ports(); ++p) {
-      if (port_node_[i][p] >= 0) suspect_[port_node_[i][p]] = 1;
+      if (maps_[i].var[p] >= 0) suspect_[maps_[i].var[p]] = 1;
     }
   }
 }
@@ -557,14 +569,20 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
   const int n = size();
   std::vector<double> y(y_in, y_in + n), yp(n, 0.0);
   // Per instance: the rows of its port slots (through) against every local, and
-  // every row against its port slots (does an equation of its own read the across?).
-  std::vector<std::vector<double>> jy(num_instances()), jyp(num_instances()), jcol(num_instances());
+  // every row against its port slots (does an equation of its own read the across?),
+  // np nl values each from the instance's offset in the flat arrays.
+  std::vector<size_t> at(num_instances() + 1, 0);
+  for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    at[i + 1] = at[i] + static_cast<size_t>(c.num_ports()) * c.num_locals();
+  }
+  std::vector<double> jy_all(at.back(), 0.0), jyp_all(at.back(), 0.0), jcol_all(at.back(), 0.0);
+  const auto jy = [&](int i) { return jy_all.data() + at[i]; };
+  const auto jyp = [&](int i) { return jyp_all.data() + at[i]; };
+  const auto jcol = [&](int i) { return jcol_all.data() + at[i]; };
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     const int nl = c.num_locals(), np = c.num_ports();
-    jy[i].assign(static_cast<size_t>(np) * nl, 0.0);
-    jyp[i].assign(static_cast<size_t>(np) * nl, 0.0);
-    jcol[i].assign(static_cast<size_t>(nl) * np, 0.0);
     Gather(i, y.data(), yp.data());
     for (int pass = 0; pass < 2; ++pass) {
       for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
@@ -574,8 +592,8 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
           for (int r = 0; r < nl; ++r) {
             double v = jf_[r].d[k - col0];
             if (!std::isfinite(v)) v = 0.0;
-            if (r < np) (pass == 0 ? jy[i] : jyp[i])[static_cast<size_t>(r) * nl + k] = v;
-            if (pass == 0 && k < np) jcol[i][static_cast<size_t>(r) * np + k] = v;
+            if (r < np) (pass == 0 ? jy(i) : jyp(i))[static_cast<size_t>(r) * nl + k] = v;
+            if (pass == 0 && k < np) jcol(i)[static_cast<size_t>(r) * np + k] = v;
           }
         }
       }
@@ -584,7 +602,7 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     for (int p = 0; p < c.num_ports(); ++p) {
-      const int node = port_node_[i][p];
+      const int node = maps_[i].var[p];
       if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
       Termination t;
       t.index_problem = suspect_[node] != 0;
@@ -600,13 +618,13 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
         const size_t row = static_cast<size_t>(other.port) * nl;
         for (int k = 0; k < nl; ++k) {
           if (m.var[k] == node) {
-            g += w * jy[other.instance][row + k];
-            t.capacitance += w * jyp[other.instance][row + k];
-            for (int r = np; r < nl && k < np; ++r) reads_across |= jcol[other.instance][static_cast<size_t>(r) * np + k] != 0.0;
+            g += w * jy(other.instance)[row + k];
+            t.capacitance += w * jyp(other.instance)[row + k];
+            for (int r = np; r < nl && k < np; ++r) reads_across |= jcol(other.instance)[static_cast<size_t>(r) * np + k] != 0.0;
           }
           // An algebraic internal variable in the through slot (a source's flow), not a state.
           if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !Weak(other.instance, other.port, k)) {
-            through_from_internal |= jy[other.instance][row + k] != 0.0;
+            through_from_internal |= jy(other.instance)[row + k] != 0.0;
           }
         }
         t.across_imposed |= reads_across && through_from_internal;
@@ -640,7 +658,7 @@ std::string Network::IndexTwoAdvice(const std::vector<char>& suspect, const std:
     const Domain d = instances_[first.instance].component->declaration().ports[first.port].domain;
     if (!suspect[node] || !driven[node] || !IsPhysical(d)) continue;
     ++listed;
-    msg << "\n  node " << var_names_[node] << " (" << var_owners_[node] << ")";
+    msg << "\n  node " << var_names_[node] << " (" << variable_owners(node) << ")";
     if (d == Domain::kHydraulic) {
       msg << ": a pressure source driven by a signal imposes p on a capacitance (a volume, chamber or "
              "accumulator), whose flow V/beta dp/dt then follows the source's derivative. Put a restriction "
@@ -686,10 +704,33 @@ std::vector<double> Network::Breakpoints(double t0, double t1) const {
 }
 
 int Network::FindInstance(const std::string& name) const {
-  for (int i = 0; i < num_instances(); ++i) {
-    if (instances_[i].component->name() == name) return i;
+  const auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
+                                   [&](int i, const std::string& n) { return instances_[i].component->name() < n; });
+  return it != by_name_.end() && instances_[*it].component->name() == name ? *it : -1;
+}
+
+std::string Network::NodePorts(int node) const {
+  std::string ports;
+  for (const PortRef& r : node_ports_[node]) {
+    ports += (ports.empty() ? "" : ", ") + PortName(*instances_[r.instance].component, r.port);
   }
-  return -1;
+  return ports;
+}
+
+std::string Network::variable_owners(int j) const {
+  if (j < num_nodes_) return "node " + NodePorts(j);
+  return "component " + instances_[var_instance_[j - num_nodes_]].component->name();
+}
+
+std::string Network::equation_name(int row) const {
+  if (row < num_nodes_) {
+    const PortRef& first = node_ports_[row][0];
+    const Domain d = instances_[first.instance].component->declaration().ports[first.port].domain;
+    if (!IsPhysical(d)) return "output equation of " + var_names_[row];
+    return "sum of " + std::string(ThroughName(d)) + " at node (" + NodePorts(row) + ")";
+  }
+  const std::string& owner = instances_[var_instance_[row - num_nodes_]].component->name();
+  return owner + ": equation of " + var_names_[row].substr(owner.size() + 1);
 }
 
 Network::Probe Network::FindProbe(const std::string& name, bool derivative) const {

@@ -42,9 +42,10 @@ class Network {
 
   int size() const { return static_cast<int>(var_names_.size()); }
   const std::vector<std::string>& variable_names() const { return var_names_; }
-  const std::vector<std::string>& equation_names() const { return eq_names_; }
+  /// "sum of q at node (r.b, v.a)", "valve: equation of x" (for messages; made when asked).
+  std::string equation_name(int row) const;
   /// Components a variable belongs to (one for an internal variable, all on a node).
-  const std::string& variable_owners(int j) const { return var_owners_[j]; }
+  std::string variable_owners(int j) const;
   const std::vector<double>& nominal() const { return nominal_; }
   /// 1 where y' appears in some equation (differential), 0 for algebraic.
   const std::vector<double>& differential() const { return differential_; }
@@ -121,19 +122,41 @@ class Network {
   int LocalVariable(int instance, int local) const { return maps_[instance].var[local]; }
 
  private:
-  struct LocalMap {
-    std::vector<int> var;        // local slot -> global variable (-1: none)
-    std::vector<int> row;        // local equation slot -> global row (-1: none)
-    std::vector<double> weight;  // count for physical through slots
-    std::vector<Index> pos;      // row-major local (r, c) -> CSC value index (or one of the codes below)
-    std::vector<int> weak;       // row-major codes r nl + c of the weak entries (Pattern::Weak)
+  /// A run of one of the network's flat arrays (the instances' slots side by side: one
+  /// sweep of memory per residual, no allocation per instance).
+  template <typename T>
+  struct Slice {
+    T* data = nullptr;
+    int count = 0;
+    size_t size() const { return static_cast<size_t>(count); }
+    T& operator[](size_t k) const { return data[k]; }
+    T* begin() const { return data; }
+    T* end() const { return data + count; }
   };
+  struct LocalMap {
+    Slice<int> var;        // local slot -> global variable (-1: none)
+    Slice<int> row;        // local equation slot -> global row (-1: none)
+    Slice<double> weight;  // count for physical through slots
+    Slice<Index> pos;      // row-major local (r, c) -> CSC value index (or one of the codes below)
+    std::vector<int> weak;  // row-major codes r nl + c of the weak entries (Pattern::Weak)
+  };
+  std::vector<int> var_store_, row_store_;  // LocalMap::var and ::row of all instances
+  std::vector<double> weight_store_;
+  std::vector<Index> pos_store_;
   static constexpr Index kNoEntry = -1;         // no global row or column, or a zero weight
   static constexpr Index kOutsidePattern = -2;  // the component declares no dependence
   static constexpr Index kInPattern = -3;       // (while building) in the pattern, position not yet known
   bool Weak(int i, int r, int k) const;
   void CheckDeclaredPatterns(const double* y, const double* yp) const;
   void Gather(int i, const double* y, const double* yp) const;
+  // The component objects lie apart on the heap, and loading one is most of an instance's
+  // cost in a large network's residual: fetch the object's first lines a few instances ahead.
+  static constexpr int kPrefetchAhead = 4;
+  void Prefetch(int i) const {
+    if (i >= num_instances()) return;
+    const char* object = reinterpret_cast<const char*>(instances_[i].component.get());
+    for (int line = 0; line < 4; ++line) __builtin_prefetch(object + 64 * line);
+  }
   const double* ModesOf(int i, const Discrete* d) const {
     return d != nullptr && !d->modes.empty() ? d->modes.data() + mode_offset_[i] : nullptr;
   }
@@ -145,7 +168,7 @@ class Network {
   void ProbeStructure();
   void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
   void MarkSuspectNodes(const std::vector<char>& singular);
-  void CheckStructuralRank(const std::vector<std::set<int>>& pattern) const;
+  void CheckStructuralRank(const std::vector<std::vector<int>>& pattern) const;
   void CheckTerminations();
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
   void ForEachTermination(const double* y, std::vector<char>* driven,
@@ -153,7 +176,10 @@ class Network {
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
-  std::vector<std::string> var_names_, eq_names_, var_owners_, var_units_;
+  std::string NodePorts(int node) const;  // "r.b, v.a"
+  std::vector<std::string> var_names_, var_units_;
+  std::vector<int> var_instance_;          // internal variable j -> its instance (j - num_nodes_)
+  std::vector<int> by_name_;               // instance indices sorted by name (FindInstance)
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
   std::vector<int> signal_nodes_;
@@ -161,7 +187,8 @@ class Network {
   std::vector<char> row_has_derivative_;
   std::vector<Index> col_ptr_, row_index_;
   std::vector<std::vector<PortRef>> node_ports_;  // node -> its ports
-  std::vector<std::vector<int>> port_node_;       // instance, port -> node
+  std::vector<int> port_node_, port_begin_;       // while building: port p of instance i -> node
+  int& PortNode(int i, int p) { return port_node_[port_begin_[i] + p]; }
   int num_nodes_ = 0;
   int max_locals_ = 0;
   // Scratch for the hot path, sized once.

@@ -147,7 +147,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
     msg << "\n  largest scaled residuals:";
     std::string advice;
     for (int k = 0; k < std::min(n, 5); ++k) {
-      msg << "\n    " << net.equation_names()[order[k]] << " = " << f[order[k]];
+      msg << "\n    " << net.equation_name(order[k]) << " = " << f[order[k]];
       for (const std::string& p : net.StartValueParameters(order[k])) {
         if (advice.find(p) == std::string::npos) advice += (advice.empty() ? "" : ", ") + p;
       }

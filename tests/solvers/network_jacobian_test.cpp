@@ -46,7 +46,11 @@ struct Point {
 
 /// Row and column names for the messages; the reduced DAE has no row names.
 std::vector<std::string> ColumnNames(const core::Network& net) { return net.variable_names(); }
-std::vector<std::string> RowNames(const core::Network& net) { return net.equation_names(); }
+std::vector<std::string> RowNames(const core::Network& net) {
+  std::vector<std::string> names;
+  for (int r = 0; r < net.size(); ++r) names.push_back(net.equation_name(r));
+  return names;
+}
 std::vector<std::string> ColumnNames(const core::ReducedDae& dae) {
   std::vector<std::string> names;
   for (int j : dae.variables()) names.push_back(dae.network().variable_names()[j]);
