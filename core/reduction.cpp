@@ -10,8 +10,16 @@ constexpr int kDanglingSweeps = 8;  // SolveDangling: sweeps at most
 }  // namespace
 
 ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>& y_start, bool enabled)
-    : net_(net), constant_value_(net.size(), std::nan("")) {
+    : net_(net) {
   const int n = net.size();
+  if (!enabled) {  // the network as it is: no copies of its pattern, nominal values or vectors
+    vars_.resize(n);
+    for (int j = 0; j < n; ++j) vars_[j] = j;
+    rows_ = vars_;
+    identity_ = true;
+    return;
+  }
+  constant_value_.assign(n, std::nan(""));
   y_.assign(n, 0.0);
   yp_.assign(n, 0.0);
   f_.assign(n, 0.0);
@@ -148,6 +156,7 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
 }
 
 void ReducedDae::Reduce(const double* y_full, double* yr) const {
+  if (identity_) return void(std::copy(y_full, y_full + vars_.size(), yr));
   for (size_t c = 0; c < vars_.size(); ++c) yr[c] = y_full[vars_[c]];
 }
 
@@ -204,6 +213,11 @@ void ReducedDae::SolveDangling(double t, double* y, const double* yp, const Disc
 
 void ReducedDae::Expand(double t, const double* yr, const double* ypr, double* y, double* yp,
                         const Discrete* d) const {
+  if (identity_) {
+    std::copy(yr, yr + vars_.size(), y);
+    std::copy(ypr, ypr + vars_.size(), yp);
+    return;
+  }
   Scatter(yr, ypr);
   std::copy(y_.begin(), y_.end(), y);
   std::copy(yp_.begin(), yp_.end(), yp);

@@ -28,11 +28,11 @@ class ReducedDae {
   const Network& network() const { return net_; }
   /// Reduced index -> full variable index.
   const std::vector<int>& variables() const { return vars_; }
-  const std::vector<double>& nominal() const { return nominal_; }
-  const std::vector<double>& differential() const { return differential_; }
-  const std::vector<Index>& col_ptr() const { return col_ptr_; }
-  const std::vector<Index>& row_index() const { return row_index_; }
-  Index nnz() const { return static_cast<Index>(row_index_.size()); }
+  const std::vector<double>& nominal() const { return identity_ ? net_.nominal() : nominal_; }
+  const std::vector<double>& differential() const { return identity_ ? net_.differential() : differential_; }
+  const std::vector<Index>& col_ptr() const { return identity_ ? net_.col_ptr() : col_ptr_; }
+  const std::vector<Index>& row_index() const { return identity_ ? net_.row_index() : row_index_; }
+  Index nnz() const { return static_cast<Index>(row_index().size()); }
   int num_constants() const { return num_constants_; }
   int num_dangling() const { return static_cast<int>(dangling_.size()); }
   /// The unknowns the reduction settled, "name (constant)" or "name (dangling)".

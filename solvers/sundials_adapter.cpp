@@ -8,6 +8,10 @@
 
 namespace hydromech::solvers {
 
+namespace {
+constexpr double kKluInitialMemory = 1.2;  // times nnz(A), for each of L and U (KLU's default: 10)
+}  // namespace
+
 SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) { Allocate(net.size(), net.nnz()); }
 
 SundialsWorkspace::SundialsWorkspace(const core::ReducedDae& dae) : net_(dae.network()), dae_(&dae) {
@@ -22,6 +26,11 @@ void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   if (template_ == nullptr || matrix_ == nullptr || klu_ == nullptr) {
     throw core::SolverError("cannot allocate the sparse matrix and KLU solver");
   }
+  // With SUNDIALS' COLAMD ordering KLU reserves initmem (10) nnz(A) + n entries for each of
+  // L and U before the first factorisation: 1 KB per unknown on a network's sparse pattern,
+  // mostly never used. It grows the arrays when a factorisation needs more (the factors do
+  // not change), so start from about what a network's pattern fills.
+  SUNLinSol_KLUGetCommon(klu_)->initmem = kKluInitialMemory;
 }
 
 SundialsWorkspace::~SundialsWorkspace() {
