@@ -35,6 +35,25 @@ find_library(SUNDIALS_SUNLINSOLKLU NAMES sundials_sunlinsolklu REQUIRED)
 find_library(SUNDIALS_SUNMATRIXSPARSE NAMES sundials_sunmatrixsparse REQUIRED)
 find_library(SUNDIALS_GENERIC NAMES sundials_generic)
 find_package(nlohmann_json 3.10 REQUIRED)
+# gperftools' tcmalloc for the programs (libgoogle-perftools-dev): loading a large netlist
+# allocates and frees millions of small blocks (the parsed document, names, the instances),
+# where glibc's allocator spends a third of the load in its bins; with tcmalloc the
+# 1e5-node chain loads and runs 15-25 % faster (docs/performance.md). Not under the
+# sanitizers, which bring their own allocator; never in the Python module.
+set(HYDROMECH_TCMALLOC_DEFAULT ON)
+if(HYDROMECH_FUZZ OR CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(HYDROMECH_TCMALLOC_DEFAULT OFF)
+endif()
+option(HYDROMECH_TCMALLOC "Link the programs with tcmalloc_minimal" ${HYDROMECH_TCMALLOC_DEFAULT})
+if(HYDROMECH_TCMALLOC)
+  find_library(TCMALLOC_MINIMAL_LIBRARY tcmalloc_minimal REQUIRED)
+endif()
+# The allocator of a program target (the CLI and the scale benchmark).
+function(hydromech_use_tcmalloc target)
+  if(HYDROMECH_TCMALLOC)
+    target_link_libraries(${target} PRIVATE ${TCMALLOC_MINIMAL_LIBRARY})
+  endif()
+endfunction()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(hydromech_core STATIC
@@ -94,6 +113,7 @@ endif()
 file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
 add_executable(hydromech ${HYDROMECH_CLI_SOURCES})
 target_link_libraries(hydromech PRIVATE hydromech_solvers hydromech_netlists hydromech_components)
+hydromech_use_tcmalloc(hydromech)
 
 # Install and relocation (docs/python.md, "Install"): the binary, the Python module, the
 # netlists and the docs under a prefix; the binary finds the subcircuit library from its own

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libsundials-dev libsuitesparse-dev libeigen3-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev gnuplot-nox libhdf5-dev libmatio-dev pybind11-dev python3-dev
-          python3-numpy python3-h5py python3-jsonschema libopenmpi-dev openmpi-bin libceres-dev
+          python3-numpy python3-h5py python3-jsonschema libopenmpi-dev openmpi-bin libceres-dev libgoogle-perftools-dev
           openssh-client)  # mpirun looks for an rsh agent even on one machine
 missing=()
 for p in "${packages[@]}"; do
