@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/ad.hpp"
@@ -287,6 +288,8 @@ class ComponentBase {
 
   const Declaration& declaration() const { return *decl_; }
   const std::string& name() const { return name_; }
+  /// The instance's JSON path ("components.valve"), for messages.
+  const std::string& path() const { return path_; }
   int num_ports() const { return static_cast<int>(decl_->ports.size()); }
   int num_vars() const { return static_cast<int>(vars_.size()); }
   int num_locals() const { return num_ports() + num_vars(); }
@@ -368,6 +371,9 @@ class ComponentBase {
   /// Judges a physical port's termination (what the network found at its node):
   /// set `error` to reject the netlist (InputError) or `warning` to print one.
   /// Default: any termination is fine.
+  /// Whether the component overrides CheckTermination (known at compile time, Component<>):
+  /// the network works out the terminations of these components' ports only.
+  virtual bool JudgesTerminations() const = 0;
   virtual void CheckTermination(int port, const Termination& t, std::string& error, std::string& warning) const {
     (void)port;
     (void)t;
@@ -399,6 +405,11 @@ template <typename Derived>
 class Component : public ComponentBase {
  public:
   explicit Component(const Parameters& params) : ComponentBase(Derived::kDeclaration, params) {}
+
+  bool JudgesTerminations() const final {
+    // Derived's own CheckTermination has Derived in its type; the inherited one, ComponentBase.
+    return !std::is_same_v<decltype(&Derived::CheckTermination), decltype(&ComponentBase::CheckTermination)>;
+  }
 
   void EvalResidual(double t, bool left, const double* modes, const double* y, const double* yp, double* f,
                     double* guards = nullptr) const final {

@@ -166,7 +166,7 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
       const PortDecl& decl = c.declaration().ports[p];
       if (decl.domain == Domain::kSignalIn) {
         if (decl.optional) continue;  // the component falls back to its parameter
-        throw InputError(instances_[i].path + ": signal input '" + decl.name +
+        throw InputError(instances_[i].component->path() + ": signal input '" + decl.name +
                          "' is not connected (connect it to a signal output)");
       }
       PortNode(i, p) = static_cast<int>(node_ports_.size());
@@ -222,12 +222,11 @@ void Network::MapLocals() {
   size_t at = 0;
   for (int i = 0; i < n_inst; ++i) {
     ComponentBase& c = *instances_[i].component;
-    LocalMap& m = maps_[i];
     const int np = c.num_ports(), nl = c.num_locals();
-    m.var = {var_store_.data() + at, nl};
-    m.row = {row_store_.data() + at, nl};
-    m.weight = {weight_store_.data() + at, nl};
+    maps_[i].slot = static_cast<int>(at);
+    maps_[i].nl = nl;
     at += nl;
+    const auto m = Edit(i);
     for (int p = 0; p < np; ++p) {
       const int node = PortNode(i, p);
       const Domain d = c.declaration().ports[p].domain;
@@ -256,42 +255,57 @@ void Network::MapLocals() {
 
 void Network::BuildPattern() {
   const int n = size();
-  std::vector<std::vector<int>> cols(n);  // column -> rows (sorted and made unique below)
+  std::vector<std::pair<int, int>> entry;  // (column, row) of each in-pattern local entry
   size_t entries = 0;
-  for (int i = 0; i < num_instances(); ++i) entries += maps_[i].var.size() * maps_[i].var.size();
+  for (const LocalMap& lm : maps_) entries += static_cast<size_t>(lm.nl) * lm.nl;
   pos_store_.assign(entries, kNoEntry);
+  weak_store_.clear();
   size_t at = 0;
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
-    LocalMap& m = maps_[i];
     const Pattern pattern = c.LocalPattern();
     const int nl = c.num_locals();
-    m.weak.clear();
-    m.pos = {pos_store_.data() + at, nl * nl};
+    maps_[i].pos = at;
     at += static_cast<size_t>(nl) * nl;
+    maps_[i].weak = static_cast<int>(weak_store_.size());
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
-        if (pattern.IsWeak(r, k)) m.weak.push_back(r * nl + k);
+        if (pattern.IsWeak(r, k)) weak_store_.push_back(r * nl + k);
+      }
+    }
+    maps_[i].num_weak = static_cast<int>(weak_store_.size()) - maps_[i].weak;
+    const auto m = Edit(i);
+    for (int r = 0; r < nl; ++r) {
+      for (int k = 0; k < nl; ++k) {
         if (m.row[r] < 0 || m.var[k] < 0) continue;
         if (!pattern.May(r, k)) {
           m.pos[r * nl + k] = kOutsidePattern;
           continue;
         }
-        cols[m.var[k]].push_back(m.row[r]);
+        entry.push_back({m.var[k], m.row[r]});
         m.pos[r * nl + k] = kInPattern;
       }
     }
   }
+  // Rows by column (a counting sort), each column's rows sorted and made unique.
+  std::vector<size_t> start(n + 1, 0);
+  for (const auto& [j, r] : entry) ++start[j + 1];
+  for (int j = 0; j < n; ++j) start[j + 1] += start[j];
+  std::vector<int> rows(entry.size());
+  std::vector<size_t> fill(start.begin(), start.end() - 1);
+  for (const auto& [j, r] : entry) rows[fill[j]++] = r;
+  entry = {};
   col_ptr_.assign(n + 1, 0);
   row_index_.clear();
   for (int j = 0; j < n; ++j) {
-    std::sort(cols[j].begin(), cols[j].end());
-    cols[j].erase(std::unique(cols[j].begin(), cols[j].end()), cols[j].end());
-    row_index_.insert(row_index_.end(), cols[j].begin(), cols[j].end());
+    const auto begin = rows.begin() + static_cast<std::ptrdiff_t>(start[j]);
+    const auto end = rows.begin() + static_cast<std::ptrdiff_t>(start[j + 1]);
+    std::sort(begin, end);
+    row_index_.insert(row_index_.end(), begin, std::unique(begin, end));
     col_ptr_[j + 1] = static_cast<Index>(row_index_.size());
   }
   for (int i = 0; i < num_instances(); ++i) {
-    LocalMap& m = maps_[i];
+    const auto m = Edit(i);
     const int nl = static_cast<int>(m.var.size());
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
@@ -311,7 +325,7 @@ void Network::BuildPattern() {
 }
 
 bool Network::Weak(int i, int r, int k) const {
-  const LocalMap& m = maps_[i];
+  const auto m = View(i);
   const int code = r * static_cast<int>(m.var.size()) + k;
   return std::find(m.weak.begin(), m.weak.end(), code) != m.weak.end();
 }
@@ -322,7 +336,7 @@ bool Network::Weak(int i, int r, int k) const {
 void Network::CheckDeclaredPatterns(const double* y, const double* yp) const {
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     const int nl = c.num_locals();
     if (std::find(m.pos.begin(), m.pos.end(), kOutsidePattern) == m.pos.end()) continue;
     Gather(i, y, yp);
@@ -334,7 +348,7 @@ void Network::CheckDeclaredPatterns(const double* y, const double* yp) const {
           for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
             const double v = jf_[r].d[k - col0];
             if (m.pos[r * nl + k] != kOutsidePattern || v == 0.0 || !std::isfinite(v)) continue;
-            throw InternalError(c.declaration().type + " (" + instances_[i].path + "): equation slot " +
+            throw InternalError(c.declaration().type + " (" + instances_[i].component->path() + "): equation slot " +
                                 LocalName(c, r) + " depends on " + LocalName(c, k) + (pass == 0 ? "" : "'") +
                                 " outside its declared pattern (DeclarePattern)");
           }
@@ -345,7 +359,7 @@ void Network::CheckDeclaredPatterns(const double* y, const double* yp) const {
 }
 
 void Network::Gather(int i, const double* y, const double* yp) const {
-  const LocalMap& m = maps_[i];
+  const auto m = View(i);
   const int nl = static_cast<int>(m.var.size());
   for (int k = 0; k < nl; ++k) {
     const int j = m.var[k];
@@ -359,7 +373,7 @@ void Network::Residual(double t, const double* y, const double* yp, double* f, c
   const bool left = d != nullptr && d->left_limit;
   for (int r = 0; r < n; ++r) f[r] = 0.0;
   for (int i = 0; i < num_instances(); ++i) {
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     Prefetch(i + kPrefetchAhead);
     Gather(i, y, yp);
     instances_[i].component->EvalResidual(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), lf_.data());
@@ -375,7 +389,7 @@ void Network::Jacobian(double t, const double* y, const double* yp, double alpha
   const bool left = d != nullptr && d->left_limit;
   std::fill(values, values + nnz(), 0.0);
   for (int i = 0; i < num_instances(); ++i) {
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     const ComponentBase& c = *instances_[i].component;
     const int nl = c.num_locals();
     Prefetch(i + kPrefetchAhead);
@@ -495,7 +509,7 @@ void Network::CheckIndexAndTerminations(const std::vector<char>& nz_y, const std
   const int n = size();
   std::vector<char> strong(nnz(), 0);
   for (int i = 0; i < num_instances(); ++i) {
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     const int nl = static_cast<int>(m.var.size());
     for (int r = 0; r < nl; ++r) {
       for (int k = 0; k < nl; ++k) {
@@ -526,7 +540,7 @@ void Network::MarkSuspectNodes(const std::vector<char>& singular) {
   const int n = size();
   std::vector<int> internal_owner(n, -1);
   for (int i = 0; i < num_instances(); ++i) {
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     for (size_t k = instances_[i].component->num_ports(); k < m.var.size(); ++k) internal_owner[m.var[k]] = i;
   }
   for (int j = 0; j < n; ++j) {
@@ -537,7 +551,7 @@ void Network::MarkSuspectNodes(const std::vector<char>& singular) {
     }
     const int i = internal_owner[j];
     for (int p = 0; i >= 0 && p < instances_[i].component->num_ports(); ++p) {
-      if (maps_[i].var[p] >= 0) suspect_[maps_[i].var[p]] = 1;
+      if (View(i).var[p] >= 0) suspect_[View(i).var[p]] = 1;
     }
   }
 }
@@ -553,7 +567,7 @@ void Network::CheckTerminations() {
   ForEachTermination(y.data(), &driven, [&](int i, int p, const Termination& t) {
     std::string error, warning;
     instances_[i].component->CheckTermination(p, t, error, warning);
-    if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].path + ": " + error;
+    if (!error.empty()) errors += (errors.empty() ? "" : "\n") + instances_[i].component->path() + ": " + error;
   });
   for (int node = 0; node < num_nodes_ && errors.empty(); ++node) {
     if (suspect_[node] && driven[node]) errors = IndexTwoAdvice(suspect_, driven);
@@ -561,26 +575,45 @@ void Network::CheckTerminations() {
   if (!errors.empty()) throw InputError(errors);
 }
 
-// Each physical port's view of the rest of its node at the state y (y' = 0).
+// Each physical port's view of the rest of its node at the state y (y' = 0), for the ports
+// that need it: those of components that judge their terminations (transmission-line ends)
+// and, when `driven` is asked for, those on structurally index-2 nodes.
 // `driven` (per node, optional): the across variable is imposed by a component driven by
 // a signal (a source varying in time).
 void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
                                  const std::function<void(int, int, const Termination&)>& visit) const {
-  const int n = size();
-  std::vector<double> y(y_in, y_in + n), yp(n, 0.0);
-  // Per instance: the rows of its port slots (through) against every local, and
-  // every row against its port slots (does an equation of its own read the across?),
-  // np nl values each from the instance's offset in the flat arrays.
-  std::vector<size_t> at(num_instances() + 1, 0);
+  std::vector<PortRef> ports;
+  std::vector<char> needed(num_instances(), 0);  // on the node of a visited port
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
-    at[i + 1] = at[i] + static_cast<size_t>(c.num_ports()) * c.num_locals();
+    for (int p = 0; p < c.num_ports(); ++p) {
+      const int node = View(i).var[p];
+      if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
+      if (!c.JudgesTerminations() && !(driven != nullptr && suspect_[node])) continue;
+      ports.push_back({i, p});
+      for (const PortRef& other : node_ports_[node]) needed[other.instance] = 1;
+    }
   }
-  std::vector<double> jy_all(at.back(), 0.0), jyp_all(at.back(), 0.0), jcol_all(at.back(), 0.0);
-  const auto jy = [&](int i) { return jy_all.data() + at[i]; };
-  const auto jyp = [&](int i) { return jyp_all.data() + at[i]; };
-  const auto jcol = [&](int i) { return jcol_all.data() + at[i]; };
+  if (ports.empty()) return;
+  const TerminationBlocks blocks = BlocksOf(y_in, needed);
+  for (const PortRef& port : ports) visit(port.instance, port.port, TerminationAt(port, blocks, driven));
+}
+
+// Per needed instance: the rows of its port slots (through) against every local, and every
+// row against its port slots (does an equation of its own read the across?), np nl values
+// each from the instance's offset in the flat arrays.
+Network::TerminationBlocks Network::BlocksOf(const double* y_in, const std::vector<char>& needed) const {
+  const int n = size();
+  std::vector<double> y(y_in, y_in + n), yp(n, 0.0);
+  TerminationBlocks b;
+  b.at.assign(num_instances() + 1, 0);
   for (int i = 0; i < num_instances(); ++i) {
+    const ComponentBase& c = *instances_[i].component;
+    b.at[i + 1] = b.at[i] + (needed[i] ? static_cast<size_t>(c.num_ports()) * c.num_locals() : 0);
+  }
+  b.jy.assign(b.at.back(), 0.0), b.jyp.assign(b.at.back(), 0.0), b.jcol.assign(b.at.back(), 0.0);
+  for (int i = 0; i < num_instances(); ++i) {
+    if (!needed[i]) continue;
     const ComponentBase& c = *instances_[i].component;
     const int nl = c.num_locals(), np = c.num_ports();
     Gather(i, y.data(), yp.data());
@@ -592,50 +625,52 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
           for (int r = 0; r < nl; ++r) {
             double v = jf_[r].d[k - col0];
             if (!std::isfinite(v)) v = 0.0;
-            if (r < np) (pass == 0 ? jy(i) : jyp(i))[static_cast<size_t>(r) * nl + k] = v;
-            if (pass == 0 && k < np) jcol(i)[static_cast<size_t>(r) * np + k] = v;
+            if (r < np) (pass == 0 ? b.jy : b.jyp)[b.at[i] + static_cast<size_t>(r) * nl + k] = v;
+            if (pass == 0 && k < np) b.jcol[b.at[i] + static_cast<size_t>(r) * np + k] = v;
           }
         }
       }
     }
   }
-  for (int i = 0; i < num_instances(); ++i) {
-    const ComponentBase& c = *instances_[i].component;
-    for (int p = 0; p < c.num_ports(); ++p) {
-      const int node = maps_[i].var[p];
-      if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
-      Termination t;
-      t.index_problem = suspect_[node] != 0;
-      t.blocked = node_ports_[node].size() == 1;
-      double g = 0.0;
-      for (const PortRef& other : node_ports_[node]) {
-        if (other.instance == i && other.port == p) continue;
-        const ComponentBase& o = *instances_[other.instance].component;
-        const LocalMap& m = maps_[other.instance];
-        const int nl = o.num_locals(), np = o.num_ports();
-        const double w = instances_[other.instance].count;
-        bool reads_across = false, through_from_internal = false;
-        const size_t row = static_cast<size_t>(other.port) * nl;
-        for (int k = 0; k < nl; ++k) {
-          if (m.var[k] == node) {
-            g += w * jy(other.instance)[row + k];
-            t.capacitance += w * jyp(other.instance)[row + k];
-            for (int r = np; r < nl && k < np; ++r) reads_across |= jcol(other.instance)[static_cast<size_t>(r) * np + k] != 0.0;
-          }
-          // An algebraic internal variable in the through slot (a source's flow), not a state.
-          if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !Weak(other.instance, other.port, k)) {
-            through_from_internal |= jy(other.instance)[row + k] != 0.0;
-          }
-        }
-        t.across_imposed |= reads_across && through_from_internal;
-        for (int q = 0; driven != nullptr && reads_across && through_from_internal && q < np; ++q) {
-          (*driven)[node] |= o.declaration().ports[q].domain == Domain::kSignalIn && o.Connected(q);
-        }
+  return b;
+}
+
+// What the port (i, p) sees of the rest of its node.
+Termination Network::TerminationAt(const PortRef& port, const TerminationBlocks& b, std::vector<char>* driven) const {
+  const int node = View(port.instance).var[port.port];
+  Termination t;
+  t.index_problem = suspect_[node] != 0;
+  t.blocked = node_ports_[node].size() == 1;
+  double g = 0.0;
+  for (const PortRef& other : node_ports_[node]) {
+    if (other.instance == port.instance && other.port == port.port) continue;
+    const ComponentBase& o = *instances_[other.instance].component;
+    const auto m = View(other.instance);
+    const int nl = o.num_locals(), np = o.num_ports();
+    const double w = instances_[other.instance].count;
+    const double* jy = b.jy.data() + b.at[other.instance];
+    const double* jyp = b.jyp.data() + b.at[other.instance];
+    const double* jcol = b.jcol.data() + b.at[other.instance];
+    bool reads_across = false, through_from_internal = false;
+    const size_t row = static_cast<size_t>(other.port) * nl;
+    for (int k = 0; k < nl; ++k) {
+      if (m.var[k] == node) {
+        g += w * jy[row + k];
+        t.capacitance += w * jyp[row + k];
+        for (int r = np; r < nl && k < np; ++r) reads_across |= jcol[static_cast<size_t>(r) * np + k] != 0.0;
       }
-      t.conductance = std::abs(g);
-      visit(i, p, t);
+      // An algebraic internal variable in the through slot (a source's flow), not a state.
+      if (k >= np && m.var[k] >= 0 && differential_[m.var[k]] == 0.0 && !Weak(other.instance, other.port, k)) {
+        through_from_internal |= jy[row + k] != 0.0;
+      }
+    }
+    t.across_imposed |= reads_across && through_from_internal;
+    for (int q = 0; driven != nullptr && reads_across && through_from_internal && q < np; ++q) {
+      (*driven)[node] |= o.declaration().ports[q].domain == Domain::kSignalIn && o.Connected(q);
     }
   }
+  t.conductance = std::abs(g);
+  return t;
 }
 
 std::vector<std::string> Network::TerminationWarnings(const double* y) const {
@@ -643,7 +678,7 @@ std::vector<std::string> Network::TerminationWarnings(const double* y) const {
   ForEachTermination(y, nullptr, [&](int i, int p, const Termination& t) {
     std::string error, warning;
     instances_[i].component->CheckTermination(p, t, error, warning);
-    if (!warning.empty()) out.push_back(instances_[i].path + ": " + warning);
+    if (!warning.empty()) out.push_back(instances_[i].component->path() + ": " + warning);
   });
   return out;
 }
@@ -677,7 +712,7 @@ void Network::Start(double* y, double* yp) const {
   const int n = size();
   std::vector<double> sy(n, std::nan("")), syp(n, std::nan(""));
   for (int i = 0; i < num_instances(); ++i) {
-    const LocalMap& m = maps_[i];
+    const auto m = View(i);
     const int nl = static_cast<int>(m.var.size());
     std::vector<double> ly(nl, std::nan("")), lyp(nl, std::nan(""));
     instances_[i].component->StartInto(ly.data(), lyp.data());
@@ -768,7 +803,7 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
     const PortDecl& pd = c.declaration().ports[p];
     if (pd.name != rest) continue;
     if (sub.empty() || sub == AcrossName(pd.domain)) {
-      const int j = maps_[i].var[p];
+      const int j = View(i).var[p];
       if (j < 0) throw InputError("output '" + name + "': input port is not connected");
       return Probe{derivative ? Probe::kDerivative : Probe::kVariable, j, p};
     }
@@ -782,7 +817,7 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
   }
   for (int k = 0; k < c.num_vars(); ++k) {
     if (c.vars()[k].name == rest && sub.empty()) {
-      return Probe{derivative ? Probe::kDerivative : Probe::kVariable, maps_[i].var[c.num_ports() + k], -1};
+      return Probe{derivative ? Probe::kDerivative : Probe::kVariable, View(i).var[c.num_ports() + k], -1};
     }
   }
   std::string known;
@@ -835,7 +870,7 @@ std::vector<Network::ProbeEntry> Network::ListProbes() const {
     const ComponentBase& c = *instances_[i].component;
     for (int p = 0; p < c.num_ports(); ++p) {
       const PortDecl& pd = c.declaration().ports[p];
-      const int j = maps_[i].var[p];
+      const int j = View(i).var[p];
       if (j < 0) continue;  // an unconnected optional input
       const std::string port = c.name() + "." + pd.name;
       if (!IsPhysical(pd.domain)) {
@@ -850,7 +885,7 @@ std::vector<Network::ProbeEntry> Network::ListProbes() const {
     }
     for (int k = 0; k < c.num_vars(); ++k) {
       const VarDecl& v = c.vars()[k];
-      const int j = maps_[i].var[c.num_ports() + k];
+      const int j = View(i).var[c.num_ports() + k];
       out.push_back({c.name() + "." + v.name, var_units_[j], "internal", v.doc});
       derivative(j, c.name() + "." + v.name, v.doc);
     }
@@ -916,7 +951,7 @@ std::vector<std::string> Network::StartValueParameters(int row) const {
   for (const PortRef& ref : node_ports_[row]) {
     for (const ParamDecl& p : instances_[ref.instance].component->declaration().params) {
       const bool start = p.name == "p0" || p.name == "s0" || p.name == "phi0";
-      if (start && p.unit == unit) out.push_back(instances_[ref.instance].path + ".params." + p.name);
+      if (start && p.unit == unit) out.push_back(instances_[ref.instance].component->path() + ".params." + p.name);
     }
   }
   return out;

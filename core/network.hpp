@@ -9,6 +9,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/component.hpp"
@@ -26,9 +27,8 @@ struct ConnectionSpec {
 };
 
 struct InstanceSpec {
-  std::unique_ptr<ComponentBase> component;
+  std::unique_ptr<ComponentBase> component;  // its path() ("components.valve") names it in messages
   double count = 1.0;  // multiplicity: through contributions scale by count
-  std::string path;    // "components.valve", for messages
 };
 
 class Network {
@@ -119,7 +119,7 @@ class Network {
   double count(int i) const { return instances_[i].count; }
   int FindInstance(const std::string& name) const;  // -1 if none
   /// Global variable index of a local slot of an instance (-1: unconnected input).
-  int LocalVariable(int instance, int local) const { return maps_[instance].var[local]; }
+  int LocalVariable(int instance, int local) const { return var_store_[maps_[instance].slot + local]; }
 
  private:
   /// A run of one of the network's flat arrays (the instances' slots side by side: one
@@ -133,14 +133,36 @@ class Network {
     T* begin() const { return data; }
     T* end() const { return data + count; }
   };
+  /// Where an instance's slots are in the flat arrays.
   struct LocalMap {
-    Slice<int> var;        // local slot -> global variable (-1: none)
-    Slice<int> row;        // local equation slot -> global row (-1: none)
-    Slice<double> weight;  // count for physical through slots
-    Slice<Index> pos;      // row-major local (r, c) -> CSC value index (or one of the codes below)
-    std::vector<int> weak;  // row-major codes r nl + c of the weak entries (Pattern::Weak)
+    int slot = 0;        // first of its nl locals in var_store_, row_store_, weight_store_
+    int nl = 0;
+    size_t pos = 0;      // first of its nl x nl entries in pos_store_
+    int weak = 0, num_weak = 0;  // its run of weak_store_
   };
-  std::vector<int> var_store_, row_store_;  // LocalMap::var and ::row of all instances
+  /// An instance's slots (kConst: read only).
+  template <bool kConst>
+  struct LocalSlots {
+    template <typename T>
+    using S = Slice<std::conditional_t<kConst, const T, T>>;
+    S<int> var;        // local slot -> global variable (-1: none)
+    S<int> row;        // local equation slot -> global row (-1: none)
+    S<double> weight;  // count for physical through slots
+    S<Index> pos;      // row-major local (r, c) -> CSC value index (or one of the codes below)
+    S<int> weak;       // row-major codes r nl + c of the weak entries (Pattern::Weak)
+  };
+  LocalSlots<true> View(int i) const { return Slots<true>(*this, i); }
+  LocalSlots<false> Edit(int i) { return Slots<false>(*this, i); }
+  template <bool kConst, typename Net>
+  static LocalSlots<kConst> Slots(Net& net, int i) {
+    const LocalMap& m = net.maps_[i];
+    return {{net.var_store_.data() + m.slot, m.nl},
+            {net.row_store_.data() + m.slot, m.nl},
+            {net.weight_store_.data() + m.slot, m.nl},
+            {net.pos_store_.data() + m.pos, m.nl * m.nl},
+            {net.weak_store_.data() + m.weak, m.num_weak}};
+  }
+  std::vector<int> var_store_, row_store_, weak_store_;
   std::vector<double> weight_store_;
   std::vector<Index> pos_store_;
   static constexpr Index kNoEntry = -1;         // no global row or column, or a zero weight
@@ -171,6 +193,12 @@ class Network {
   void CheckStructuralRank(const std::vector<std::vector<int>>& pattern) const;
   void CheckTerminations();
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
+  struct TerminationBlocks {
+    std::vector<size_t> at;               // instance -> its offset (np nl values) in each array
+    std::vector<double> jy, jyp, jcol;    // dF_port/dy, dF_port/dy', dF/dy_port
+  };
+  TerminationBlocks BlocksOf(const double* y, const std::vector<char>& needed) const;
+  Termination TerminationAt(const PortRef& port, const TerminationBlocks& b, std::vector<char>* driven) const;
   void ForEachTermination(const double* y, std::vector<char>* driven,
                           const std::function<void(int, int, const Termination&)>& visit) const;
 

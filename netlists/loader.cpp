@@ -264,7 +264,7 @@ struct Builder {
     const core::Fluid& f = decl.uses_fluid ? FluidFor(fluid_name, cpath) : core::Fluid{};
     core::Parameters p = core::BuildParameters(decl, full, cpath, given, f);
     instance_index[full] = static_cast<int>(instances.size());
-    instances.push_back(core::InstanceSpec{entry->create(p), n, cpath});
+    instances.push_back(core::InstanceSpec{entry->create(p), n});
   }
 
   /// The enclosing multiplicity times the instance's "count" (a whole number, bounded).

@@ -129,11 +129,11 @@ TEST(Declaration, AMisplacedHandleIsRejectedAtRegistration) {
 
 std::unique_ptr<core::Network> Build(bool narrow) {
   std::vector<core::InstanceSpec> inst;
-  inst.push_back({std::make_unique<Source>(ParamsOf(Source::kDeclaration, {}, "s1")), 1.0, "components.s1"});
-  inst.push_back({std::make_unique<Source>(ParamsOf(Source::kDeclaration, {}, "s2")), 1.0, "components.s2"});
+  inst.push_back({std::make_unique<Source>(ParamsOf(Source::kDeclaration, {}, "s1")), 1.0});
+  inst.push_back({std::make_unique<Source>(ParamsOf(Source::kDeclaration, {}, "s2")), 1.0});
   inst.push_back({std::make_unique<Conductance>(ParamsOf(Conductance::kDeclaration, Given({{"G", 1e-9}}), "c"),
                                                 narrow),
-                  1.0, "components.c"});
+                  1.0});
   std::vector<core::ConnectionSpec> conn = {{{{0, 0}, {2, 0}}, "connections[0]"}, {{{1, 0}, {2, 1}}, "connections[1]"}};
   return std::make_unique<core::Network>(std::move(inst), conn);
 }
