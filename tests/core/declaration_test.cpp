@@ -69,6 +69,22 @@ class Source final : public core::Component<Source> {
   }
 };
 
+/// A Source that judges its termination (as a transmission line's end does).
+class JudgingSource final : public core::Component<JudgingSource> {
+ public:
+  static inline const core::Declaration kDeclaration{
+      .type = "test.JudgingSource", .doc = "p = 1 bar", .ports = {Source::kA}, .params = {}, .vars = {Source::kQ}};
+  explicit JudgingSource(const core::Parameters& p) : Component(p) {}
+  template <typename T>
+  void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
+    eq.flow(Source::kA) = -x.var(Source::kQ);
+    eq.internal(Source::kQ) = (x.p(Source::kA) - 1e5) / 1e5;
+  }
+  void CheckTermination(int, const core::Termination& t, std::string& error, std::string&) const override {
+    if (t.blocked) error = "blocked";
+  }
+};
+
 core::Parameters ParamsOf(const core::Declaration& d, const core::GivenValues& v, const std::string& name = "c") {
   return core::BuildParameters(d, name, "components." + name, v);
 }
@@ -147,6 +163,23 @@ TEST(Declaration, APatternTooNarrowIsCaughtWhenTheNetworkIsBuilt) {
     EXPECT_EQ(std::string(e.what()),
               "test.Conductance (components.c): equation slot port a depends on port b outside its declared "
               "pattern (DeclarePattern)");
+  }
+}
+
+// The network works out terminations only for components with their own CheckTermination:
+// a judging component on a blocked port is rejected, a plain one is not asked.
+TEST(Declaration, OnlyComponentsWithTheirOwnCheckTerminationAreJudged) {
+  const Source plain(ParamsOf(Source::kDeclaration, {}, "s"));
+  const JudgingSource judging(ParamsOf(JudgingSource::kDeclaration, {}, "j"));
+  EXPECT_FALSE(plain.JudgesTerminations());
+  EXPECT_TRUE(judging.JudgesTerminations());
+  std::vector<core::InstanceSpec> inst;
+  inst.push_back({std::make_unique<JudgingSource>(ParamsOf(JudgingSource::kDeclaration, {}, "j")), 1.0});
+  try {
+    core::Network net(std::move(inst), {});
+    FAIL() << "a judging component's blocked port was not judged";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components.j: blocked"), std::string::npos) << e.what();
   }
 }
 
