@@ -8,8 +8,9 @@
 // Per size: the load (parse, flatten, connect, build the network with its structural
 // checks), the solver's set-up to a consistent state at t0 (the time to the first output),
 // the integration, the set-up's share of the total, the total time per unknown and step,
-// the peak resident memory and that per unknown. With --repeat R each size runs R times
-// and the fastest is printed (memory and steps do not change).
+// the peak resident memory after loading and over the run, and that per unknown. With
+// --repeat R each size runs R times, each in a process of its own (read the fastest: the
+// machine's load moves the times; memory and steps do not change).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -93,25 +94,20 @@ Row RunOnce(const std::string& file) {
   return row;
 }
 
-// In a child process: the size's rows, the fastest of `repeat` printed with the peak memory.
-void MeasureSize(int n, int repeat) {
+// In a child process of its own (its peak memory is this run's): one row.
+void MeasureSize(int n) {
   const std::string file = std::filesystem::temp_directory_path() / ("bench_scale_" + std::to_string(getpid()) + ".json");
   std::ofstream(file) << ChainNetlist(n);
-  Row best;
-  double best_total = 1e300;
-  for (int r = 0; r < repeat; ++r) {
-    const Row row = RunOnce(file);
-    const double total = row.load + row.solver_setup + row.integrate;
-    if (total < best_total) best_total = total, best = row;
-  }
+  const Row row = RunOnce(file);
   std::filesystem::remove(file);
   const double peak_mb = PeakMegabytes();
-  const double setup = best.load + best.solver_setup;
+  const double total = row.load + row.solver_setup + row.integrate;
+  const double setup = row.load + row.solver_setup;
+  const double unknown_steps = static_cast<double>(row.unknowns) * row.steps;
   std::printf("| %d | %d | %ld | %.3f | %.3f | %.3f | %.3f | %.0f %% | %.0f | %.0f | %.2f | %.2f | %.3f |\n", n,
-              best.unknowns, best.steps, best.load, best.solver_setup, best.integrate, best_total,
-              100.0 * setup / best_total, 1e9 * best_total / (static_cast<double>(best.unknowns) * best.steps),
-              1e9 * best.integrate / (static_cast<double>(best.unknowns) * best.steps), best.peak_after_load, peak_mb,
-              1024.0 * peak_mb / best.unknowns);
+              row.unknowns, row.steps, row.load, row.solver_setup, row.integrate, total, 100.0 * setup / total,
+              1e9 * total / unknown_steps, 1e9 * row.integrate / unknown_steps, row.peak_after_load, peak_mb,
+              1024.0 * peak_mb / row.unknowns);
   std::fflush(stdout);
 }
 
@@ -138,14 +134,16 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   for (int n : sizes) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      MeasureSize(n, repeat);
-      std::_Exit(0);
+    for (int r = 0; r < repeat; ++r) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        MeasureSize(n);
+        std::_Exit(0);
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::fprintf(stderr, "bench_scale: n = %d failed\n", n), 1;
     }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::fprintf(stderr, "bench_scale: n = %d failed\n", n), 1;
   }
   return 0;
 }

@@ -187,9 +187,18 @@ struct Builder {
   std::map<std::string, core::Fluid> fluids;
   std::map<std::string, Json> subcircuits;  // name -> definition
   std::vector<core::InstanceSpec> instances;
-  std::unordered_map<std::string, int> instance_index;  // flattened name -> index
+  std::vector<int> by_name;                           // instance indices by name, once all are in
   std::map<std::string, std::string> exposed;        // "cal.p" -> "cal.piston.a"
-  std::vector<std::pair<std::vector<std::string>, std::string>> connections;  // flattened port names, path
+  // The connections as written, flattened: connection c names port_names[first .. first + count)
+  // and is element `index` of the connection list lists[list] ("connections", a subcircuit's).
+  struct RawConnection {
+    size_t first;
+    int count, list;
+    size_t index;
+  };
+  std::vector<RawConnection> connections;
+  std::vector<std::string> port_names, lists;
+  std::string ConnectionPath(const RawConnection& c) const { return Element(lists[c.list], c.index); }
   std::vector<std::string> chain;                     // the subcircuit types being expanded, outermost first
 
   const core::Fluid& FluidFor(const std::string& name, const std::string& path) const {
@@ -227,6 +236,7 @@ struct Builder {
     if (const Json* conns = Find(root, "connections")) AddConnections(*conns, "connections", "");
     root.erase("components");
     root.erase("connections");
+    IndexNames();
   }
 
   void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
@@ -263,7 +273,6 @@ struct Builder {
     const core::GivenValues given = GivenValuesOf(decl, params, cpath, scope);
     const core::Fluid& f = decl.uses_fluid ? FluidFor(fluid_name, cpath) : core::Fluid{};
     core::Parameters p = core::BuildParameters(decl, full, cpath, given, f);
-    instance_index[full] = static_cast<int>(instances.size());
     instances.push_back(core::InstanceSpec{entry->create(p), n});
   }
 
@@ -312,11 +321,26 @@ struct Builder {
 
   void AddConnections(const Json& conns, const std::string& cp, const std::string& prefix) {
     CheckConnectionList(conns, cp);
+    lists.push_back(cp);
     for (size_t i = 0; i < conns.size(); ++i) {
-      std::vector<std::string> ports;
-      for (const Json& port : conns[i]) ports.push_back(prefix + port.get<std::string>());
-      connections.emplace_back(std::move(ports), Element(cp, i));
+      connections.push_back({port_names.size(), static_cast<int>(conns[i].size()), static_cast<int>(lists.size()) - 1, i});
+      for (const Json& port : conns[i]) port_names.push_back(prefix + port.get<std::string>());
     }
+  }
+
+  /// After the last instance: the index Resolve searches.
+  void IndexNames() {
+    by_name.resize(instances.size());
+    for (size_t i = 0; i < instances.size(); ++i) by_name[i] = static_cast<int>(i);
+    std::sort(by_name.begin(), by_name.end(), [&](int a, int b) {
+      return instances[a].component->name() < instances[b].component->name();
+    });
+  }
+  /// The instance of a flattened name, -1 if none.
+  int FindInstance(const std::string& name) const {
+    const auto it = std::lower_bound(by_name.begin(), by_name.end(), name,
+                                     [&](int i, const std::string& n) { return instances[i].component->name() < n; });
+    return it != by_name.end() && instances[*it].component->name() == name ? *it : -1;
   }
 
   /// A subcircuit may not contain itself, directly or through others, and nests at most kMaxSubcircuitDepth deep.
@@ -384,19 +408,18 @@ struct Builder {
     const size_t dot = full.rfind('.');
     if (dot == std::string::npos) throw InputError(path + ": expected \"instance.port\", got \"" + full_in + "\"");
     const std::string inst = full.substr(0, dot), port = full.substr(dot + 1);
-    auto it = instance_index.find(inst);
-    if (it == instance_index.end()) {
+    const int found = FindInstance(inst);
+    if (found < 0) {
       std::string names;
       std::vector<std::string> known;
-      for (const auto& [k, v] : instance_index) known.push_back(k);
-      std::sort(known.begin(), known.end());
+      for (int i : by_name) known.push_back(instances[i].component->name());
       for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
       throw InputError(path + ": no component named '" + inst + "'" + core::DidYouMean(inst, known) +
                        " (components: " + names + ")");
     }
-    const core::ComponentBase& c = *instances[it->second].component;
+    const core::ComponentBase& c = *instances[found].component;
     for (int p = 0; p < c.num_ports(); ++p) {
-      if (c.declaration().ports[p].name == port) return core::PortRef{it->second, p};
+      if (c.declaration().ports[p].name == port) return core::PortRef{found, p};
     }
     std::string names;
     std::vector<std::string> known;
@@ -693,19 +716,22 @@ void LoadSubcircuits(const Json& root, const std::string& base_dir, std::map<std
 /// through an exposed port (a subcircuit's "T" joined outside to the ports "T" meets inside).
 std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
   std::vector<core::ConnectionSpec> conns;
-  for (const auto& [ports, path] : b.connections) {
+  conns.reserve(b.connections.size());
+  for (const Builder::RawConnection& raw : b.connections) {
     core::ConnectionSpec spec;
-    spec.path = path;
-    for (size_t k = 0; k < ports.size(); ++k) spec.ports.push_back(b.Resolve(ports[k], Element(path, k)));
+    spec.path = b.ConnectionPath(raw);
+    spec.ports.reserve(raw.count);
+    for (int k = 0; k < raw.count; ++k) spec.ports.push_back(b.Resolve(b.port_names[raw.first + k], Element(spec.path, k)));
     conns.push_back(std::move(spec));
   }
   // Union-find over the connections: two that share a port some connection names through
   // an exposed port are one node; a port shared otherwise stays for the network to report.
   std::set<std::pair<int, int>> via_exposed;
   for (size_t c = 0; c < conns.size(); ++c) {
-    const std::vector<std::string>& raw = b.connections[c].first;
-    for (size_t k = 0; k < raw.size(); ++k) {
-      if (b.ResolveExposed(raw[k]) != raw[k]) via_exposed.insert({conns[c].ports[k].instance, conns[c].ports[k].port});
+    const Builder::RawConnection& raw = b.connections[c];
+    for (int k = 0; k < raw.count; ++k) {
+      const std::string& name = b.port_names[raw.first + k];
+      if (b.ResolveExposed(name) != name) via_exposed.insert({conns[c].ports[k].instance, conns[c].ports[k].port});
     }
   }
   if (via_exposed.empty()) return conns;  // no subcircuit port: every connection is a node
@@ -917,6 +943,7 @@ LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector
   std::vector<core::ConnectionSpec> nodes = NodesOf(b);  // before the instances move into the network
   b.subcircuits.clear();
   b.connections = {};
+  b.port_names = {};
   out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes));
   out.simulation = LoadSimulation(root, top);
   out.outputs = LoadOutputs(root, top, *out.network);
