@@ -68,6 +68,9 @@ target_link_libraries(hydromech_core PUBLIC ${BTF_LIBRARY})
 file(GLOB HYDROMECH_COMPONENT_SOURCES CONFIGURE_DEPENDS components/*.cpp components/*/*.cpp)
 add_library(hydromech_components STATIC ${HYDROMECH_COMPONENT_SOURCES})
 target_link_libraries(hydromech_components PUBLIC hydromech_core Eigen3::Eigen)
+# Every component includes core/component.hpp (the dual numbers, the declarations, the
+# views): parsed once for the ~60 component files instead of once each.
+target_precompile_headers(hydromech_components PRIVATE core/component.hpp)
 
 add_library(hydromech_netlists STATIC
   netlists/catalog.cpp
