@@ -107,8 +107,15 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
 }
 
 void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
-  ConnectPorts(connections);
-  num_nodes_ = static_cast<int>(node_ports_.size());
+  std::vector<std::vector<PortRef>> node_ports;
+  ConnectPorts(connections, node_ports);
+  num_nodes_ = static_cast<int>(node_ports.size());
+  node_port_begin_.assign(num_nodes_ + 1, 0);
+  for (int node = 0; node < num_nodes_; ++node) {
+    node_port_begin_[node + 1] = node_port_begin_[node] + static_cast<int>(node_ports[node].size());
+  }
+  node_port_store_.reserve(node_port_begin_.back());
+  for (const auto& ports : node_ports) node_port_store_.insert(node_port_store_.end(), ports.begin(), ports.end());
   NameNodes();
   MapLocals();
   port_node_ = {};  // in maps_ from here on
@@ -117,24 +124,25 @@ void Network::BuildNodes(const std::vector<ConnectionSpec>& connections) {
 
 // One node per connection; ports left unconnected get a node of their own (a blocked
 // hydraulic port, a free flange, an unused signal output).
-void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
+void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections,
+                           std::vector<std::vector<PortRef>>& node_ports) {
   const int n_inst = num_instances();
   port_begin_.assign(n_inst + 1, 0);
   for (int i = 0; i < n_inst; ++i) port_begin_[i + 1] = port_begin_[i] + instances_[i].component->num_ports();
   port_node_.assign(port_begin_.back(), -1);
-  node_ports_.reserve(connections.size());
+  node_ports.reserve(connections.size());
   // Where a port was connected: its node is the connection of that index, at its position there.
   const auto connected_at = [&](const PortRef& ref) {
     const int node = PortNode(ref.instance, ref.port);
-    const auto& ports = node_ports_[node];
+    const auto& ports = node_ports[node];
     const auto k = std::find_if(ports.begin(), ports.end(),
                                 [&](const PortRef& q) { return q.instance == ref.instance && q.port == ref.port; });
     return connections[node].path + "[" + std::to_string(k - ports.begin()) + "]";
   };
   for (const ConnectionSpec& conn : connections) {
-    const int node = static_cast<int>(node_ports_.size());
-    node_ports_.emplace_back();
-    node_ports_.back().reserve(conn.ports.size());
+    const int node = static_cast<int>(node_ports.size());
+    node_ports.emplace_back();
+    node_ports.back().reserve(conn.ports.size());
     Domain domain{};
     for (size_t k = 0; k < conn.ports.size(); ++k) {
       const PortRef& ref = conn.ports[k];
@@ -156,7 +164,7 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
       }
       PortNode(ref.instance, ref.port) = node;
       c.SetConnected(ref.port, true);
-      node_ports_[node].push_back(ref);
+      node_ports[node].push_back(ref);
     }
   }
   for (int i = 0; i < n_inst; ++i) {
@@ -169,8 +177,8 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
         throw InputError(instances_[i].component->path() + ": signal input '" + decl.name +
                          "' is not connected (connect it to a signal output)");
       }
-      PortNode(i, p) = static_cast<int>(node_ports_.size());
-      node_ports_.push_back({PortRef{i, p}});
+      PortNode(i, p) = static_cast<int>(node_ports.size());
+      node_ports.push_back({PortRef{i, p}});
     }
     c.CheckAlternatives();  // an alternative that is a signal input: now known
     c.CheckConnections();
@@ -182,21 +190,21 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections) {
 void Network::NameNodes() {
   std::vector<int> signal_producer(num_nodes_, -1);
   for (int node = 0; node < num_nodes_; ++node) {
-    const PortRef& first = node_ports_[node][0];
+    const PortRef& first = PortsOf(node)[0];
     const ComponentBase& c0 = *instances_[first.instance].component;
     const Domain d = c0.declaration().ports[first.port].domain;
-    for (const PortRef& r : node_ports_[node]) {
+    for (const PortRef& r : PortsOf(node)) {
       if (instances_[r.instance].component->declaration().ports[r.port].domain == Domain::kSignalOut) {
         if (signal_producer[node] >= 0) {
-          throw InputError("connections: signal node (" + NodePorts(node) + ") has more than one output driving it");
+          throw InputError("connections: signal node (" + NodePortNames(node) + ") has more than one output driving it");
         }
-        signal_producer[node] = static_cast<int>(&r - node_ports_[node].data());
+        signal_producer[node] = static_cast<int>(&r - PortsOf(node).data);
       }
     }
     if (!IsPhysical(d) && signal_producer[node] < 0) {
-      throw InputError("connections: signal node (" + NodePorts(node) + ") has no output driving it");
+      throw InputError("connections: signal node (" + NodePortNames(node) + ") has no output driving it");
     }
-    const PortRef& named = IsPhysical(d) ? first : node_ports_[node][signal_producer[node]];
+    const PortRef& named = IsPhysical(d) ? first : PortsOf(node)[signal_producer[node]];
     const ComponentBase& cn = *instances_[named.instance].component;
     const Domain dn = cn.declaration().ports[named.port].domain;
     var_names_.push_back(PortName(cn, named.port) + (IsPhysical(dn) ? std::string(".") + AcrossName(dn) : ""));
@@ -418,7 +426,7 @@ void Network::ProbeStructure() {
   std::vector<double> base = y;
   // A signal without a declared magnitude takes that of its start value (at least 1).
   for (int j = 0; j < num_nodes_; ++j) {
-    const PortRef& first = node_ports_[j][0];
+    const PortRef& first = PortsOf(j)[0];
     if (!IsPhysical(instances_[first.instance].component->declaration().ports[first.port].domain) &&
         !signal_nominal_given_[j]) {
       nominal_[j] = std::max(1.0, std::abs(y[j]));
@@ -449,33 +457,30 @@ void Network::ProbeStructure() {
   }
   differential_.assign(n, 0.0);
   for (int j = 0; j < n; ++j) differential_[j] = has_derivative[j] ? 1.0 : 0.0;
-  struct_cols_.assign(n, {});
+  // The sampled pattern (a CSC subset of the declared one) for the structural rank.
+  std::vector<Index> ap(n + 1, 0), ai;
   row_has_derivative_.assign(n, 0);
   for (int j = 0; j < n; ++j) {
     for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {  // rows in order, as the CSC pattern's
-      if (nz_y[k] || nz_yp[k]) struct_cols_[j].push_back(static_cast<int>(row_index_[k]));
+      if (nz_y[k] || nz_yp[k]) ai.push_back(row_index_[k]);
       if (nz_yp[k]) row_has_derivative_[row_index_[k]] = 1;
     }
+    ap[j + 1] = static_cast<Index>(ai.size());
   }
 
-  CheckStructuralRank(struct_cols_);
+  CheckStructuralRank(ap, ai);
   CheckIndexAndTerminations(nz_y, nz_yp);
 }
 
 // Every node determined by some equation, and the sampled pattern structurally
 // nonsingular; else an InputError naming the variables and equations left over.
-void Network::CheckStructuralRank(const std::vector<std::vector<int>>& pattern) const {
+void Network::CheckStructuralRank(std::vector<Index>& ap, std::vector<Index>& ai) const {
   const int n = size();
   for (int j = 0; j < num_nodes_; ++j) {
-    if (pattern[j].empty()) {
+    if (ap[j + 1] == ap[j]) {
       throw InputError("floating " + variable_owners(j) + ": no equation determines " + var_names_[j] +
                        "; connect it to a component that sets it (a source, a tank, a volume, a fixed flange)");
     }
-  }
-  std::vector<Index> ap(n + 1, 0), ai;
-  for (int j = 0; j < n; ++j) {
-    ai.insert(ai.end(), pattern[j].begin(), pattern[j].end());
-    ap[j + 1] = static_cast<Index>(ai.size());
   }
   if (ai.empty()) ai.push_back(0);
   std::vector<Index> match(n), work(5 * static_cast<size_t>(n) + 1);
@@ -591,7 +596,7 @@ void Network::ForEachTermination(const double* y_in, std::vector<char>* driven,
       if (node < 0 || !IsPhysical(c.declaration().ports[p].domain)) continue;
       if (!c.JudgesTerminations() && !(driven != nullptr && suspect_[node])) continue;
       ports.push_back({i, p});
-      for (const PortRef& other : node_ports_[node]) needed[other.instance] = 1;
+      for (const PortRef& other : PortsOf(node)) needed[other.instance] = 1;
     }
   }
   if (ports.empty()) return;
@@ -640,9 +645,9 @@ Termination Network::TerminationAt(const PortRef& port, const TerminationBlocks&
   const int node = View(port.instance).var[port.port];
   Termination t;
   t.index_problem = suspect_[node] != 0;
-  t.blocked = node_ports_[node].size() == 1;
+  t.blocked = PortsOf(node).size() == 1;
   double g = 0.0;
-  for (const PortRef& other : node_ports_[node]) {
+  for (const PortRef& other : PortsOf(node)) {
     if (other.instance == port.instance && other.port == port.port) continue;
     const ComponentBase& o = *instances_[other.instance].component;
     const auto m = View(other.instance);
@@ -689,7 +694,7 @@ std::string Network::IndexTwoAdvice(const std::vector<char>& suspect, const std:
   msg << "the network is a DAE of index 2 or higher, which IDA cannot integrate (it needs index 1):";
   int listed = 0;
   for (int node = 0; node < num_nodes_ && listed < 5; ++node) {
-    const PortRef& first = node_ports_[node][0];
+    const PortRef& first = PortsOf(node)[0];
     const Domain d = instances_[first.instance].component->declaration().ports[first.port].domain;
     if (!suspect[node] || !driven[node] || !IsPhysical(d)) continue;
     ++listed;
@@ -744,25 +749,25 @@ int Network::FindInstance(const std::string& name) const {
   return it != by_name_.end() && instances_[*it].component->name() == name ? *it : -1;
 }
 
-std::string Network::NodePorts(int node) const {
+std::string Network::NodePortNames(int node) const {
   std::string ports;
-  for (const PortRef& r : node_ports_[node]) {
+  for (const PortRef& r : PortsOf(node)) {
     ports += (ports.empty() ? "" : ", ") + PortName(*instances_[r.instance].component, r.port);
   }
   return ports;
 }
 
 std::string Network::variable_owners(int j) const {
-  if (j < num_nodes_) return "node " + NodePorts(j);
+  if (j < num_nodes_) return "node " + NodePortNames(j);
   return "component " + instances_[var_instance_[j - num_nodes_]].component->name();
 }
 
 std::string Network::equation_name(int row) const {
   if (row < num_nodes_) {
-    const PortRef& first = node_ports_[row][0];
+    const PortRef& first = PortsOf(row)[0];
     const Domain d = instances_[first.instance].component->declaration().ports[first.port].domain;
     if (!IsPhysical(d)) return "output equation of " + var_names_[row];
-    return "sum of " + std::string(ThroughName(d)) + " at node (" + NodePorts(row) + ")";
+    return "sum of " + std::string(ThroughName(d)) + " at node (" + NodePortNames(row) + ")";
   }
   const std::string& owner = instances_[var_instance_[row - num_nodes_]].component->name();
   return owner + ": equation of " + var_names_[row].substr(owner.size() + 1);
@@ -946,9 +951,9 @@ std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp
 std::vector<std::string> Network::StartValueParameters(int row) const {
   std::vector<std::string> out;
   if (row < 0 || row >= num_nodes_) return out;
-  const PortRef& first = node_ports_[row][0];
+  const PortRef& first = PortsOf(row)[0];
   const std::string unit = AcrossUnit(instances_[first.instance].component->declaration().ports[first.port].domain);
-  for (const PortRef& ref : node_ports_[row]) {
+  for (const PortRef& ref : PortsOf(row)) {
     for (const ParamDecl& p : instances_[ref.instance].component->declaration().params) {
       const bool start = p.name == "p0" || p.name == "s0" || p.name == "phi0";
       if (start && p.unit == unit) out.push_back(instances_[ref.instance].component->path() + ".params." + p.name);

@@ -101,9 +101,7 @@ class Network {
   /// variable whose derivative enters the DAE.
   std::vector<ProbeEntry> ListProbes() const;
 
-  /// Sampled structure (see ProbeStructure): rows of each column where dF/dy or
-  /// dF/dy' was nonzero, and whether a row depends on any y'.
-  const std::vector<std::vector<int>>& structural_columns() const { return struct_cols_; }
+  /// Sampled structure (see ProbeStructure): whether a row depends on any y'.
   const std::vector<char>& row_has_derivative() const { return row_has_derivative_; }
 
   int num_instances() const { return static_cast<int>(instances_.size()); }
@@ -183,14 +181,15 @@ class Network {
     return d != nullptr && !d->modes.empty() ? d->modes.data() + mode_offset_[i] : nullptr;
   }
   void BuildNodes(const std::vector<ConnectionSpec>& connections);
-  void ConnectPorts(const std::vector<ConnectionSpec>& connections);
+  void ConnectPorts(const std::vector<ConnectionSpec>& connections, std::vector<std::vector<PortRef>>& node_ports);
   void NameNodes();
   void MapLocals();
   void BuildPattern();
   void ProbeStructure();
   void CheckIndexAndTerminations(const std::vector<char>& nz_y, const std::vector<char>& nz_yp);
   void MarkSuspectNodes(const std::vector<char>& singular);
-  void CheckStructuralRank(const std::vector<std::vector<int>>& pattern) const;
+  /// ap, ai: the sampled pattern in CSC (btf takes them non-const; ai gets one entry when empty).
+  void CheckStructuralRank(std::vector<Index>& ap, std::vector<Index>& ai) const;
   void CheckTerminations();
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
   struct TerminationBlocks {
@@ -204,17 +203,20 @@ class Network {
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
-  std::string NodePorts(int node) const;  // "r.b, v.a"
+  std::string NodePortNames(int node) const;  // "r.b, v.a"
   std::vector<std::string> var_names_, var_units_;
   std::vector<int> var_instance_;          // internal variable j -> its instance (j - num_nodes_)
   std::vector<int> by_name_;               // instance indices sorted by name (FindInstance)
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
   std::vector<int> signal_nodes_;
-  std::vector<std::vector<int>> struct_cols_;
   std::vector<char> row_has_derivative_;
   std::vector<Index> col_ptr_, row_index_;
-  std::vector<std::vector<PortRef>> node_ports_;  // node -> its ports
+  std::vector<PortRef> node_port_store_;          // the ports of node k: [node_port_begin_[k], ...[k + 1])
+  std::vector<int> node_port_begin_;
+  Slice<const PortRef> PortsOf(int node) const {
+    return {node_port_store_.data() + node_port_begin_[node], node_port_begin_[node + 1] - node_port_begin_[node]};
+  }
   std::vector<int> port_node_, port_begin_;       // while building: port p of instance i -> node
   int& PortNode(int i, int p) { return port_node_[port_begin_[i] + p]; }
   int num_nodes_ = 0;
