@@ -368,12 +368,12 @@ class ComponentBase {
   /// component whose admissible connections depend on its parameters checks them here and
   /// rejects with FailParameter. Default: nothing to check.
   virtual void CheckConnections() const {}
-  /// Judges a physical port's termination (what the network found at its node):
-  /// set `error` to reject the netlist (InputError) or `warning` to print one.
-  /// Default: any termination is fine.
   /// Whether the component overrides CheckTermination (known at compile time, Component<>):
   /// the network works out the terminations of these components' ports only.
   virtual bool JudgesTerminations() const = 0;
+  /// Judges a physical port's termination (what the network found at its node):
+  /// set `error` to reject the netlist (InputError) or `warning` to print one.
+  /// Default: any termination is fine.
   virtual void CheckTermination(int port, const Termination& t, std::string& error, std::string& warning) const {
     (void)port;
     (void)t;

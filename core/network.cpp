@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <random>
-#include <set>
 #include <sstream>
 
 extern "C" {
@@ -94,10 +92,7 @@ Network::Network(std::vector<InstanceSpec> instances, const std::vector<Connecti
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
   }
-  by_name_.resize(num_instances());
-  for (int i = 0; i < num_instances(); ++i) by_name_[i] = i;
-  std::sort(by_name_.begin(), by_name_.end(),
-            [&](int a, int b) { return instances_[a].component->name() < instances_[b].component->name(); });
+  by_name_ = IndexByName(instances_);
   BuildNodes(connections);
   for (int i = 0; i < num_instances(); ++i) {
     if (instances_[i].component->UsesModes()) guarded_.push_back(i);  // after the connections are known
@@ -743,11 +738,21 @@ std::vector<double> Network::Breakpoints(double t0, double t1) const {
   return out;
 }
 
-int Network::FindInstance(const std::string& name) const {
-  const auto it = std::lower_bound(by_name_.begin(), by_name_.end(), name,
-                                   [&](int i, const std::string& n) { return instances_[i].component->name() < n; });
-  return it != by_name_.end() && instances_[*it].component->name() == name ? *it : -1;
+std::vector<int> IndexByName(const std::vector<InstanceSpec>& instances) {
+  std::vector<int> by_name(instances.size());
+  for (size_t i = 0; i < instances.size(); ++i) by_name[i] = static_cast<int>(i);
+  std::sort(by_name.begin(), by_name.end(),
+            [&](int a, int b) { return instances[a].component->name() < instances[b].component->name(); });
+  return by_name;
 }
+
+int FindByName(const std::vector<InstanceSpec>& instances, const std::vector<int>& by_name, const std::string& name) {
+  const auto it = std::lower_bound(by_name.begin(), by_name.end(), name,
+                                   [&](int i, const std::string& n) { return instances[i].component->name() < n; });
+  return it != by_name.end() && instances[*it].component->name() == name ? *it : -1;
+}
+
+int Network::FindInstance(const std::string& name) const { return FindByName(instances_, by_name_, name); }
 
 std::string Network::NodePortNames(int node) const {
   std::string ports;

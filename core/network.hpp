@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -30,6 +29,11 @@ struct InstanceSpec {
   std::unique_ptr<ComponentBase> component;  // its path() ("components.valve") names it in messages
   double count = 1.0;  // multiplicity: through contributions scale by count
 };
+
+/// Instance indices sorted by their components' names, and the search of a name in them (-1
+/// if none): the loader resolves connections and the network its probes through these.
+std::vector<int> IndexByName(const std::vector<InstanceSpec>& instances);
+int FindByName(const std::vector<InstanceSpec>& instances, const std::vector<int>& by_name, const std::string& name);
 
 class Network {
  public:
@@ -191,6 +195,7 @@ class Network {
   /// ap, ai: the sampled pattern in CSC (btf takes them non-const; ai gets one entry when empty).
   void CheckStructuralRank(std::vector<Index>& ap, std::vector<Index>& ai) const;
   void CheckTerminations();
+  std::string NodePortNames(int node) const;  // "r.b, v.a"
   std::string IndexTwoAdvice(const std::vector<char>& suspect, const std::vector<char>& driven) const;
   struct TerminationBlocks {
     std::vector<size_t> at;               // instance -> its offset (np nl values) in each array
@@ -203,7 +208,6 @@ class Network {
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
-  std::string NodePortNames(int node) const;  // "r.b, v.a"
   std::vector<std::string> var_names_, var_units_;
   std::vector<int> var_instance_;          // internal variable j -> its instance (j - num_nodes_)
   std::vector<int> by_name_;               // instance indices sorted by name (FindInstance)

@@ -7,7 +7,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 
 #include "core/errors.hpp"
 #include "core/suggest.hpp"
@@ -236,7 +235,7 @@ struct Builder {
     if (const Json* conns = Find(root, "connections")) AddConnections(*conns, "connections", "");
     root.erase("components");
     root.erase("connections");
-    IndexNames();
+    by_name = core::IndexByName(instances);  // after the last instance: what Resolve searches
   }
 
   void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
@@ -328,21 +327,6 @@ struct Builder {
     }
   }
 
-  /// After the last instance: the index Resolve searches.
-  void IndexNames() {
-    by_name.resize(instances.size());
-    for (size_t i = 0; i < instances.size(); ++i) by_name[i] = static_cast<int>(i);
-    std::sort(by_name.begin(), by_name.end(), [&](int a, int b) {
-      return instances[a].component->name() < instances[b].component->name();
-    });
-  }
-  /// The instance of a flattened name, -1 if none.
-  int FindInstance(const std::string& name) const {
-    const auto it = std::lower_bound(by_name.begin(), by_name.end(), name,
-                                     [&](int i, const std::string& n) { return instances[i].component->name() < n; });
-    return it != by_name.end() && instances[*it].component->name() == name ? *it : -1;
-  }
-
   /// A subcircuit may not contain itself, directly or through others, and nests at most kMaxSubcircuitDepth deep.
   void EnterSubcircuit(const std::string& type, const std::string& cpath) {
     const bool cycle = std::find(chain.begin(), chain.end(), type) != chain.end();
@@ -408,7 +392,7 @@ struct Builder {
     const size_t dot = full.rfind('.');
     if (dot == std::string::npos) throw InputError(path + ": expected \"instance.port\", got \"" + full_in + "\"");
     const std::string inst = full.substr(0, dot), port = full.substr(dot + 1);
-    const int found = FindInstance(inst);
+    const int found = core::FindByName(instances, by_name, inst);
     if (found < 0) {
       std::string names;
       std::vector<std::string> known;
