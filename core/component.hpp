@@ -27,13 +27,16 @@ const char* ThroughUnit(Domain d);
 double AcrossNominal(Domain d);     // magnitude used to scale absolute tolerances
 
 /// The discrete part of an evaluation, owned by the caller (the transient solver):
-/// whether t sits on a breakpoint approached from the left, and the modes of all
+/// the end of the segment being integrated, a breakpoint whose inputs take their values
+/// from the left there (and only there: at the segment's start, where a step's t + h
+/// may round to the start itself, they take the new ones), and the modes of all
 /// instances held through the current step. Empty modes: free, every switch follows
 /// the sign of its guard (steady state, linear analysis, outputs). A NaN mode is free
 /// likewise: the solver released it after chattering (a sliding regime).
 struct Discrete {
-  bool left_limit = false;
+  double left_limit_at = std::numeric_limits<double>::infinity();
   std::vector<double> modes;
+  bool LeftLimit(double t) const { return t >= left_limit_at; }
 };
 
 /// A table parameter: rows of numbers ([[t, v], ...]).

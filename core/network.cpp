@@ -373,7 +373,7 @@ void Network::Gather(int i, const double* y, const double* yp) const {
 
 void Network::Residual(double t, const double* y, const double* yp, double* f, const Discrete* d) const {
   const int n = size();
-  const bool left = d != nullptr && d->left_limit;
+  const bool left = d != nullptr && d->LeftLimit(t);
   for (int r = 0; r < n; ++r) f[r] = 0.0;
   for (int i = 0; i < num_instances(); ++i) {
     const auto m = View(i);
@@ -389,7 +389,7 @@ void Network::Residual(double t, const double* y, const double* yp, double* f, c
 
 void Network::Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values,
                        const Discrete* d) const {
-  const bool left = d != nullptr && d->left_limit;
+  const bool left = d != nullptr && d->LeftLimit(t);
   std::fill(values, values + nnz(), 0.0);
   for (int i = 0; i < num_instances(); ++i) {
     const auto m = View(i);
@@ -844,7 +844,7 @@ double Network::Evaluate(const Probe& probe, double t, const double* y, const do
     case Probe::kDerivative: return yp[probe.index];
     case Probe::kThrough: {
       Gather(probe.index, y, yp);
-      instances_[probe.index].component->EvalResidual(t, d != nullptr && d->left_limit, ModesOf(probe.index, d),
+      instances_[probe.index].component->EvalResidual(t, d != nullptr && d->LeftLimit(t), ModesOf(probe.index, d),
                                                       ly_.data(), lyp_.data(), lf_.data());
       return instances_[probe.index].count * lf_[probe.port];
     }
@@ -926,7 +926,7 @@ void Network::Guards(double t, const double* y, const double* yp, const Discrete
   std::fill(g, g + num_modes_, 1.0);  // a mode whose guard the residual skips stays valid
   for (int i : guarded_) {
     Gather(i, y, yp);
-    instances_[i].component->EvalGuards(t, d.left_limit, ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(),
+    instances_[i].component->EvalGuards(t, d.LeftLimit(t), ModesOf(i, &d), ly_.data(), lyp_.data(), lf_.data(),
                                         g + mode_offset_[i]);
   }
 }
@@ -941,7 +941,7 @@ std::vector<int> Network::ApplyEvent(double t, const double* y, const double* yp
     for (int k = 0; k < c.num_modes(); ++k) any |= crossed[off + k];
     if (!any) continue;
     Gather(i, y, yp);
-    const Locals<double> x(ly_.data(), lyp_.data(), c.num_ports(), t, d.left_limit, d.modes.data() + off);
+    const Locals<double> x(ly_.data(), lyp_.data(), c.num_ports(), t, d.LeftLimit(t), d.modes.data() + off);
     std::vector<double> before(d.modes.begin() + off, d.modes.begin() + off + c.num_modes());
     c.OnEvent(x, crossed + off, d.modes.data() + off);
     for (int k = 0; k < c.num_modes(); ++k) {

@@ -215,7 +215,7 @@ void ForwardSensitivities::Linearise(double t, const double* y, const double* yp
   std::copy(y, y + n_, at_y_.begin());
   std::copy(yp, yp + n_, at_yp_.begin());
   at_modes_ = discrete_.modes;  // the size is fixed: no allocation after the first call
-  at_left_limit_ = discrete_.left_limit;
+  at_left_limit_ = discrete_.LeftLimit(t);
   at_valid_ = true;
 }
 
@@ -224,7 +224,7 @@ bool ForwardSensitivities::Cached(double t, const double* y, const double* yp) c
   const auto same = [](const double* a, const double* b, size_t n) {
     return std::memcmp(a, b, n * sizeof(double)) == 0;
   };
-  return at_valid_ && same(&t, &at_t_, 1) && at_left_limit_ == discrete_.left_limit && same(y, at_y_.data(), n_) &&
+  return at_valid_ && same(&t, &at_t_, 1) && at_left_limit_ == discrete_.LeftLimit(t) && same(y, at_y_.data(), n_) &&
          same(yp, at_yp_.data(), n_) && at_modes_.size() == discrete_.modes.size() &&
          same(discrete_.modes.data(), at_modes_.data(), at_modes_.size());
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <iomanip>
 #include <limits>
 #include <cmath>
 #include <deque>
@@ -439,7 +440,7 @@ void TransientRun::Release(double t) {
 void TransientRun::Rehold(double tb) {
   if (t_ < next_rehold_) return;
   const double* y = Full(t_, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
-  const std::vector<double> fresh = net_.InitialModes(t_, y, yp_full_.data(), discrete_.left_limit);
+  const std::vector<double> fresh = net_.InitialModes(t_, y, yp_full_.data(), discrete_.LeftLimit(t_));
   for (int k = 0; k < net_.num_modes(); ++k) {
     if (t_ >= released_until_[net_.mode_instance(k)]) discrete_.modes[k] = fresh[k];
   }
@@ -667,7 +668,8 @@ std::string TransientRun::Describe(const std::string& headline) const {
   }
   msg << "\n  last steps (t, h):";
   for (long k = std::max(0L, step_count_ - kHistory); k < step_count_; ++k) {
-    msg << " (" << steps_[k % kHistory].first << ", " << steps_[k % kHistory].second << ")";
+    msg << " (" << std::setprecision(12) << steps_[k % kHistory].first << std::setprecision(6) << ", "
+        << steps_[k % kHistory].second << ")";
   }
   msg << "\n  modes:";
   for (int k = 0; k < net_.num_modes(); ++k) msg << " " << net_.mode_name(k) << "=" << discrete_.modes[k];
@@ -704,10 +706,10 @@ SolverStats TransientRun::Run() {
   for (size_t s = 0; s < ends.size(); ++s) {
     const bool is_break = s + 1 < ends.size();
     const double t_next = is_break ? ends[s + 1] : ends[s];
-    discrete_.left_limit = is_break;
+    discrete_.left_limit_at = is_break ? ends[s] : std::numeric_limits<double>::infinity();
     Integrate(ends[s]);
     if (!is_break || rested_) break;
-    discrete_.left_limit = false;
+    discrete_.left_limit_at = std::numeric_limits<double>::infinity();
     Restart(ends[s], t_next);
     Settle(ends[s], t_next, InvalidModes(ends[s]));
     Snapshot();

@@ -250,7 +250,7 @@ enum class Hold { kFree, kHeldAtSteadyState, kHeldHere, kReleased };
 /// The discrete part of a point: modes as the solver would hold them.
 core::Discrete DiscreteOf(const core::Network& net, Hold hold, const Point& steady, const Point& here, bool left) {
   core::Discrete d;
-  d.left_limit = left;
+  if (left) d.left_limit_at = here.t;
   switch (hold) {
     case Hold::kFree: break;
     case Hold::kHeldAtSteadyState: d.modes = net.InitialModes(here.t, steady.y.data(), steady.yp.data(), left); break;
