@@ -183,6 +183,12 @@ void Network::ConnectPorts(const std::vector<ConnectionSpec>& connections,
 // The node unknowns, their names, nominal values and rows. A signal node needs exactly
 // one producer.
 void Network::NameNodes() {
+  size_t unknowns = num_nodes_;  // and the internal variables MapLocals appends
+  for (const InstanceSpec& inst : instances_) unknowns += inst.component->num_vars();
+  nominal_.reserve(unknowns);
+  var_names_.reserve(unknowns);
+  var_units_.reserve(unknowns);
+  signal_nominal_given_.reserve(num_nodes_);
   std::vector<int> signal_producer(num_nodes_, -1);
   for (int node = 0; node < num_nodes_; ++node) {
     const PortRef& first = PortsOf(node)[0];
@@ -244,7 +250,7 @@ void Network::MapLocals() {
       m.weight[k] = 1.0;
       var_names_.push_back(c.name() + "." + v.name);
       var_instance_.push_back(i);
-      var_units_.push_back(v.unit == "1" ? "1" : v.unit);
+      var_units_.push_back(v.unit.c_str());
       nominal_.push_back(v.nominal);
     }
     max_locals_ = std::max(max_locals_, nl);
@@ -838,6 +844,12 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
                    rest + "'" + DidYouMean(rest, names) + " (it has:" + known + ")");
 }
 
+double Network::LocalResidual(int instance, int local, double t, const double* y, const double* yp) const {
+  Gather(instance, y, yp);
+  instances_[instance].component->EvalResidual(t, false, nullptr, ly_.data(), lyp_.data(), lf_.data());
+  return View(instance).weight[local] * lf_[local];
+}
+
 double Network::Evaluate(const Probe& probe, double t, const double* y, const double* yp, const Discrete* d) const {
   switch (probe.kind) {
     case Probe::kVariable: return y[probe.index];
@@ -863,7 +875,7 @@ std::string PerSecond(const std::string& unit) {
 std::string Network::ProbeUnit(const Probe& probe) const {
   switch (probe.kind) {
     case Probe::kVariable: return var_units_[probe.index];
-    case Probe::kDerivative: return var_units_[probe.index].empty() ? "" : PerSecond(var_units_[probe.index]);
+    case Probe::kDerivative: return *var_units_[probe.index] == '\0' ? "" : PerSecond(var_units_[probe.index]);
     case Probe::kThrough: return ThroughUnit(instances_[probe.index].component->declaration().ports[probe.port].domain);
   }
   return "";

@@ -93,6 +93,9 @@ class Network {
   Probe FindProbe(const std::string& name, bool derivative = false) const;
   double Evaluate(const Probe& probe, double t, const double* y, const double* yp,
                   const Discrete* d = nullptr) const;
+  /// What instance i's local equation `local` adds to its row in Residual (free modes): for
+  /// an internal equation, a row of its own, the whole row at the cost of one instance.
+  double LocalResidual(int instance, int local, double t, const double* y, const double* yp) const;
   /// The SI unit of a probe's value: "Pa", "m^3/s", "m/s" for the derivative of a position;
   /// "" for a signal (a signal's unit is what the netlist makes of it).
   std::string ProbeUnit(const Probe& probe) const;
@@ -208,7 +211,8 @@ class Network {
 
   std::vector<InstanceSpec> instances_;
   std::vector<LocalMap> maps_;
-  std::vector<std::string> var_names_, var_units_;
+  std::vector<std::string> var_names_;
+  std::vector<const char*> var_units_;  // static (AcrossUnit) or the owning component's VarDecl
   std::vector<int> var_instance_;          // internal variable j -> its instance (j - num_nodes_)
   std::vector<int> by_name_;               // instance indices sorted by name (FindInstance)
   std::vector<double> nominal_, differential_;

@@ -35,10 +35,6 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
   }
   std::vector<char> var_on(n, 1), row_on(n, 1);
   std::vector<double> y = y_start;
-  const auto row_value = [&](double t, int r) {
-    net.Residual(t, y.data(), yp_.data(), f_.data());
-    return f_[r];
-  };
   const auto active_cols = [&](int r) {
     std::vector<int> c;
     for (int j : row_cols[r]) {
@@ -49,7 +45,10 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
   // Constants come only from internal equations of components without signal ports or
   // breakpoints (tanks, fixed flanges, constant sources): inputs may vary in time in ways
   // that samples of t cannot prove absent.
+  // The owner (instance, local) of each such row: its value costs one instance, not the
+  // whole residual (a network of many tanks or fixed flanges stays linear in its size).
   std::vector<char> time_free_row(n, 0);
+  std::vector<std::pair<int, int>> row_owner(n, {-1, -1});
   for (int i = 0; i < net.num_instances(); ++i) {
     const ComponentBase& c = net.component(i);
     bool free = true;
@@ -60,7 +59,10 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
     if (!free) continue;
     for (int k = 0; k < c.num_vars(); ++k) {
       const int j = net.LocalVariable(i, c.num_ports() + k);
-      if (j >= 0) time_free_row[j] = 1;  // internal row index = its variable's index
+      if (j >= 0) {
+        time_free_row[j] = 1;  // internal row index = its variable's index
+        row_owner[j] = {i, c.num_ports() + k};
+      }
     }
   }
   // Unknowns a guard may read stay integrated: the root function sees only those. A
@@ -84,18 +86,21 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
       if (c.size() != 1) continue;
       const int j = c[0];
       if (net.differential()[j] != 0.0) continue;
+      const auto row_value = [&, owner = row_owner[r]](double t) {
+        return net.LocalResidual(owner.first, owner.second, t, y.data(), yp_.data());
+      };
       const double h = net.nominal()[j], y0 = y[j];
-      const double f0 = row_value(t0, r);
+      const double f0 = row_value(t0);
       y[j] = y0 + h;
-      const double f1 = row_value(t0, r);
+      const double f1 = row_value(t0);
       y[j] = y0 + 2.0 * h;
-      const double f2 = row_value(t0, r);
+      const double f2 = row_value(t0);
       y[j] = y0;
       const double slope = (f1 - f0) / h;
       const double scale = std::abs(f0) + std::abs(f1) + std::abs(f2);
       if (slope == 0.0 || std::abs(f2 - 2.0 * f1 + f0) > 1e-12 * scale) continue;  // not linear
-      if (std::abs(row_value(t0 + 1.2345, r) - f0) > 1e-14 * scale ||
-          std::abs(row_value(t0 + 123.45, r) - f0) > 1e-14 * scale) {
+      if (std::abs(row_value(t0 + 1.2345) - f0) > 1e-14 * scale ||
+          std::abs(row_value(t0 + 123.45) - f0) > 1e-14 * scale) {
         continue;  // depends on time
       }
       y[j] = y0 - f0 / slope;
