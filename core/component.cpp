@@ -294,10 +294,20 @@ std::string OutOfRange(const ParamDecl& d, double v) {
 
 }  // namespace
 
+const std::shared_ptr<const Fluid>& DefaultFluid() {
+  static const std::shared_ptr<const Fluid> kDefault = std::make_shared<const Fluid>();
+  return kDefault;
+}
+
 Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
                            const GivenValues& given, const Fluid& fluid) {
+  return BuildParameters(decl, instance, path, given, std::make_shared<const Fluid>(fluid));
+}
+
+Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
+                           const GivenValues& given, std::shared_ptr<const Fluid> fluid) {
   Parameters p(instance, path);
-  p.SetFluid(fluid);
+  p.SetFluid(std::move(fluid));
   const auto known = [&](const std::string& name) {
     for (const ParamDecl& d : decl.params) {
       if (d.name == name) return true;

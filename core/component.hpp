@@ -47,6 +47,9 @@ inline InputError ParameterError(const std::string& path, const std::string& nam
   return InputError(path + ".params." + name + ": " + message);
 }
 
+/// The default oil (core/fluid.hpp), one shared object.
+const std::shared_ptr<const Fluid>& DefaultFluid();
+
 /// Parameter values of one instance, resolved to SI by the loader.
 class Parameters {
  public:
@@ -62,7 +65,10 @@ class Parameters {
   double GetOr(const RealParam& d, double fallback) const { return Given(d.name) ? Real(d.name) : fallback; }
   bool Given(const ParamDecl& d) const { return Given(d.name); }
   [[noreturn]] void Fail(const ParamDecl& d, const std::string& message) const { Fail(d.name, message); }
-  const Fluid& fluid() const { return fluid_; }
+  const Fluid& fluid() const { return *fluid_; }
+  /// The same fluid, shared: a component that evaluates its properties in the residual keeps
+  /// this (16 bytes) rather than a copy (136 bytes per volume of a large network).
+  const std::shared_ptr<const Fluid>& shared_fluid() const { return fluid_; }
   const std::string& instance() const { return instance_; }
   const std::string& path() const { return path_; }
 
@@ -72,7 +78,7 @@ class Parameters {
   void SetReal(const std::string& name, double v, bool given) { reals_[name] = {v, given}; }
   void SetText(const std::string& name, std::string v, bool given) { texts_[name] = {std::move(v), given}; }
   void SetTable(const std::string& name, core::Table v, bool given) { tables_[name] = {std::move(v), given}; }
-  void SetFluid(const Fluid& f) { fluid_ = f; }
+  void SetFluid(std::shared_ptr<const Fluid> f) { fluid_ = std::move(f); }
 
  private:
   // By name: components read through their handles (Get), so a name cannot be misspelt.
@@ -91,7 +97,7 @@ class Parameters {
   std::map<std::string, Entry<double>> reals_;
   std::map<std::string, Entry<std::string>> texts_;
   std::map<std::string, Entry<core::Table>> tables_;
-  Fluid fluid_;
+  std::shared_ptr<const Fluid> fluid_ = DefaultFluid();
 };
 
 /// What a residual sees: its port values, internal variables and their time derivatives.
@@ -465,6 +471,9 @@ struct GivenValues {
 /// Applies defaults, checks required parameters, bounds and unknown names
 /// against the declaration. Errors name "<path>.params.<name>".
 Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
-                           const GivenValues& given, const Fluid& fluid = Fluid{});
+                           const GivenValues& given, std::shared_ptr<const Fluid> fluid = DefaultFluid());
+/// The same with a fluid of its own (tests, bindings).
+Parameters BuildParameters(const Declaration& decl, const std::string& instance, const std::string& path,
+                           const GivenValues& given, const Fluid& fluid);
 
 }  // namespace hydromech::core

@@ -183,7 +183,7 @@ core::Fluid ParseFluid(const std::string& name, const Json& j, const std::string
 struct Builder {
   const core::Registry& registry;
   std::string base_dir;
-  std::map<std::string, core::Fluid> fluids;
+  std::map<std::string, std::shared_ptr<const core::Fluid>> fluids;  // one object per fluid, shared by its users
   std::map<std::string, Json> subcircuits;  // name -> definition
   std::vector<core::InstanceSpec> instances;
   std::vector<int> by_name;                           // instance indices by name, once all are in
@@ -200,11 +200,10 @@ struct Builder {
   std::string ConnectionPath(const RawConnection& c) const { return Element(lists[c.list], c.index); }
   std::vector<std::string> chain;                     // the subcircuit types being expanded, outermost first
 
-  const core::Fluid& FluidFor(const std::string& name, const std::string& path) const {
+  const std::shared_ptr<const core::Fluid>& FluidFor(const std::string& name, const std::string& path) const {
     if (name.empty()) {
-      static const core::Fluid kDefault;
       if (fluids.size() == 1) return fluids.begin()->second;
-      if (fluids.empty()) return kDefault;
+      if (fluids.empty()) return core::DefaultFluid();
       throw InputError(path + ": several fluids are defined; say which with \"fluid\"");
     }
     auto it = fluids.find(name);
@@ -270,8 +269,8 @@ struct Builder {
     }
     const core::Declaration& decl = *entry->declaration;
     const core::GivenValues given = GivenValuesOf(decl, params, cpath, scope);
-    const core::Fluid& f = decl.uses_fluid ? FluidFor(fluid_name, cpath) : core::Fluid{};
-    core::Parameters p = core::BuildParameters(decl, full, cpath, given, f);
+    core::Parameters p =
+        core::BuildParameters(decl, full, cpath, given, decl.uses_fluid ? FluidFor(fluid_name, cpath) : core::DefaultFluid());
     instances.push_back(core::InstanceSpec{entry->create(p), n});
   }
 
@@ -670,9 +669,11 @@ void LoadParameters(const Json& root, Scope& top) {
   }
 }
 
-void LoadFluids(const Json& root, const Scope& top, std::map<std::string, core::Fluid>& fluids) {
+void LoadFluids(const Json& root, const Scope& top, std::map<std::string, std::shared_ptr<const core::Fluid>>& fluids) {
   const Json& defs = OptionalObject(root, "fluids", "", "an object {name: {rho, nu, ...}}");
-  for (const auto& [name, f] : defs.items()) fluids[name] = ParseFluid(name, f, "fluids." + name, top);
+  for (const auto& [name, f] : defs.items()) {
+    fluids[name] = std::make_shared<const core::Fluid>(ParseFluid(name, f, "fluids." + name, top));
+  }
 }
 
 void LoadSubcircuits(const Json& root, const std::string& base_dir, std::map<std::string, Json>& subcircuits) {

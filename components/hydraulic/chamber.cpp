@@ -8,6 +8,6 @@ Chamber::Chamber(const core::Parameters& p)
       V_dead_(p.Get(kVDead)),
       s0_(p.Get(kS0)),
       V_floor_(1e-3 * V_dead_),
-      fluid_(p.fluid()) {}
+      fluid_(p.shared_fluid()) {}
 
 }  // namespace hydromech::hydraulic

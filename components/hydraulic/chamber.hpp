@@ -41,12 +41,12 @@ class Chamber final : public core::Component<Chamber> {
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
     piston::Displacement(signed_area_, kA, kFlange, x, eq);
     const T V = Max(V_dead_ + signed_area_ * (x.s(kFlange) - s0_), T(V_floor_));
-    eq.flow(kA) += V / fluid_.EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
+    eq.flow(kA) += V / fluid_->EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
   }
 
  private:
   double signed_area_, V_dead_, s0_, V_floor_;
-  core::Fluid fluid_;
+  std::shared_ptr<const core::Fluid> fluid_;
 };
 
 }  // namespace hydromech::hydraulic

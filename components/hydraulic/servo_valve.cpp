@@ -48,7 +48,7 @@ ServoValve::ServoValve(const core::Parameters& p)
       u0_(p.Get(kU0)),
       x_smooth_(p.Get(kXSmooth)),
       V_blocked_(p.Get(kVBlocked)),
-      fluid_(p.fluid()) {
+      fluid_(p.shared_fluid()) {
   // Both branches must stay positive over the blend: x_smooth < x0/2 and k x_smooth < x0/2.
   if (!(x_smooth_ < 0.5 * x0_ && k_ * x_smooth_ < 0.5 * x0_)) {
     p.Fail(kXSmooth, "must be below x0/2 and x0/(2k)");

@@ -198,14 +198,14 @@ class ServoValve final : public core::Component<ServoValve> {
   }
   template <typename T>
   T BlockedCapacitance(const T& p) const {
-    return V_blocked_ / fluid_.EffectiveBulkModulus(p);
+    return V_blocked_ / fluid_->EffectiveBulkModulus(p);
   }
 
   double Cd_, delta_, rho_, mu_;
   double w_, x0_, k_;
   double w0_, zeta_, u0_, x_smooth_;
   double V_blocked_;
-  core::Fluid fluid_;
+  std::shared_ptr<const core::Fluid> fluid_;
 };
 
 }  // namespace hydromech::hydraulic

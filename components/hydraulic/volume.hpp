@@ -23,14 +23,14 @@ class Volume final : public core::Component<Volume> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    eq.flow(kA) = V_ / fluid_.EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
+    eq.flow(kA) = V_ / fluid_->EffectiveBulkModulus(x.p(kA)) * x.p_dot(kA);
   }
   void Start(core::StartValues& s) const override { s.p(kA) = p0_; }  // NaN when not given: no opinion
 
  private:
   double V_;
   double p0_;
-  core::Fluid fluid_;
+  std::shared_ptr<const core::Fluid> fluid_;  // shared by all volumes of the fluid
 };
 
 }  // namespace hydromech::hydraulic
