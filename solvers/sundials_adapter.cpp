@@ -1,5 +1,8 @@
 #include "solvers/sundials_adapter.hpp"
 
+#include <klu.h>
+#include <sunlinsol/sunlinsol_klu.h>
+
 #include <cstdlib>
 
 #include <algorithm>
@@ -10,6 +13,22 @@ namespace hydromech::solvers {
 
 namespace {
 constexpr double kKluInitialMemory = 1.2;  // times nnz(A), for each of L and U (KLU's default: 10)
+
+// SUNDIALS' KLU forgets its symbolic analysis at every (re)initialisation of the integrator
+// (each breakpoint and event, twice at a run's start) and analyses the pattern again, which
+// costs as much as a factorisation and needs COLAMD's workspace (11 MB at 1e5 unknowns). The
+// pattern is the network's, fixed for the workspace's life, so the analysis stands: only the
+// numeric factorisation starts afresh (new pivots, as before: the same factors bit for bit).
+int SetupKeepingAnalysis(SUNLinearSolver s, SUNMatrix a) {
+  auto* c = static_cast<SUNLinearSolverContent_KLU>(s->content);
+  if (!c->first_factorize || c->symbolic == nullptr) return SUNLinSolSetup_KLU(s, a);
+  if (c->numeric != nullptr) klu_l_free_numeric(&c->numeric, &c->common);
+  c->numeric = klu_l_factor(SUNSparseMatrix_IndexPointers(a), SUNSparseMatrix_IndexValues(a), SUNSparseMatrix_Data(a),
+                            c->symbolic, &c->common);
+  c->first_factorize = c->numeric == nullptr;
+  c->last_flag = c->numeric == nullptr ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;
+  return c->last_flag;
+}
 }  // namespace
 
 SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) { Allocate(net.size(), net.nnz()); }
@@ -31,6 +50,7 @@ void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   // mostly never used. It grows the arrays when a factorisation needs more (the factors do
   // not change), so start from about what a network's pattern fills.
   SUNLinSol_KLUGetCommon(klu_)->initmem = kKluInitialMemory;
+  klu_->ops->setup = SetupKeepingAnalysis;
 }
 
 SundialsWorkspace::~SundialsWorkspace() {
