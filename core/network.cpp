@@ -3,6 +3,7 @@
 #include "core/suggest.hpp"
 
 #include <algorithm>
+#include <string_view>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -85,14 +86,15 @@ std::vector<char> SingularPart(int n, const std::vector<Network::Index>& ap, con
 
 }  // namespace
 
-Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections)
-    : instances_(std::move(instances)) {
+Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections,
+                 std::vector<int> by_name)
+    : instances_(std::move(instances)), by_name_(std::move(by_name)) {
   for (int i = 0; i < num_instances(); ++i) {
     mode_offset_.push_back(num_modes_);
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
   }
-  by_name_ = IndexByName(instances_);
+  if (by_name_.size() != instances_.size()) by_name_ = IndexByName(instances_);
   BuildNodes(connections);
   for (int i = 0; i < num_instances(); ++i) {
     if (instances_[i].component->UsesModes()) guarded_.push_back(i);  // after the connections are known
@@ -745,10 +747,12 @@ std::vector<double> Network::Breakpoints(double t0, double t1) const {
 }
 
 std::vector<int> IndexByName(const std::vector<InstanceSpec>& instances) {
+  // The names side by side: the sort compares without a trip to each component object.
+  std::vector<std::pair<std::string_view, int>> named(instances.size());
+  for (size_t i = 0; i < instances.size(); ++i) named[i] = {instances[i].component->name(), static_cast<int>(i)};
+  std::sort(named.begin(), named.end());
   std::vector<int> by_name(instances.size());
-  for (size_t i = 0; i < instances.size(); ++i) by_name[i] = static_cast<int>(i);
-  std::sort(by_name.begin(), by_name.end(),
-            [&](int a, int b) { return instances[a].component->name() < instances[b].component->name(); });
+  for (size_t k = 0; k < named.size(); ++k) by_name[k] = named[k].second;
   return by_name;
 }
 

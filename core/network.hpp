@@ -42,7 +42,9 @@ class Network {
   /// Builds and checks the network. Throws InputError for a port connected
   /// twice, mismatched domains, an undriven signal input, a floating node or
   /// a structurally singular system (naming the unmatched variables/equations).
-  Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections);
+  /// `by_name`: IndexByName(instances) when the caller has made it already (the loader).
+  Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections,
+          std::vector<int> by_name = {});
 
   int size() const { return static_cast<int>(var_names_.size()); }
   const std::vector<std::string>& variable_names() const { return var_names_; }

@@ -929,7 +929,7 @@ LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector
   b.subcircuits.clear();
   b.connections = {};
   b.port_names = {};
-  out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes));
+  out.network = std::make_unique<core::Network>(std::move(b.instances), std::move(nodes), std::move(b.by_name));
   out.simulation = LoadSimulation(root, top);
   out.outputs = LoadOutputs(root, top, *out.network);
   for (size_t i = 0; i < out.outputs.size(); ++i) {
