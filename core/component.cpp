@@ -222,16 +222,14 @@ void CheckDeclaration(const Declaration& decl) {
   }
 }
 
-namespace {
-template <typename M>
-const auto& Lookup(const M& map, const std::string& name, const Parameters& p) {
-  auto it = map.find(name);
-  if (it == map.end()) p.Fail(name, "parameter is not set (internal: not declared with this kind)");
-  return it->second;
+template <typename V>
+const Parameters::Entry<V>& Parameters::Lookup(const Entries<V>& entries, const std::string& name) const {
+  const Entry<V>* e = FindEntry(entries, name);
+  if (e == nullptr) Fail(name, "parameter is not set (internal: not declared with this kind)");
+  return *e;
 }
-}  // namespace
 
-double Parameters::Real(const std::string& name) const { return Lookup(reals_, name, *this).value; }
+double Parameters::Real(const std::string& name) const { return Lookup(reals_, name).value; }
 
 int Parameters::Integer(const std::string& name) const {
   // The range is checked before the cast: converting a double outside int's range is undefined.
@@ -246,16 +244,14 @@ int Parameters::Integer(const std::string& name) const {
   return static_cast<int>(v);
 }
 
-const std::string& Parameters::Text(const std::string& name) const { return Lookup(texts_, name, *this).value; }
+const std::string& Parameters::Text(const std::string& name) const { return Lookup(texts_, name).value; }
 
-const core::Table& Parameters::TableValue(const std::string& name) const {
-  return Lookup(tables_, name, *this).value;
-}
+const core::Table& Parameters::TableValue(const std::string& name) const { return Lookup(tables_, name).value; }
 
 bool Parameters::Given(const std::string& name) const {
-  if (auto it = reals_.find(name); it != reals_.end()) return it->second.given;
-  if (auto it = texts_.find(name); it != texts_.end()) return it->second.given;
-  if (auto it = tables_.find(name); it != tables_.end()) return it->second.given;
+  if (const auto* e = FindEntry(reals_, name)) return e->given;
+  if (const auto* e = FindEntry(texts_, name)) return e->given;
+  if (const auto* e = FindEntry(tables_, name)) return e->given;
   return false;
 }
 

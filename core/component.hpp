@@ -75,9 +75,9 @@ class Parameters {
   /// An InputError naming the parameter: "components.valve.params.x0: <message>".
   [[noreturn]] void Fail(const std::string& name, const std::string& message) const;
 
-  void SetReal(const std::string& name, double v, bool given) { reals_[name] = {v, given}; }
-  void SetText(const std::string& name, std::string v, bool given) { texts_[name] = {std::move(v), given}; }
-  void SetTable(const std::string& name, core::Table v, bool given) { tables_[name] = {std::move(v), given}; }
+  void SetReal(const std::string& name, double v, bool given) { Put(reals_, name, {v, given}); }
+  void SetText(const std::string& name, std::string v, bool given) { Put(texts_, name, {std::move(v), given}); }
+  void SetTable(const std::string& name, core::Table v, bool given) { Put(tables_, name, {std::move(v), given}); }
   void SetFluid(std::shared_ptr<const Fluid> f) { fluid_ = std::move(f); }
 
  private:
@@ -94,9 +94,29 @@ class Parameters {
   };
   std::string instance_;
   std::string path_;  // JSON path of the instance: "components.valve"
-  std::map<std::string, Entry<double>> reals_;
-  std::map<std::string, Entry<std::string>> texts_;
-  std::map<std::string, Entry<core::Table>> tables_;
+  // A component has a few parameters: a scan of one array beats a tree of nodes (one
+  // allocation each, for every instance of a large netlist).
+  template <typename V>
+  using Entries = std::vector<std::pair<std::string, Entry<V>>>;
+  template <typename V>
+  static void Put(Entries<V>& entries, const std::string& name, Entry<V> v) {
+    for (auto& [n, e] : entries) {
+      if (n == name) return void(e = std::move(v));
+    }
+    entries.emplace_back(name, std::move(v));
+  }
+  template <typename V>
+  static const Entry<V>* FindEntry(const Entries<V>& entries, const std::string& name) {
+    for (const auto& [n, e] : entries) {
+      if (n == name) return &e;
+    }
+    return nullptr;
+  }
+  template <typename V>
+  const Entry<V>& Lookup(const Entries<V>& entries, const std::string& name) const;
+  Entries<double> reals_;
+  Entries<std::string> texts_;
+  Entries<core::Table> tables_;
   std::shared_ptr<const Fluid> fluid_ = DefaultFluid();
 };
 
