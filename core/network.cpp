@@ -3,11 +3,11 @@
 #include "core/suggest.hpp"
 
 #include <algorithm>
-#include <string_view>
 #include <cmath>
 #include <functional>
 #include <random>
 #include <sstream>
+#include <string_view>
 
 extern "C" {
 #include <btf.h>
