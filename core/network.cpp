@@ -848,9 +848,11 @@ Network::Probe Network::FindProbe(const std::string& name, bool derivative) cons
                    rest + "'" + DidYouMean(rest, names) + " (it has:" + known + ")");
 }
 
-double Network::LocalResidual(int instance, int local, double t, const double* y, const double* yp) const {
+double Network::LocalResidual(int instance, int local, double t, const double* y, const double* yp,
+                              const Discrete* d) const {
   Gather(instance, y, yp);
-  instances_[instance].component->EvalResidual(t, false, nullptr, ly_.data(), lyp_.data(), lf_.data());
+  instances_[instance].component->EvalResidual(t, d != nullptr && d->LeftLimit(t), ModesOf(instance, d), ly_.data(),
+                                               lyp_.data(), lf_.data());
   return View(instance).weight[local] * lf_[local];
 }
 
@@ -858,12 +860,7 @@ double Network::Evaluate(const Probe& probe, double t, const double* y, const do
   switch (probe.kind) {
     case Probe::kVariable: return y[probe.index];
     case Probe::kDerivative: return yp[probe.index];
-    case Probe::kThrough: {
-      Gather(probe.index, y, yp);
-      instances_[probe.index].component->EvalResidual(t, d != nullptr && d->LeftLimit(t), ModesOf(probe.index, d),
-                                                      ly_.data(), lyp_.data(), lf_.data());
-      return instances_[probe.index].count * lf_[probe.port];
-    }
+    case Probe::kThrough: return LocalResidual(probe.index, probe.port, t, y, yp, d);  // weight: the count
   }
   return 0.0;
 }

@@ -95,9 +95,11 @@ class Network {
   Probe FindProbe(const std::string& name, bool derivative = false) const;
   double Evaluate(const Probe& probe, double t, const double* y, const double* yp,
                   const Discrete* d = nullptr) const;
-  /// What instance i's local equation `local` adds to its row in Residual (free modes): for
-  /// an internal equation, a row of its own, the whole row at the cost of one instance.
-  double LocalResidual(int instance, int local, double t, const double* y, const double* yp) const;
+  /// What instance i's local equation `local` adds to its row in Residual: for an internal
+  /// equation, a row of its own, the whole row at the cost of one instance; for a physical
+  /// port, its through value times the multiplicity.
+  double LocalResidual(int instance, int local, double t, const double* y, const double* yp,
+                       const Discrete* d = nullptr) const;
   /// The SI unit of a probe's value: "Pa", "m^3/s", "m/s" for the derivative of a position;
   /// "" for a signal (a signal's unit is what the netlist makes of it).
   std::string ProbeUnit(const Probe& probe) const;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "components/hydraulic/orifice.hpp"
 #include "test_support.hpp"
@@ -163,25 +164,33 @@ TEST(Breakpoints, StepInputIsNotSmeared) {
   ASSERT_NEAR(tr.t[10], 0.5, 1e-12);
 }
 
+// The volume charged through the restriction from a source that follows a table of
+// pressure steps (hold); output vol.a.p.
+std::string TableCharge(const std::string& points, const std::string& simulation) {
+  return R"({
+    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
+    "components": {
+      "u": {"type": "signal.Table", "params": {"interpolation": "hold", "points": )" +
+         points + R"(}},
+      "src": {"type": "hydraulic.PressureSource"},
+      "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
+      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}
+    },
+    "connections": [["u.y", "src.p_in"], ["src.a", "r.a"], ["r.b", "vol.a"]],
+    "simulation": )" +
+         simulation + R"(,
+    "outputs": ["vol.a.p"]
+  })";
+}
+
 // A step late in time: after the restart at 40 000 s IDA's first step (about 3e-12 s
 // at rtol 1e-10) is below half the spacing of doubles there (3.6e-12 s), so t + h rounds
 // to the breakpoint itself. The inputs take their new values there: the left limit
 // belongs to the end of the segment (40 000.25 s, the next step), not to its start, where
 // the old value made every error test fail until IDA gave up at h = 1e-21 s.
 TEST(Breakpoints, FirstStepBelowTheTimeResolutionTakesTheNewInputs) {
-  const auto net = Load(R"({
-    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
-    "components": {
-      "u": {"type": "signal.Table", "params": {"interpolation": "hold",
-            "points": [[0, "10 bar"], [40000, "100 bar"], [40000.25, "40 bar"]]}},
-      "src": {"type": "hydraulic.PressureSource"},
-      "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
-      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}
-    },
-    "connections": [["u.y", "src.p_in"], ["src.a", "r.a"], ["r.b", "vol.a"]],
-    "simulation": {"t_end": 40000.5, "rtol": 1e-10, "atol": 1e-10, "output_interval": 10000},
-    "outputs": ["vol.a.p"]
-  })");
+  const auto net = Load(TableCharge(R"([[0, "10 bar"], [40000, "100 bar"], [40000.25, "40 bar"]])",
+                                    R"({"t_end": 40000.5, "rtol": 1e-10, "atol": 1e-10, "output_interval": 10000})"));
   solvers::SolverStats stats;
   const auto tr = testing::Simulate(net, OptionsOf(net), &stats);
   const double tau = 1e-3 / (1e-11 * 1.8e9);
@@ -195,19 +204,8 @@ TEST(Breakpoints, FirstStepBelowTheTimeResolutionTakesTheNewInputs) {
 // grid (0.95 s): outputs at 0, 0.1, ..., 0.9 and at t_end, each interpolated from IDA's
 // steps and equal to the closed form piecewise, the steps themselves not on any output.
 TEST(Outputs, OffTheGridAndBetweenInputSteps) {
-  const auto net = Load(R"({
-    "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
-    "components": {
-      "u": {"type": "signal.Table", "params": {"interpolation": "hold",
-            "points": [[0, "10 bar"], [0.13, "100 bar"], [0.47, "40 bar"]]}},
-      "src": {"type": "hydraulic.PressureSource"},
-      "r": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-11}},
-      "vol": {"type": "hydraulic.Volume", "params": {"V": "1 L"}}
-    },
-    "connections": [["u.y", "src.p_in"], ["src.a", "r.a"], ["r.b", "vol.a"]],
-    "simulation": {"t_end": 0.95, "rtol": 1e-9, "atol": 1e-9, "output_interval": 0.1},
-    "outputs": ["vol.a.p"]
-  })");
+  const auto net = Load(TableCharge(R"([[0, "10 bar"], [0.13, "100 bar"], [0.47, "40 bar"]])",
+                                    R"({"t_end": 0.95, "rtol": 1e-9, "atol": 1e-9, "output_interval": 0.1})"));
   const auto tr = testing::Simulate(net, OptionsOf(net));
   const double tau = 1e-3 / (1e-11 * 1.8e9);
   const auto exact = [&](double t) {
