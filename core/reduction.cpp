@@ -84,8 +84,7 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
       if (!row_on[r] || net.row_has_derivative()[r] || !time_free_row[r]) continue;
       const std::vector<int> c = active_cols(r);
       if (c.size() != 1) continue;
-      const int j = c[0];
-      if (net.differential()[j] != 0.0) continue;
+      const int j = c[0];  // a differential one too: its y' is then 0 (a fixed flange's s under a damper)
       const auto row_value = [&, owner = row_owner[r]](double t) {
         return net.LocalResidual(owner.first, owner.second, t, y.data(), yp_.data());
       };

@@ -1,7 +1,5 @@
 #include "solvers/steady_state.hpp"
 
-#include <kinsol/kinsol.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -104,30 +102,15 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
     N_VGetArrayPointer(uscale)[j] = 1.0 / net.nominal()[j];
     N_VGetArrayPointer(fscale)[j] = rows[j];
   }
-  void* kin = KINCreate(ws.context());
-  std::string sundials_error;
-  KINSetErrHandlerFn(kin, CaptureSundialsError, &sundials_error);
-  KINInit(kin, KinResidual, u);
-  KINSetUserData(kin, &data);
-  KINSetLinearSolver(kin, ws.klu(), ws.matrix());
-  KINSetJacFn(kin, KinJacobian);
-  KINSetFuncNormTol(kin, 1e-11);
-  KINSetScaledStepTol(kin, 1e-13);
-  KINSetNumMaxIters(kin, 500);
-  KINSetMaxSetupCalls(kin, 1);  // exact Newton: refactor every iteration
   // The default cap on a Newton step (1000 times the scaled start vector) can stall a
   // start from mostly zero values (KIN_MXNEWT_5X_EXCEEDED): then the line search guards alone.
-  if (options.long_steps) KINSetMaxNewtonStep(kin, 1e12);
-  const int flag = KINSol(kin, u, KIN_LINESEARCH, uscale, fscale);
-  SteadyStateStats stats;
-  long v = 0;
-  KINGetNumNonlinSolvIters(kin, &v);
-  stats.iterations = v;
-  KINGetNumFuncEvals(kin, &v);
-  stats.residual_evals = v;
-  KINGetFuncNorm(kin, &stats.residual_norm);
+  ExactNewtonSettings settings;
+  if (options.long_steps) settings.max_step = 1e12;
+  const ExactNewtonRun run = SolveExactNewton(ws, KinResidual, KinJacobian, &data, u, uscale, fscale, settings);
+  const int flag = run.flag;
+  const std::string& sundials_error = run.error;
+  SteadyStateStats stats{run.iterations, run.residual_evals, run.residual_norm};
   std::copy(N_VGetArrayPointer(u), N_VGetArrayPointer(u) + n, y.begin());
-  KINFree(&kin);
   // A line search that cannot improve on a point already within round-off of the solution
   // is a solution (IDA's consistent initialisation polishes it): the flows into a node
   // between nearly closed valves sum to ~1e-20 m^3/s of round-off, which the row scale

@@ -98,6 +98,29 @@ void SundialsWorkspace::Guards(double t, const double* y, const double* yp, doub
   }
 }
 
+ExactNewtonRun SolveExactNewton(const SundialsWorkspace& ws, KINSysFn f, KINLsJacFn jac, void* data, N_Vector u,
+                                N_Vector uscale, N_Vector fscale, const ExactNewtonSettings& settings) {
+  void* kin = KINCreate(ws.context());
+  if (kin == nullptr) throw core::SolverError("cannot create KINSOL");
+  ExactNewtonRun run;
+  KINSetErrHandlerFn(kin, CaptureSundialsError, &run.error);
+  KINInit(kin, f, u);
+  KINSetUserData(kin, data);
+  KINSetLinearSolver(kin, ws.klu(), ws.matrix());
+  KINSetJacFn(kin, jac);
+  KINSetFuncNormTol(kin, 1e-11);
+  KINSetScaledStepTol(kin, 1e-13);
+  KINSetNumMaxIters(kin, settings.max_iterations);
+  KINSetMaxSetupCalls(kin, 1);  // exact Newton: refactor every iteration
+  if (settings.max_step > 0.0) KINSetMaxNewtonStep(kin, settings.max_step);
+  run.flag = KINSol(kin, u, KIN_LINESEARCH, uscale, fscale);
+  KINGetNumNonlinSolvIters(kin, &run.iterations);
+  KINGetNumFuncEvals(kin, &run.residual_evals);
+  KINGetFuncNorm(kin, &run.residual_norm);
+  KINFree(&kin);
+  return run;
+}
+
 void CaptureSundialsError(int error_code, const char* module, const char* function, char* msg, void* user_data) {
   auto* out = static_cast<std::string*>(user_data);
   if (out == nullptr) return;

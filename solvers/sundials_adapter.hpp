@@ -2,6 +2,7 @@
 // The one place SUNDIALS types appear: RAII owners for the context, vectors,
 // the CSC matrix and the KLU solver, and the copy of the network's pattern
 // into a matrix that IDA/KINSOL zeroed (pattern included) before a Jacobian call.
+#include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -56,6 +57,22 @@ class SundialsWorkspace {
   N_Vector template_ = nullptr;
   mutable std::vector<N_Vector> vectors_;
 };
+
+/// KINSOL's exact Newton (the Jacobian refactored every iteration) with a line search on the
+/// workspace's matrix and KLU, to a scaled residual of 1e-11: the steady state and the
+/// consistent initialisation's fallback. `f` and `jac` are KINSOL's callbacks with `data`.
+struct ExactNewtonRun {
+  int flag = 0;  // KINSol's
+  long iterations = 0, residual_evals = 0;
+  double residual_norm = 0.0;  // KINSOL's scaled norm at the end
+  std::string error;           // KINSOL's message on failure
+};
+struct ExactNewtonSettings {
+  long max_iterations = 500;
+  double max_step = 0.0;  // scaled; 0: KINSOL's default (1000 times the scaled start vector)
+};
+ExactNewtonRun SolveExactNewton(const SundialsWorkspace& ws, KINSysFn f, KINLsJacFn jac, void* data, N_Vector u,
+                                N_Vector uscale, N_Vector fscale, const ExactNewtonSettings& settings);
 
 /// Collects SUNDIALS error messages so that failures are reported by our own
 /// exception rather than printed to stderr.

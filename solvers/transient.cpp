@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "solvers/consistent_init.hpp"
 #include "solvers/forward_sensitivities.hpp"
 #include "solvers/sensitivity.hpp"
 #include "solvers/steady_state.hpp"
@@ -127,6 +128,7 @@ class TransientRun {
   void ReInit(double t);
   void Restart(double t, double t_next);
   void ConsistentIC(double t, double t_next);
+  ConsistentInitResult ExactNewtonIC(double t, double t_next);
   void AlgebraicDerivatives(double t, double t_next);
   void Settle(double t, double t_next, std::vector<char> crossed);
   void GuardsNow(double* g);
@@ -288,12 +290,38 @@ void TransientRun::ConsistentIC(double t, double t_next) {
     ReInit(t);
     flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);
   }
+  std::string fallback;
+  if (flag == IDA_CONV_FAIL || flag == IDA_LINESEARCH_FAIL) {
+    const ConsistentInitResult r = ExactNewtonIC(t, t_next);
+    if (r.converged) {
+      ++stats_.exact_newton_inits;
+      ReInit(t);
+      flag = IDACalcIC(ida_->get(), IDA_YA_YDP_INIT, t + h);  // IDA's own tests, the sensitivities
+      if (flag < 0 && !sens_) {  // Newton's values are consistent to its 1e-11
+        ReInit(t);
+        return;
+      }
+    }
+    fallback = r.converged ? "; exact Newton converged in " + std::to_string(r.iterations) + " iterations"
+                           : "; exact Newton: " + r.failure;
+  }
   if (flag < 0) {
     if (sens_) sens_->RethrowCallbackFailure();
-    throw core::SolverError(Describe("consistent initial conditions failed (" + FlagName(flag) + ")"));
+    throw core::SolverError(Describe("consistent initial conditions failed (" + FlagName(flag) + fallback + ")"));
   }
   Check(IDAGetConsistentIC(ida_->get(), y_, yp_), "IDAGetConsistentIC", *ida_);
   if (sens_) sens_->TakeConsistent();
+}
+
+// IDACalcIC's modified Newton gave up (its rate test stops a slow but sure Newton: an
+// orifice's drop started on the laminar side of its square root). KINSOL's exact Newton
+// with a line search from the same start, on a workspace of its own; y_, y'_ take its result.
+ConsistentInitResult TransientRun::ExactNewtonIC(double t, double t_next) {
+  SundialsWorkspace ws(*dae_);
+  ws.SetDiscrete(&discrete_);
+  const double time_scale = std::min(t_next - t, o_.output_interval);
+  return SolveConsistentInit(ws, t, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_), N_VGetArrayPointer(id_),
+                             dae_->nominal().data(), time_scale);
 }
 
 // IDACalcIC leaves y' of the algebraic variables as it was; IDA's first step

@@ -26,6 +26,7 @@ struct SolverStats {
   long sensitivity_residual_evals = 0;  // IDAS's sensitivity residuals (SimulateWithSensitivities)
   long releases = 0;           // chattering components run on their free law for a dwell
   long low_order_dwells = 0;   // stalls integrated at BDF order <= 2 for a dwell
+  long exact_newton_inits = 0;  // consistent initialisations IDACalcIC gave up on, solved by exact Newton
   std::vector<std::string> warnings;  // at the initial state (Network::TerminationWarnings)
   long steady_iterations = 0;
   double wall_seconds = 0.0;

@@ -39,6 +39,20 @@ inline Trajectory Simulate(const netlists::LoadedNetlist& net, solvers::Simulati
   return tr;
 }
 
+/// The same run on the whole network (`--no-reduce`) and with the reduction (the default).
+struct WholeAndReduced {
+  Trajectory whole, reduced;
+  solvers::SolverStats whole_stats, reduced_stats;
+};
+inline WholeAndReduced SimulateWholeAndReduced(const netlists::LoadedNetlist& net, solvers::SimulationOptions opt) {
+  WholeAndReduced r;
+  opt.reduce = false;
+  r.whole = Simulate(net, opt, &r.whole_stats);
+  opt.reduce = true;
+  r.reduced = Simulate(net, opt, &r.reduced_stats);
+  return r;
+}
+
 inline solvers::SimulationOptions OptionsOf(const netlists::LoadedNetlist& net) { return net.simulation; }
 
 struct CliResult {

@@ -59,12 +59,13 @@ void PrintStats(const netlists::LoadedNetlist& net, const solvers::SimulationOpt
                "%s: t = %g..%g s, %d unknowns integrated (%d settled by the reduction), %ld nonzeros\n"
                "  steps %ld, residual evaluations %ld, Jacobian evaluations %ld, KLU factorisations %ld,\n"
                "  nonlinear iterations %ld, error-test failures %ld, convergence failures %ld, "
-               "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld, low-order dwells %ld\n"
+               "re-initialisations %ld,\n  events %ld, recoveries %ld, releases after chattering %ld, low-order dwells %ld,\n  exact-Newton initialisations %ld\n"
                "  wall time %.4f s\nwrote %s\n",
                net.name.c_str(), opt.t0, opt.t_end, stats.unknowns, stats.eliminated, stats.nonzeros, stats.steps,
                stats.residual_evals, stats.jacobian_evals, stats.factorizations, stats.nonlinear_iterations,
                stats.error_test_failures, stats.convergence_failures, stats.reinitialisations, stats.events,
-               stats.recoveries, stats.releases, stats.low_order_dwells, stats.wall_seconds, out_path.c_str());
+               stats.recoveries, stats.releases, stats.low_order_dwells, stats.exact_newton_inits, stats.wall_seconds,
+               out_path.c_str());
   if (!stats.settled.empty()) {
     std::string list;
     for (const std::string& s : stats.settled) list += (list.empty() ? "" : ", ") + s;

@@ -56,6 +56,7 @@ std::vector<StatField> StatFields(const SolverStats& s) {
       {"recoveries", n(s.recoveries), true},
       {"releases", n(s.releases), true},
       {"low_order_dwells", n(s.low_order_dwells), true},
+      {"exact_newton_inits", n(s.exact_newton_inits), true},
       {"steady_iterations", n(s.steady_iterations), true},
       {"wall_seconds", s.wall_seconds, false},
   };

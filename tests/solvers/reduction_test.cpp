@@ -1,4 +1,4 @@
-// The optional reduction (core/reduction.cpp): constants and dangling algebraic
+// The reduction (core/reduction.cpp, on by default): constants and dangling algebraic
 // unknowns removed before integration give the same trajectories and outputs,
 // including the through values and reactions that were removed.
 #include <gtest/gtest.h>
@@ -22,10 +22,7 @@ TEST(Reduction, ReducedBrakeSystemSameTrajectoryWithFewerUnknowns) {
   opt.t_end = 4.0;
   opt.output_interval = 0.05;
   opt.rtol = opt.atol = 1e-9;  // both integrate the same equations: they agree to the tolerance
-  solvers::SolverStats full_stats, reduced_stats;
-  const auto full = testing::Simulate(net, opt, &full_stats);
-  opt.reduce = true;
-  const auto reduced = testing::Simulate(net, opt, &reduced_stats);
+  const auto [full, reduced, full_stats, reduced_stats] = testing::SimulateWholeAndReduced(net, opt);
   EXPECT_EQ(full_stats.unknowns, 17);
   EXPECT_EQ(reduced_stats.unknowns, 8);
   EXPECT_EQ(reduced_stats.eliminated, 9);
@@ -63,6 +60,7 @@ TEST(Reduction, TightTolerancesPassTheLiningLiftOff) {
   opt.t_end = 3.3;
   opt.output_interval = 0.1;
   opt.rtol = opt.atol = 5e-9;
+  opt.reduce = false;
   solvers::SolverStats tight_stats, reduced_stats;
   const auto tight = testing::Simulate(net, opt, &tight_stats);
   opt.rtol = opt.atol = 1e-8;
@@ -73,6 +71,42 @@ TEST(Reduction, TightTolerancesPassTheLiningLiftOff) {
   EXPECT_NEAR(tight[1].back(), reduced[1].back(), 20.0);  // p_brake [Pa]: 0.0002 bar of 107 bar
   EXPECT_NEAR(tight[2].back(), reduced[2].back(), 1e-8);  // x_piston [m]
   EXPECT_LT(tight[2].back(), -1e-5);                       // the shoe has left the disc
+}
+
+}  // namespace
+}  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// A fixed flange under a damper: its position is differential (the damper reads its
+// velocity) and fixed by the flange's own equation, so it is a constant whose y' is 0.
+// Integrated, it was a position constraint on a differential unknown: dF/d(y'_d, y_a)
+// singular, which the consistent initialisation's exact Newton cannot factor.
+TEST(Reduction, FixedFlangeUnderADamperIsAConstant) {
+  const auto net = testing::Load(R"({
+    "components": {
+      "ground": {"type": "mechanical.Fixed", "params": {"s0": "2 mm"}},
+      "d": {"type": "mechanical.Damper", "params": {"d": "1000 N s/m"}},
+      "m": {"type": "mechanical.Mass", "params": {"m": "2 kg", "s0": "2 mm"}},
+      "push": {"type": "mechanical.ForceSource", "params": {"F": "10 N"}}
+    },
+    "connections": [["ground.flange", "d.a"], ["d.b", "m.flange", "push.flange"]],
+    "simulation": {"t_end": 0.02, "output_interval": "1 ms", "init": "given", "rtol": 1e-9, "atol": 1e-9},
+    "outputs": ["m.flange.s", "m.v", "d.a.f"]
+  })");
+  const auto [whole, reduced, whole_stats, reduced_stats] = testing::SimulateWholeAndReduced(net, testing::OptionsOf(net));
+  EXPECT_NE(std::find(reduced_stats.settled.begin(), reduced_stats.settled.end(), "ground.flange.s (constant)"),
+            reduced_stats.settled.end());
+  ASSERT_EQ(whole.t.size(), reduced.t.size());
+  for (size_t i = 0; i < whole.t.size(); ++i) {
+    // v = F/d (1 - exp(-d t / m)): 10 mm/s with a 2 ms time constant.
+    const double v = 0.01 * (1.0 - std::exp(-500.0 * whole.t[i]));
+    EXPECT_NEAR(reduced[1][i], v, 1e-7) << whole.t[i];
+    EXPECT_NEAR(reduced[1][i], whole[1][i], 1e-8) << whole.t[i];
+    EXPECT_NEAR(reduced[0][i], whole[0][i], 1e-10) << whole.t[i];
+    EXPECT_NEAR(reduced[2][i], whole[2][i], 1e-5) << whole.t[i];  // the ground's reaction
+  }
 }
 
 }  // namespace
