@@ -152,10 +152,10 @@ BENCHMARK_TEMPLATE(BM_Scenario1, false)->Name("reference")->DenseRange(4, 10, 1)
 
 // The netlist asked for 1e-5 bar: rtol 1e-11 with atol 1e-13 (times each nominal; the
 // pressure's is 1 bar): its error is the distance from the exact solution, the two models
-// being the same equations.
+// being the same equations. With the reduction, as a user's run.
 void BM_Scenario1Tight(benchmark::State& state) {
   Run run;
-  for (auto _ : state) run = RunNetlist(1e-11, false, Netlist(), std::nullopt, 1e-13);
+  for (auto _ : state) run = RunNetlist(1e-11, true, Netlist(), std::nullopt, 1e-13);
   state.counters["steps"] = static_cast<double>(run.steps);
   state.counters["err_p_bar"] = MaxError(run.p, Tight().p) * 1e-5;
   state.counters["err_x_um"] = MaxError(run.x, Tight().x) * 1e6;
@@ -226,7 +226,8 @@ class TableReporter : public benchmark::ConsoleReporter {
                 "jac", "err p bar", "err x um", "reference ms", "steps", "err p bar", "ratio", "ref ms at err",
                 "ratio");
     for (const char* kind : {"netlist", "netlist_reduced"}) {
-      std::printf("%s:\n", kind);
+      std::printf("%s:\n", std::string(kind) == "netlist" ? "netlist, the whole network (--no-reduce)"
+                                                          : "netlist_reduced (the default)");
       for (int e = 4; e <= 8; e += 2) {
         const auto n = rows_.find(std::string(kind) + "/" + std::to_string(e));
         const auto r = rows_.find("reference/" + std::to_string(e));

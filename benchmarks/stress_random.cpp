@@ -4,7 +4,7 @@
 // its seed, the first line of the message and the `hydromech run ...` command that
 // reproduces it (from the source tree's root), then a summary per scenario.
 //   build/bin/stress_random [--scenario reduced|estop|full_caliper|all] [--runs N] [--seed S]
-//                           [--jobs J] [--wall-limit SECONDS] [--reduce] [--verbose]
+//                           [--jobs J] [--wall-limit SECONDS] [--no-reduce] [--verbose]
 // Exit code 0 when every run ended without failure, 1 otherwise, 2 for bad arguments.
 #include <algorithm>
 #include <atomic>
@@ -25,7 +25,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: stress_random [--scenario reduced|estop|full_caliper|all] [--runs N] [--seed S] [--jobs J]\n"
-    "                     [--wall-limit SECONDS] [--reduce] [--verbose]\n";
+    "                     [--wall-limit SECONDS] [--no-reduce] [--verbose]\n";
 constexpr int kDefaultRuns = 100;
 constexpr double kDefaultWallLimit = 60.0;  // s per run
 constexpr size_t kExampleSeeds = 8;         // seeds listed per message group
@@ -37,7 +37,7 @@ struct StressOptions {
   int jobs = 1;
   double wall_limit = kDefaultWallLimit;
   bool verbose = false;
-  bool reduce = false;
+  bool no_reduce = false;
 };
 
 StressOptions ParseArguments(int argc, char** argv) {
@@ -60,8 +60,8 @@ StressOptions ParseArguments(int argc, char** argv) {
       o.jobs = std::max(1, std::stoi(value()));
     } else if (a == "--wall-limit") {
       o.wall_limit = std::stod(value());
-    } else if (a == "--reduce") {
-      o.reduce = true;
+    } else if (a == "--no-reduce") {
+      o.no_reduce = true;
     } else if (a == "--verbose" || a == "-v") {
       o.verbose = true;
     } else {
@@ -183,7 +183,7 @@ Tally RunScenario(const std::string& scenario, const StressOptions& o) {
   std::vector<Variation> variations;
   for (int k = 0; k < o.runs; ++k) {
     variations.push_back(DrawVariation(scenario, o.seed + k));
-    variations.back().solver.reduce = o.reduce;
+    variations.back().solver.no_reduce = o.no_reduce;
   }
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunResult> results = RunAll(variations, o, run);

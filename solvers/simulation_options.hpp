@@ -23,8 +23,8 @@ struct SimulationOptions {
   InitMode init = InitMode::kSteady;
   double max_step = 0.0;  // 0: no limit
   /// Remove constants and dangling algebraic unknowns before integrating
-  /// (core/reduction.hpp). Off by default: not faster at every tolerance (docs/performance.md).
-  bool reduce = false;
+  /// (core/reduction.hpp; docs/performance.md). Sensitivities run on the whole network.
+  bool reduce = true;
   /// After every event, BDF order <= 2 for this long at rtol >= 1e-4, for this times
   /// sqrt(rtol / 1e-4) at tighter tolerances (0: off; LowOrderDwell, docs/events.md step 8).
   double low_order_after_events = 0.02;
@@ -53,6 +53,7 @@ struct SimulationOption {
   Bound bound = Bound::kAny;
   double SimulationOptions::*real = nullptr;
   bool SimulationOptions::*on = nullptr;  // kSwitch
+  const char* off_flag = nullptr;         // kSwitch: the flag that turns it off ("--no-reduce")
 };
 
 inline const std::vector<SimulationOption>& SimulationOptionTable() {
@@ -75,16 +76,16 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
        "largest BDF order, 1-5 (default 5; 2 is A-stable: for a lightly damped ringing that holds orders 3-5 at tiny steps)",
        K::kReal, B::kBdfOrder, &O::max_order},
       {"init", "--init", "", "steady (the steady state at t0, or the steady motion at the start velocities) or given (the start values)", K::kInit},
-      {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating", K::kSwitch, B::kAny,
-       nullptr, &O::reduce},
+      {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating (default; off: --no-reduce)",
+       K::kSwitch, B::kAny, nullptr, &O::reduce, "--no-reduce"},
   };
   return table;
 }
 
-/// The table's entry for a CLI flag ("--rtol"); nullptr if none.
+/// The table's entry for a CLI flag ("--rtol", or a switch's off flag "--no-reduce"); nullptr if none.
 inline const SimulationOption* FindSimulationFlag(const std::string& flag) {
   for (const SimulationOption& o : SimulationOptionTable()) {
-    if (flag == o.flag) return &o;
+    if (flag == o.flag || (o.off_flag != nullptr && flag == o.off_flag)) return &o;
   }
   return nullptr;
 }
@@ -136,6 +137,7 @@ inline std::string SimulationFlagsHelp() {
       left += std::string(" X") + (std::string(o.unit) == "1" ? "" : std::string(" [") + o.unit + "]");
     }
     if (o.kind == SimulationOption::Kind::kInit) left += " steady|given";
+    if (o.off_flag != nullptr) left += std::string(", ") + o.off_flag;
     left.resize(std::max<size_t>(left.size() + 1, 34), ' ');
     out += left + o.help + "; netlist key " + o.key + "\n";
   }

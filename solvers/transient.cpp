@@ -848,12 +848,10 @@ SolverStats Simulate(const core::Network& net, const SimulationOptions& options,
 SolverStats SimulateWithSensitivities(const core::Network& net, const SimulationOptions& options,
                                       const SensitivityRequest& request, const SensitivityOutputFn& output) {
   Validate(options);
-  if (options.reduce) {
-    throw core::InputError("sensitivities: simulation.reduce (--reduce) must be off (dy/dp of every unknown "
-                           "of the network is integrated)");
-  }
+  SimulationOptions whole = options;
+  whole.reduce = false;  // dy/dp of every unknown of the network is integrated
   const OutputFn unused = [](double, const double*, const double*, const core::Discrete&) {};
-  TransientRun run(net, options, unused, nullptr);
+  TransientRun run(net, whole, unused, nullptr);
   run.WithSensitivities(request, output);
   return run.Run();
 }

@@ -257,13 +257,13 @@ struct WallLimitExceeded {
   double t;
 };
 
-/// The netlist's options with the variation's, as `hydromech run --t-end --rtol --atol --reduce`
+/// The netlist's options with the variation's, as `hydromech run --t-end --rtol --atol --no-reduce`
 /// would set them (the reproducer command the report prints).
 solvers::SimulationOptions OptionsOf(solvers::SimulationOptions o, const SolverSettings& run) {
   if (run.t_end > 0.0) o.t_end = run.t_end;
   o.rtol = run.rtol;
   o.atol = run.atol.value_or(o.atol);
-  o.reduce = o.reduce || run.reduce;
+  if (run.no_reduce) o.reduce = false;
   return o;
 }
 
@@ -350,7 +350,7 @@ std::string CommandLine(const Variation& v) {
   if (v.solver.t_end > 0.0) cmd += " --t-end " + Number(v.solver.t_end);
   cmd += " --rtol " + Number(v.solver.rtol);
   if (v.solver.atol) cmd += " --atol " + Number(*v.solver.atol);
-  if (v.solver.reduce) cmd += " --reduce";
+  if (v.solver.no_reduce) cmd += " --no-reduce";
   return cmd;
 }
 

@@ -20,7 +20,7 @@ struct SolverSettings {
   double rtol = 1e-6;
   /// Empty: the netlist's simulation.atol; else the reproducer passes --atol.
   std::optional<double> atol;
-  bool reduce = false;  // --reduce: remove constants and dangling unknowns before integrating
+  bool no_reduce = false;  // --no-reduce: integrate the whole network, without the reduction
 };
 
 struct Variation {

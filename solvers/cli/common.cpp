@@ -30,7 +30,7 @@ bool TakeSimulationFlag(const std::vector<std::string>& args, size_t& i, Simulat
   const solvers::SimulationOption* o = solvers::FindSimulationFlag(args[i]);
   if (o == nullptr) return false;
   if (o->kind == solvers::SimulationOption::Kind::kSwitch) {
-    flags.push_back({o, ""});
+    flags.push_back({o, o->off_flag != nullptr && args[i] == o->off_flag ? "off" : "on"});
     return true;
   }
   if (i + 1 >= args.size()) throw core::InputError(args[i] + ": expects a value");
@@ -43,7 +43,7 @@ solvers::SimulationOptions WithFlags(solvers::SimulationOptions options, const S
   for (const auto& [o, text] : flags) {
     if (o->kind == Kind::kReal) solvers::SetReal(options, *o, ParseQuantityArgument(o->flag, text, o->unit), o->flag);
     if (o->kind == Kind::kInit) solvers::SetInit(options, text, o->flag);
-    if (o->kind == Kind::kSwitch) options.*o->on = true;
+    if (o->kind == Kind::kSwitch) options.*o->on = text == "on";
   }
   solvers::Validate(options);
   return options;

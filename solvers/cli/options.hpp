@@ -37,7 +37,10 @@ std::vector<std::string> AllFlags(const CommandSpec<Args>& spec) {
   std::vector<std::string> flags = {"--help"};
   for (const CliOption<Args>& o : spec.options) flags.insert(flags.end(), o.flags.begin(), o.flags.end());
   if (spec.simulation_flags) {
-    for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) flags.push_back(o.flag);
+    for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) {
+      flags.push_back(o.flag);
+      if (o.off_flag != nullptr) flags.push_back(o.off_flag);
+    }
   }
   return flags;
 }

@@ -125,10 +125,14 @@ TEST(Cli, SimulationFlagsFromTheOptionsTable) {
   while (std::getline(csv, line)) last = line, ++rows;
   EXPECT_EQ(rows, 5);  // 10, 20, ..., 50 ms
   EXPECT_EQ(last.substr(0, last.find(',')), "0.05");
-  r = testing::RunCli("run test.json -o c.csv --t-end 50ms --reduce", dir.path());  // says what it removed
+  r = testing::RunCli("run test.json -o c.csv --t-end 50ms", dir.path());  // the reduction says what it removed
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("settled by the reduction: "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" (constant)"), std::string::npos) << r.out;
+  r = testing::RunCli("run test.json -o c.csv --t-end 50ms --no-reduce", dir.path());  // the whole network
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("settled by the reduction: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(0 settled by the reduction)"), std::string::npos) << r.out;
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"--rtol 0", "--rtol: must be positive"},
       {"--atol -1e-6", "--atol: must be positive"},
@@ -151,6 +155,9 @@ TEST(Cli, SimulationFlagsFromTheOptionsTable) {
   EXPECT_EQ(r.exit_code, 0) << r.out;
   for (const solvers::SimulationOption& o : solvers::SimulationOptionTable()) {
     EXPECT_NE(r.out.find(o.flag), std::string::npos) << o.flag << " missing from the usage:\n" << r.out;
+    if (o.off_flag) {
+      EXPECT_NE(r.out.find(o.off_flag), std::string::npos) << o.off_flag << " missing:\n" << r.out;
+    }
   }
 }
 
@@ -219,17 +226,20 @@ std::string ChargeThroughRestriction(const std::string& tail) {
 }
 
 // More accuracy than double precision can give: IDA fails; the message names
-// the time and the variables with their components, exit code 3, no CSV.
+// the time and the variables with their components, exit code 3, no CSV. The source's
+// flow is integrated only without the reduction (it is a dangling unknown).
 TEST(CliErrors, SolverFailureNamesTimeVariablesAndComponents) {
   testing::TempDir dir;
   dir.Write("t.json", ChargeThroughRestriction(R"("simulation": {"t_end": 1, "output_interval": 0.1, "init": "given", "rtol": 1e-18,
                                               "atol": 1e-18})"));
-  const auto r = testing::RunCli("run t.json -o out.csv", dir.path());
-  EXPECT_EQ(r.exit_code, 3) << r.out;
-  EXPECT_NE(r.out.find("solver failure: IDA stopped at t = "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("src.q (component src)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(node r.b, vol.a)"), std::string::npos) << r.out;
-  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+  for (const std::string flags : {"", " --no-reduce"}) {
+    const auto r = testing::RunCli("run t.json -o out.csv" + flags, dir.path());
+    EXPECT_EQ(r.exit_code, 3) << r.out;
+    EXPECT_NE(r.out.find("solver failure: IDA stopped at t = "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("src.q (component src)") != std::string::npos, !flags.empty()) << r.out;
+    EXPECT_NE(r.out.find("(node r.b, vol.a)"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() + "/out.csv"));
+  }
 }
 
 TEST(Cli, OutputSelectionAndInitOverride) {

@@ -85,7 +85,7 @@ class RunAgainstCli(unittest.TestCase):
 
     def test_stats(self):
         self.assertGreater(self.r.stats["steps"], 10)
-        self.assertEqual(self.r.stats["unknowns"], 17)
+        self.assertEqual(self.r.stats["unknowns"], 8)  # integrated: 9 of 17 settled by the reduction
         self.assertEqual(self.r.stats["events"], 1)
         self.assertIsInstance(self.r.stats["wall_seconds"], float)
 

@@ -191,7 +191,7 @@ TEST(Report, PlotsAnHdf5OrMatResultAsTheCsv) {
     EXPECT_NE(bytes(stem + ".report.md").find("- result: `" + stem + ext + "`"), std::string::npos);
   }
   EXPECT_EQ(bytes("a.gp").find("$result << EOD"), std::string::npos);
-  EXPECT_NE(bytes("b.gp").find("$result << EOD\ntime [s],p [Pa]\n0,0\n0.001,178389.673"), std::string::npos) << bytes("b.gp");
+  EXPECT_NE(bytes("b.gp").find("$result << EOD\ntime [s],p [Pa]\n0,0\n0.001,178389.67"), std::string::npos) << bytes("b.gp");
   ASSERT_GT(bytes("a.png").size(), 1000u);
   EXPECT_EQ(bytes("b.png"), bytes("a.png"));
   EXPECT_EQ(bytes("c.png"), bytes("a.png"));

@@ -179,7 +179,7 @@ void ExpectMatEqualsCsv(const std::string& path, mat_ft version, const solvers::
   EXPECT_EQ(Field(meta, "description"), "sine source -> restriction -> volume");
   matvar_t* solver = Mat_VarGetStructFieldByName(meta, "solver", 0);
   ASSERT_NE(solver, nullptr);
-  EXPECT_EQ(Number(solver, "unknowns"), 4.0);
+  EXPECT_EQ(Number(solver, "unknowns"), 3.0);  // integrated: the source's flow is settled by the reduction
   EXPECT_GT(Number(solver, "steps"), 10.0);
   EXPECT_GT(Number(solver, "wall_seconds"), 0.0);
   EXPECT_EQ(Cell(solver, "warnings"), std::vector<std::string>{});

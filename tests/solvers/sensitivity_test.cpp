@@ -221,9 +221,9 @@ TEST(Sensitivity, SingularSteadyStateAndBadRequestsAreRefused) {
   solvers::SimulationOptions given = net.simulation;
   given.init = solvers::InitMode::kGiven;
   EXPECT_NO_THROW(solvers::SimulateWithSensitivities(*net.network, given, dfdp.Request(), none));
-  solvers::SimulationOptions reduced = given;
+  solvers::SimulationOptions reduced = given;  // the default: sensitivities run on the whole network anyway
   reduced.reduce = true;
-  EXPECT_THROW(solvers::SimulateWithSensitivities(*net.network, reduced, dfdp.Request(), none), core::InputError);
+  EXPECT_NO_THROW(solvers::SimulateWithSensitivities(*net.network, reduced, dfdp.Request(), none));
   solvers::SensitivityRequest bad = dfdp.Request();
   bad.scale = {1.0, 2.0};
   EXPECT_THROW(solvers::SimulateWithSensitivities(*net.network, given, bad, none), core::InputError);
