@@ -89,6 +89,7 @@ constexpr int kMaxReleases = 200;          // releases per run before chattering
 constexpr long kStallWindow = 500;          // steps per check
 constexpr double kStallFailureShare = 0.2;  // convergence failures per step
 constexpr double kStallAdvance = 1e-5;      // of the span (at most of 10 s) per window
+constexpr double kMinReducedShare = 0.02;  // of the unknowns the reduction must remove to be used
 constexpr int kLowOrder = 2;                // BDF order in a dwell (BDF1-2 are A-stable)
 constexpr int kMaxOrder = 5;                // IDA's default and allocation (simulation.max_order caps it)
 constexpr long kPseudoMaxSteps = 1000000;  // pseudo-transient steady state: an oscillating
@@ -204,9 +205,12 @@ void TransientRun::Setup() {
   if (pseudo_) std::fill(yp0_full.begin(), yp0_full.end(), 0.0);
   if (!pseudo_) stats_.warnings = net_.TerminationWarnings(y0_full.data());
   // A network the reduction settles completely (a source, an orifice, a tank) has
-  // nothing to integrate: keep it whole so IDA has its time axis.
+  // nothing to integrate: keep it whole so IDA has its time axis. One it hardly shrinks
+  // stays whole too: copying between the reduced and full vectors at every evaluation
+  // would cost more than the few unknowns save (a 1e5-node chain: 2 of 100 002, 8 % slower).
   dae_.emplace(net_, o_.t0, y0_full, o_.reduce);
-  if (dae_->size() == 0) dae_.emplace(net_, o_.t0, y0_full, false);
+  const double removed = 1.0 - static_cast<double>(dae_->size()) / net_.size();
+  if (dae_->size() == 0 || removed < kMinReducedShare) dae_.emplace(net_, o_.t0, y0_full, false);
   n_ = dae_->size();
   stats_.unknowns = n_;
   stats_.nonzeros = dae_->nnz();

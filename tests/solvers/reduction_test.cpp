@@ -111,3 +111,33 @@ TEST(Reduction, FixedFlangeUnderADamperIsAConstant) {
 
 }  // namespace
 }  // namespace hydromech
+
+namespace hydromech {
+namespace {
+
+// A constant pressure source feeding n (restriction + volume) pairs: the reduction settles
+// only the source's pressure and flow. With 3 pairs that is 2 of 5 unknowns and the run is
+// reduced; with 200 it is 2 of 202, under the 2 % that pay for the copies between reduced
+// and full vectors, and the network is integrated whole (the 1e5-node chain of bench_scale
+// ran 8 % slower reduced).
+TEST(Reduction, ANetworkItHardlyShrinksStaysWhole) {
+  for (const int n : {3, 200}) {
+    std::string components = R"("src": {"type": "hydraulic.PressureSource", "params": {"p": "10 bar"}})";
+    std::string connections = R"(["src.a", "r0.a"])";
+    for (int i = 0; i < n; ++i) {
+      const std::string k = std::to_string(i);
+      components += ", \"r" + k + R"(": {"type": "hydraulic.LaminarRestriction", "params": {"G": 1e-10}})";
+      components += ", \"v" + k + R"(": {"type": "hydraulic.Volume", "params": {"V": "0.1 L", "p0": 0}})";
+      connections += ", [\"r" + k + ".b\", \"v" + k + ".a\"" + (i + 1 < n ? ", \"r" + std::to_string(i + 1) + ".a\"]" : "]");
+    }
+    const auto net = testing::Load("{\"components\": {" + components + "}, \"connections\": [" + connections +
+                                   R"(], "simulation": {"t_end": 0.01, "output_interval": "5 ms", "init": "given"}})");
+    solvers::SolverStats stats;
+    testing::Simulate(net, testing::OptionsOf(net), &stats);
+    EXPECT_EQ(stats.eliminated, n == 3 ? 2 : 0) << n << " pairs";
+    EXPECT_EQ(stats.unknowns, net.network->size() - stats.eliminated) << n << " pairs";
+  }
+}
+
+}  // namespace
+}  // namespace hydromech
