@@ -197,12 +197,13 @@ std::optional<std::pair<const Symbol*, int>> ResolveSymbol(std::string_view name
 }
 
 // Parses a unit expression into an exact-as-possible Scale plus a Dimension. Errors are
-// reported as "<context_>: <detail>" so ParseUnit and ParseQuantity can each name what
-// the user actually wrote.
+// reported as "<what> "<written>": <detail>" so ParseUnit and ParseQuantity can each name
+// what the user actually wrote (the message is made only on failure: a netlist's values
+// are parsed by the hundred thousand).
 class UnitParser {
  public:
-  UnitParser(std::string_view text, std::string context)
-      : text_(text), context_(std::move(context)) {}
+  UnitParser(std::string_view text, const char* what, std::string_view written)
+      : text_(text), what_(what), written_(written) {}
 
   std::pair<Scale, Dimension> Parse() {
     SkipSpaces();
@@ -294,7 +295,7 @@ class UnitParser {
   }
 
   [[noreturn]] void Fail(const std::string& detail) const {
-    throw InputError(context_ + ": " + detail);
+    throw InputError(std::string(what_) + Quoted(written_) + ": " + detail);
   }
 
   [[noreturn]] void FailParentheses() const {
@@ -304,7 +305,8 @@ class UnitParser {
   }
 
   std::string_view text_;
-  std::string context_;
+  const char* what_;  // a literal
+  std::string_view written_;
   std::size_t pos_ = 0;
   Scale scale_;
   Dimension dim_;
@@ -325,7 +327,7 @@ void AppendExponent(std::string& out, std::string_view symbol, int exponent) {
 }  // namespace
 
 Unit ParseUnit(std::string_view text) {
-  const auto [scale, dim] = UnitParser(Trim(text), "invalid unit " + Quoted(text)).Parse();
+  const auto [scale, dim] = UnitParser(Trim(text), "invalid unit ", text).Parse();
   const double factor = PowerOfTen(scale.exp10) * scale.numerator / scale.denominator;
   // A unit's powers (psi^99) can overflow its scale: an error, not NaN or inf.
   if (!std::isfinite(factor) || factor == 0.0) throw InputError("invalid unit " + Quoted(text) + ": scale out of range");
@@ -334,8 +336,9 @@ Unit ParseUnit(std::string_view text) {
 
 Quantity ParseQuantity(std::string_view text) {
   const std::string_view trimmed = Trim(text);
-  const std::string context = "expected a number or quantity, got " + Quoted(text);
-  auto fail = [&context]() { throw InputError(context); };
+  constexpr const char* kWhat = "expected a number or quantity, got ";
+  const auto context = [&] { return kWhat + Quoted(text); };
+  auto fail = [&context]() { throw InputError(context()); };
 
   // Split the number into mantissa and decimal exponent by hand (C syntax: sign, digits,
   // optional fraction, optional e/E exponent) so a unit's power of ten can be added to the
@@ -382,19 +385,19 @@ Quantity ParseQuantity(std::string_view text) {
   Quantity quantity;
   Scale scale;
   if (!unit_text.empty()) {
-    const auto parsed = UnitParser(unit_text, context).Parse();
+    const auto parsed = UnitParser(unit_text, kWhat, text).Parse();
     scale = parsed.first;
     quantity.dim = parsed.second;
     quantity.has_unit = true;
   }
   exp10 += scale.exp10;
   if (exp10 > kMaxDecimalExponent || exp10 < -kMaxDecimalExponent) {
-    throw InputError(context + ": number out of range");
+    throw InputError(context() + ": number out of range");
   }
   const auto value = ParseDecimal(mantissa + "e" + std::to_string(exp10));
-  if (!value) throw InputError(context + ": number out of range");
+  if (!value) throw InputError(context() + ": number out of range");
   quantity.si = *value * scale.numerator / scale.denominator;
-  if (!std::isfinite(quantity.si)) throw InputError(context + ": number out of range");  // psi^99/psi^99
+  if (!std::isfinite(quantity.si)) throw InputError(context() + ": number out of range");  // psi^99/psi^99
   return quantity;
 }
 
