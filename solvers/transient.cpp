@@ -210,7 +210,7 @@ void TransientRun::Setup() {
   // would cost more than the few unknowns save (a 1e5-node chain: 2 of 100 002, 8 % slower).
   dae_.emplace(net_, o_.t0, y0_full, o_.reduce);
   const double removed = 1.0 - static_cast<double>(dae_->size()) / net_.size();
-  if (dae_->size() == 0 || removed < kMinReducedShare) dae_.emplace(net_, o_.t0, y0_full, false);
+  if (o_.reduce && (dae_->size() == 0 || removed < kMinReducedShare)) dae_.emplace(net_, o_.t0, y0_full, false);
   n_ = dae_->size();
   stats_.unknowns = n_;
   stats_.nonzeros = dae_->nnz();
