@@ -15,9 +15,11 @@ namespace {
 
 constexpr int kRuns = 30;
 constexpr std::uint64_t kFirstSeed = 1;
-// Per run; the slowest run that passed in 100 of each scenario took 12 s (stress_random's
-// default limit is 60 s): a run chattering without end fails after 30 s, not 60 s.
-constexpr double kWallLimitSeconds = 30.0;
+// Per run, as stress_random's default. With the reduction (on by default) estop seed 21
+// takes 20 s alone and 26 s beside a build: at rtol 1e-6 it rings at order 1 and 1 us steps
+// through seconds of simulated time (docs/performance.md, "The reduction, on by default").
+// A run chattering without end still fails here.
+constexpr double kWallLimitSeconds = 60.0;
 
 void ExpectNoFailures(const std::string& scenario) {
   const RunOptions options{HYDROMECH_SOURCE_DIR, kWallLimitSeconds};
