@@ -8,8 +8,6 @@ namespace hydromech::solvers {
 
 namespace {
 
-constexpr double kRoundOffNorm = 1e-6;  // scaled norm accepted after a stalled line search (as steady_state.cpp)
-
 // The unknowns z: y_j of the algebraic unknowns, y'_j of the differential ones.
 struct InitData {
   const SundialsWorkspace* ws;
@@ -91,7 +89,7 @@ ConsistentInitResult SolveConsistentInit(const SundialsWorkspace& ws, double t, 
   ConsistentInitResult result;
   result.iterations = run.iterations;
   result.residual_norm = run.residual_norm;
-  result.converged = run.flag >= 0 || (run.flag == KIN_LINESEARCH_NONCONV && run.residual_norm <= kRoundOffNorm);
+  result.converged = run.converged;
   if (!result.converged) {
     result.failure = OwnedFlagName(KINGetReturnFlagName(run.flag)) + (run.error.empty() ? "" : ": " + run.error);
   }

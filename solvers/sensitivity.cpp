@@ -42,7 +42,9 @@ ForwardSensitivities::ForwardSensitivities(const SensitivityRequest& request, co
       ns_(request.num_parameters),
       pbar_(ParameterScales(request)) {
   // The output and dF/dp are on the network's vectors: the integrated ones must be those.
-  if (dae.size() != dae.full_size()) throw core::InputError("sensitivities: need simulation.reduce off");
+  if (dae.size() != dae.full_size()) {  // SimulateWithSensitivities turns the reduction off
+    throw core::SolverError("sensitivities: internal: the integrated unknowns must be the whole network's");
+  }
   N_Vector model = ws.NewVector();
   for (N_Vector** a : {&yS_, &ypS_, &yS_last_, &ypS_last_, &yS2_, &ypS2_, &yS_out_, &ypS_out_}) {
     *a = N_VCloneVectorArray(ns_, model);

@@ -12,8 +12,7 @@ namespace hydromech::solvers {
 
 namespace {
 
-constexpr int kMaxSignalSweeps = 32;
-constexpr double kRoundOffNorm = 1e-6;  // scaled norm of F accepted after a stalled line search  // deeper than any block chain settles at one instant
+constexpr int kMaxSignalSweeps = 32;  // deeper than any block chain settles at one instant
 
 struct SteadyData {
   const SundialsWorkspace* ws;
@@ -111,12 +110,7 @@ SteadyStateStats SolveSteadyState(const core::Network& net, double t, std::vecto
   const std::string& sundials_error = run.error;
   SteadyStateStats stats{run.iterations, run.residual_evals, run.residual_norm};
   std::copy(N_VGetArrayPointer(u), N_VGetArrayPointer(u) + n, y.begin());
-  // A line search that cannot improve on a point already within round-off of the solution
-  // is a solution (IDA's consistent initialisation polishes it): the flows into a node
-  // between nearly closed valves sum to ~1e-20 m^3/s of round-off, which the row scale
-  // (1 / the largest dq/dp times the pressure nominal) makes ~1e-8, above the 1e-11 asked.
-  const bool at_round_off = flag == KIN_LINESEARCH_NONCONV && stats.residual_norm <= kRoundOffNorm;
-  if (flag < 0 && !at_round_off) {
+  if (!run.converged) {
     std::vector<double> f(n);
     net.Residual(t, y.data(), data.yp.data(), f.data(), modes);
     std::vector<int> order(n);

@@ -13,6 +13,7 @@ namespace hydromech::solvers {
 
 namespace {
 constexpr double kKluInitialMemory = 1.2;  // times nnz(A), for each of L and U (KLU's default: 10)
+constexpr double kRoundOffNorm = 1e-6;      // scaled norm of F accepted after a stalled line search (ExactNewtonRun)
 
 // SUNDIALS' KLU forgets its symbolic analysis at every (re)initialisation of the integrator
 // (each breakpoint and event, twice at a run's start) and analyses the pattern again, which
@@ -118,6 +119,11 @@ ExactNewtonRun SolveExactNewton(const SundialsWorkspace& ws, KINSysFn f, KINLsJa
   KINGetNumFuncEvals(kin, &run.residual_evals);
   KINGetFuncNorm(kin, &run.residual_norm);
   KINFree(&kin);
+  // A line search that cannot improve on a point already within round-off of the solution
+  // is a solution (IDA's consistent initialisation polishes it): the flows into a node
+  // between nearly closed valves sum to ~1e-20 m^3/s of round-off, which the row scale
+  // (1 / the largest dq/dp times the pressure nominal) makes ~1e-8, above the 1e-11 asked.
+  run.converged = run.flag >= 0 || (run.flag == KIN_LINESEARCH_NONCONV && run.residual_norm <= kRoundOffNorm);
   return run;
 }
 

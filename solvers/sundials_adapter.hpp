@@ -62,7 +62,8 @@ class SundialsWorkspace {
 /// workspace's matrix and KLU, to a scaled residual of 1e-11: the steady state and the
 /// consistent initialisation's fallback. `f` and `jac` are KINSOL's callbacks with `data`.
 struct ExactNewtonRun {
-  int flag = 0;  // KINSol's
+  bool converged = false;  // KINSol succeeded, or its line search stalled within round-off
+  int flag = 0;            // KINSol's
   long iterations = 0, residual_evals = 0;
   double residual_norm = 0.0;  // KINSOL's scaled norm at the end
   std::string error;           // KINSOL's message on failure

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <vector>
 
-#include "components/hydraulic/flow_control_valve.hpp"
 #include "core/reduction.hpp"
 #include "test_support.hpp"
 
