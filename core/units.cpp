@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -324,9 +325,29 @@ void AppendExponent(std::string& out, std::string_view symbol, int exponent) {
   if (exponent != 1) out += "^" + std::to_string(exponent);
 }
 
-}  // namespace
+/// Successful parses, per thread: a large netlist repeats a few texts ("0.1 L", a declared
+/// "m^3") hundreds of thousands of times, and a parse costs some hundred nanoseconds against
+/// a lookup's tens. Failures are not kept (they throw). Bounded: cleared when full.
+template <class Value>
+class ParseMemo {
+ public:
+  template <class Parse>
+  Value Get(std::string_view text, Parse&& parse) {
+    key_.assign(text);
+    if (const auto it = values_.find(key_); it != values_.end()) return it->second;
+    const Value v = parse(text);
+    if (values_.size() >= kCapacity) values_.clear();
+    values_.emplace(key_, v);
+    return v;
+  }
 
-Unit ParseUnit(std::string_view text) {
+ private:
+  static constexpr std::size_t kCapacity = 4096;
+  std::unordered_map<std::string, Value> values_;
+  std::string key_;
+};
+
+Unit ParseUnitText(std::string_view text) {
   const auto [scale, dim] = UnitParser(Trim(text), "invalid unit ", text).Parse();
   const double factor = PowerOfTen(scale.exp10) * scale.numerator / scale.denominator;
   // A unit's powers (psi^99) can overflow its scale: an error, not NaN or inf.
@@ -334,7 +355,7 @@ Unit ParseUnit(std::string_view text) {
   return Unit{factor, dim};
 }
 
-Quantity ParseQuantity(std::string_view text) {
+Quantity ParseQuantityText(std::string_view text) {
   const std::string_view trimmed = Trim(text);
   constexpr const char* kWhat = "expected a number or quantity, got ";
   const auto context = [&] { return kWhat + Quoted(text); };
@@ -399,6 +420,18 @@ Quantity ParseQuantity(std::string_view text) {
   quantity.si = *value * scale.numerator / scale.denominator;
   if (!std::isfinite(quantity.si)) throw InputError(context() + ": number out of range");  // psi^99/psi^99
   return quantity;
+}
+
+}  // namespace
+
+Unit ParseUnit(std::string_view text) {
+  thread_local ParseMemo<Unit> memo;
+  return memo.Get(text, ParseUnitText);
+}
+
+Quantity ParseQuantity(std::string_view text) {
+  thread_local ParseMemo<Quantity> memo;
+  return memo.Get(text, ParseQuantityText);
 }
 
 double ToSi(const Quantity& q, const Unit& target, std::string_view original_text) {
