@@ -115,7 +115,7 @@ class DomBuilder {
   bool end_object() { return Close(); }
   bool end_array() { return Close(); }
   bool key(std::string& k) {
-    Frame& f = frames_.back();
+    Frame& f = Top();
     const bool repeated = Repeated(f, k);
     f.key = std::move(k);
     if (repeated) throw InputError(source_ + ": " + Path() + ": the key appears twice in its object");
@@ -144,7 +144,10 @@ class DomBuilder {
   /// The JSON path of the value being parsed ("(top level)" at the top).
   std::string Path() const {
     std::string p;
-    for (const Frame& f : frames_) p = f.array ? Element(p, f.count) : Member(p, f.key);
+    for (std::size_t d = 0; d < depth_; ++d) {
+      const Frame& f = frames_[d];
+      p = f.array ? Element(p, f.count) : Member(p, f.key);
+    }
     return p.empty() ? "(top level)" : p;
   }
 
@@ -153,12 +156,13 @@ class DomBuilder {
   // closes: ordered_map is a vector of pair<const key, value>, whose growth copies every
   // member (the whole subtree) instead of moving it, since the const key cannot move.
   struct Frame {
-    Json* value;
-    bool array;
+    Json* value = nullptr;
+    bool array = false;
     std::string key;
     std::size_t count = 0;
     std::vector<std::pair<std::string, Json>> members;
   };
+  static constexpr std::size_t kKeptCapacity = 64;  // members' buffers up to this size are reused
   static constexpr std::size_t kScan = 16;  // objects up to this size: a repeated key is found by a scan
   /// Whether the open object has the key already (a small object; a large one is checked when it closes).
   static bool Repeated(const Frame& f, const std::string& k) {
@@ -180,11 +184,11 @@ class DomBuilder {
   }
   /// Appends v to the open array or object (or makes it the document); returns where it went.
   Json* Place(Json&& v) {
-    if (frames_.empty()) {
+    if (depth_ == 0) {
       root_ = std::move(v);
       return &root_;
     }
-    Frame& f = frames_.back();
+    Frame& f = Top();
     if (f.array) {
       auto& a = f.value->get_ref<Json::array_t&>();
       a.push_back(std::move(v));
@@ -196,20 +200,25 @@ class DomBuilder {
   /// A scalar: placed, and the array's index moves on.
   bool Put(Json&& v) {
     Place(std::move(v));
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+    if (depth_ > 0 && Top().array) ++Top().count;
     return true;
   }
   bool Open(Json&& v, bool array) {
-    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+    if (depth_ >= static_cast<std::size_t>(kMaxJsonDepth)) {
       throw InputError(source_ + ": " + Path() + ": arrays and objects nested deeper than " +
                        std::to_string(kMaxJsonDepth) + " levels");
     }
     Json* placed = Place(std::move(v));  // the parent's index moves on when it closes
-    frames_.push_back({placed, array, "", 0, {}});
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    Frame& f = frames_[depth_++];  // a frame of this depth keeps its members' capacity
+    f.value = placed;
+    f.array = array;
+    f.key.clear();
+    f.count = 0;
     return true;
   }
   bool Close() {
-    Frame& f = frames_.back();
+    Frame& f = Top();
     if (const std::string* k = f.array ? nullptr : RepeatedInLarge(f)) {
       f.key = *k;  // for Path()
       throw InputError(source_ + ": " + Path() + ": the key appears twice in its object");
@@ -218,15 +227,19 @@ class DomBuilder {
       auto& o = f.value->get_ref<Json::object_t&>();
       o.reserve(f.members.size());
       for (auto& [k, v] : f.members) o.emplace_back(std::move(k), std::move(v));
+      f.members.clear();
+      if (f.members.capacity() > kKeptCapacity) f.members = {};  // a large object's buffer goes now
     }
-    frames_.pop_back();
-    if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+    --depth_;
+    if (depth_ > 0 && Top().array) ++Top().count;
     return true;
   }
+  Frame& Top() { return frames_[depth_ - 1]; }
   const std::string& source_;
   const std::string* text_ = nullptr;
   Json root_;
-  std::vector<Frame> frames_;
+  std::vector<Frame> frames_;  // frames_[0, depth_) are open; deeper ones wait to be reused
+  std::size_t depth_ = 0;
 };
 
 std::string WithoutPrefix(const std::string& what) {
