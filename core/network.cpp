@@ -87,14 +87,14 @@ std::vector<char> SingularPart(int n, const std::vector<Network::Index>& ap, con
 }  // namespace
 
 Network::Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections,
-                 std::vector<int> by_name)
+                 NameIndex by_name)
     : instances_(std::move(instances)), by_name_(std::move(by_name)) {
   for (int i = 0; i < num_instances(); ++i) {
     mode_offset_.push_back(num_modes_);
     for (int k = 0; k < instances_[i].component->num_modes(); ++k) mode_owner_.push_back(i);
     num_modes_ += instances_[i].component->num_modes();
   }
-  if (by_name_.size() != instances_.size()) by_name_ = IndexByName(instances_);
+  if (by_name_.size() != instances_.size()) by_name_ = NameIndex(instances_);
   BuildNodes(connections);
   for (int i = 0; i < num_instances(); ++i) {
     if (instances_[i].component->UsesModes()) guarded_.push_back(i);  // after the connections are known
@@ -746,23 +746,44 @@ std::vector<double> Network::Breakpoints(double t0, double t1) const {
   return out;
 }
 
-std::vector<int> IndexByName(const std::vector<InstanceSpec>& instances) {
-  // The names side by side: the sort compares without a trip to each component object.
-  std::vector<std::pair<std::string_view, int>> named(instances.size());
-  for (size_t i = 0; i < instances.size(); ++i) named[i] = {instances[i].component->name(), static_cast<int>(i)};
-  std::sort(named.begin(), named.end());
-  std::vector<int> by_name(instances.size());
-  for (size_t k = 0; k < named.size(); ++k) by_name[k] = named[k].second;
-  return by_name;
+namespace {
+
+std::uint64_t NamePrefix(std::string_view name) {
+  std::uint64_t p = 0;
+  for (std::size_t k = 0; k < 8; ++k) p = p << 8 | (k < name.size() ? static_cast<unsigned char>(name[k]) : 0u);
+  return p;
 }
 
-int FindByName(const std::vector<InstanceSpec>& instances, const std::vector<int>& by_name, const std::string& name) {
-  const auto it = std::lower_bound(by_name.begin(), by_name.end(), name,
-                                   [&](int i, const std::string& n) { return instances[i].component->name() < n; });
-  return it != by_name.end() && instances[*it].component->name() == name ? *it : -1;
+}  // namespace
+
+NameIndex::NameIndex(const std::vector<InstanceSpec>& instances) {
+  entries_.resize(instances.size());
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    entries_[i] = {NamePrefix(instances[i].component->name()), static_cast<int>(i)};
+  }
+  std::sort(entries_.begin(), entries_.end(), [&](const Entry& a, const Entry& b) {
+    if (a.prefix != b.prefix) return a.prefix < b.prefix;
+    return instances[a.index].component->name() < instances[b.index].component->name();
+  });
 }
 
-int Network::FindInstance(const std::string& name) const { return FindByName(instances_, by_name_, name); }
+int NameIndex::Find(const std::vector<InstanceSpec>& instances, std::string_view name) const {
+  const std::uint64_t prefix = NamePrefix(name);
+  const auto it = std::lower_bound(entries_.begin(), entries_.end(), prefix, [&](const Entry& e, std::uint64_t p) {
+    if (e.prefix != p) return e.prefix < p;
+    return std::string_view(instances[e.index].component->name()) < name;
+  });
+  if (it == entries_.end() || it->prefix != prefix) return -1;
+  return instances[it->index].component->name() == name ? it->index : -1;
+}
+
+std::vector<int> NameIndex::Sorted() const {
+  std::vector<int> sorted(entries_.size());
+  for (std::size_t k = 0; k < entries_.size(); ++k) sorted[k] = entries_[k].index;
+  return sorted;
+}
+
+int Network::FindInstance(const std::string& name) const { return by_name_.Find(instances_, name); }
 
 std::string Network::NodePortNames(int node) const {
   std::string ports;

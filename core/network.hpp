@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -31,9 +32,25 @@ struct InstanceSpec {
 };
 
 /// Instance indices sorted by their components' names, and the search of a name in them (-1
-/// if none): the loader resolves connections and the network its probes through these.
-std::vector<int> IndexByName(const std::vector<InstanceSpec>& instances);
-int FindByName(const std::vector<InstanceSpec>& instances, const std::vector<int>& by_name, const std::string& name);
+/// if none): the loader resolves connections and the network its probes through it. An entry
+/// carries the name's first eight bytes as a number, so that sorting and searching 1e5 names
+/// compare inside the index and read a component's name only where those bytes are equal.
+class NameIndex {
+ public:
+  NameIndex() = default;
+  explicit NameIndex(const std::vector<InstanceSpec>& instances);
+  int Find(const std::vector<InstanceSpec>& instances, std::string_view name) const;
+  std::size_t size() const { return entries_.size(); }
+  /// The instance indices in the order of their names.
+  std::vector<int> Sorted() const;
+
+ private:
+  struct Entry {
+    std::uint64_t prefix;  // the first 8 bytes, big-endian, zero-padded: ordered as the names
+    int index;
+  };
+  std::vector<Entry> entries_;
+};
 
 class Network {
  public:
@@ -42,9 +59,9 @@ class Network {
   /// Builds and checks the network. Throws InputError for a port connected
   /// twice, mismatched domains, an undriven signal input, a floating node or
   /// a structurally singular system (naming the unmatched variables/equations).
-  /// `by_name`: IndexByName(instances) when the caller has made it already (the loader).
+  /// `by_name`: NameIndex(instances) when the caller has made it already (the loader).
   Network(std::vector<InstanceSpec> instances, const std::vector<ConnectionSpec>& connections,
-          std::vector<int> by_name = {});
+          NameIndex by_name = {});
 
   int size() const { return static_cast<int>(var_names_.size()); }
   const std::vector<std::string>& variable_names() const { return var_names_; }
@@ -218,7 +235,7 @@ class Network {
   std::vector<std::string> var_names_;
   std::vector<const char*> var_units_;  // static (AcrossUnit) or the owning component's VarDecl
   std::vector<int> var_instance_;          // internal variable j -> its instance (j - num_nodes_)
-  std::vector<int> by_name_;               // instance indices sorted by name (FindInstance)
+  NameIndex by_name_;                      // instance indices sorted by name (FindInstance)
   std::vector<double> nominal_, differential_;
   std::vector<char> signal_nominal_given_;  // per node
   std::vector<int> signal_nodes_;

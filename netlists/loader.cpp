@@ -186,7 +186,7 @@ struct Builder {
   std::map<std::string, std::shared_ptr<const core::Fluid>> fluids;  // one object per fluid, shared by its users
   std::map<std::string, Json> subcircuits;  // name -> definition
   std::vector<core::InstanceSpec> instances;
-  std::vector<int> by_name;                           // instance indices by name, once all are in
+  core::NameIndex by_name;                            // instance indices by name, once all are in
   std::map<std::string, std::string> exposed;        // "cal.p" -> "cal.piston.a"
   // The connections as written, flattened: connection c names port_names[first .. first + count)
   // and is element `index` of the connection list lists[list] ("connections", a subcircuit's).
@@ -234,7 +234,7 @@ struct Builder {
     if (const Json* conns = Find(root, "connections")) AddConnections(*conns, "connections", "");
     root.erase("components");
     root.erase("connections");
-    by_name = core::IndexByName(instances);  // after the last instance: what Resolve searches
+    by_name = core::NameIndex(instances);  // after the last instance: what Resolve searches
   }
 
   void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
@@ -386,18 +386,21 @@ struct Builder {
     return port;
   }
 
-  core::PortRef Resolve(const std::string& full_in, const std::string& path) const {
+  /// The k-th port of a connection: its instance and port (the JSON path is made on failure only).
+  core::PortRef Resolve(const RawConnection& raw, int k) const {
+    const std::string& full_in = port_names[raw.first + k];
     const std::string full = ResolveExposed(full_in);
+    const auto path = [&] { return Element(ConnectionPath(raw), k); };
     const size_t dot = full.rfind('.');
-    if (dot == std::string::npos) throw InputError(path + ": expected \"instance.port\", got \"" + full_in + "\"");
+    if (dot == std::string::npos) throw InputError(path() + ": expected \"instance.port\", got \"" + full_in + "\"");
     const std::string inst = full.substr(0, dot), port = full.substr(dot + 1);
-    const int found = core::FindByName(instances, by_name, inst);
+    const int found = by_name.Find(instances, inst);
     if (found < 0) {
       std::string names;
       std::vector<std::string> known;
-      for (int i : by_name) known.push_back(instances[i].component->name());
+      for (int i : by_name.Sorted()) known.push_back(instances[i].component->name());
       for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
-      throw InputError(path + ": no component named '" + inst + "'" + core::DidYouMean(inst, known) +
+      throw InputError(path() + ": no component named '" + inst + "'" + core::DidYouMean(inst, known) +
                        " (components: " + names + ")");
     }
     const core::ComponentBase& c = *instances[found].component;
@@ -407,7 +410,7 @@ struct Builder {
     std::string names;
     std::vector<std::string> known;
     for (const core::PortDecl& pd : c.declaration().ports) names += " " + pd.name, known.push_back(pd.name);
-    throw InputError(path + ": " + c.declaration().type + " '" + inst + "' has no port '" + port + "'" +
+    throw InputError(path() + ": " + c.declaration().type + " '" + inst + "' has no port '" + port + "'" +
                      core::DidYouMean(port, known) + " (ports:" + names + ")");
   }
 };
@@ -706,7 +709,7 @@ std::vector<core::ConnectionSpec> NodesOf(const Builder& b) {
     core::ConnectionSpec spec;
     spec.path = b.ConnectionPath(raw);
     spec.ports.reserve(raw.count);
-    for (int k = 0; k < raw.count; ++k) spec.ports.push_back(b.Resolve(b.port_names[raw.first + k], Element(spec.path, k)));
+    for (int k = 0; k < raw.count; ++k) spec.ports.push_back(b.Resolve(raw, k));
     conns.push_back(std::move(spec));
   }
   // Union-find over the connections: two that share a port some connection names through
