@@ -77,6 +77,13 @@ int PortIndex(const Declaration& decl, const std::string& name) {
   return -1;
 }
 
+int ParamIndex(const Declaration& decl, const std::string& name) {
+  for (size_t k = 0; k < decl.params.size(); ++k) {
+    if (decl.params[k].name == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 // "Q_rated, I_rated and I_lin"; an input as "the connected input 'area'" (or, as advice,
 // "connect the input 'area'").
 std::string Describe(const Declaration& decl, const std::vector<std::string>& set, bool advice = false) {
@@ -145,26 +152,32 @@ void CheckNone(const Declaration& decl, const Alternatives& g, const std::string
 }  // namespace
 
 ComponentBase::ComponentBase(const Declaration& decl, const Parameters& params)
-    : decl_(&decl), name_(params.instance()), vars_(decl.vars), connected_(decl.ports.size(), false),
-      path_(params.path()) {
+    : decl_(&decl), name_(params.instance()), vars_(decl.vars),
+      path_(params.path() == "components." + params.instance() ? std::string() : params.path()) {
+  if (decl.ports.size() > kMaxFlags || decl.params.size() > kMaxFlags) {
+    throw InternalError(decl.type + ": more than " + std::to_string(kMaxFlags) + " ports or parameters");
+  }
+  const std::string where = path();
   const auto given = [&](const std::string& m) -> std::optional<bool> {
     if (PortIndex(decl, m) >= 0) return std::nullopt;
-    if (params.Given(m)) given_alternatives_.push_back(m);
-    return params.Given(m);
+    const bool is_given = params.Given(m);
+    if (const int k = ParamIndex(decl, m); is_given && k >= 0) given_alternatives_ |= Bit(k);
+    return is_given;
   };
   for (const Alternatives& g : decl.alternatives) {
-    if (ChosenSets(decl, g, given, path_).empty() && !NamesAPort(decl, g)) CheckNone(decl, g, path_);
+    if (ChosenSets(decl, g, given, where).empty() && !NamesAPort(decl, g)) CheckNone(decl, g, where);
   }
 }
 
 void ComponentBase::CheckAlternatives() const {
+  const std::string where = path();
   const auto given = [&](const std::string& m) -> std::optional<bool> {
-    const int port = PortIndex(*decl_, m);
-    if (port >= 0) return connected_[port];
-    return std::find(given_alternatives_.begin(), given_alternatives_.end(), m) != given_alternatives_.end();
+    if (const int port = PortIndex(*decl_, m); port >= 0) return Connected(port);
+    const int k = ParamIndex(*decl_, m);
+    return k >= 0 && (given_alternatives_ & Bit(k)) != 0;
   };
   for (const Alternatives& g : decl_->alternatives) {
-    if (ChosenSets(*decl_, g, given, path_).empty()) CheckNone(*decl_, g, path_);
+    if (ChosenSets(*decl_, g, given, where).empty()) CheckNone(*decl_, g, where);
   }
 }
 

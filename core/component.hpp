@@ -3,6 +3,7 @@
 // ports, parameters and internal variables, and writes one residual as a
 // template on the scalar type. Everything else (index maps, seeding the dual
 // numbers, scattering into the sparse matrix) is the core's.
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -318,17 +319,17 @@ class ComponentBase {
   const Declaration& declaration() const { return *decl_; }
   const std::string& name() const { return name_; }
   /// The instance's JSON path ("components.valve"), for messages.
-  const std::string& path() const { return path_; }
+  std::string path() const { return path_.empty() ? "components." + name_ : path_; }
   int num_ports() const { return static_cast<int>(decl_->ports.size()); }
   int num_vars() const { return static_cast<int>(vars_.size()); }
   int num_locals() const { return num_ports() + num_vars(); }
   const std::vector<VarDecl>& vars() const { return vars_; }
-  bool Connected(int port) const { return connected_[port]; }
+  bool Connected(int port) const { return (connected_ >> port & 1u) != 0; }
   template <Domain D>
   bool Connected(Port<D> port) const {
-    return connected_[port.index];
+    return Connected(port.index);
   }
-  void SetConnected(int port, bool c) { connected_[port] = c; }
+  void SetConnected(int port, bool c) { connected_ = c ? connected_ | Bit(port) : connected_ & ~Bit(port); }
 
   int num_modes() const { return static_cast<int>(decl_->modes.size()); }
   /// Whether this instance's parameters use its modes at all (a blend instead of the
@@ -414,7 +415,7 @@ class ComponentBase {
   /// Internal variables whose number depends on parameters (modal lines).
   /// An InputError naming the parameter: "components.s.params.signs: <message>".
   [[noreturn]] void FailParameter(const ParamDecl& d, const std::string& message) const {
-    throw ParameterError(path_, d.name, message);
+    throw ParameterError(path(), d.name, message);
   }
   VarId AddVariable(VarDecl v) {
     vars_.push_back(std::move(v));
@@ -422,12 +423,16 @@ class ComponentBase {
   }
 
  private:
+  // A large netlist holds 1e5 instances or more: per instance, bits instead of containers.
+  static constexpr int kMaxFlags = 64;  // ports, parameters of a declaration (checked on construction)
+  static std::uint64_t Bit(int k) { return std::uint64_t{1} << k; }
+
   const Declaration* decl_;
   std::string name_;
   std::vector<VarDecl> vars_;
-  std::vector<bool> connected_;
-  std::string path_;                             // JSON path of the instance (CheckAlternatives)
-  std::vector<std::string> given_alternatives_;  // the alternatives' parameters the netlist gave
+  std::uint64_t connected_ = 0;         // bit p: port p is connected
+  std::uint64_t given_alternatives_ = 0;  // bit k: decl_->params[k], a member of an alternative, was given
+  std::string path_;                    // the JSON path, when it is not "components." + name_ (a subcircuit's member)
 };
 
 template <typename Derived>
