@@ -48,9 +48,11 @@ option(HYDROMECH_TCMALLOC "Link the programs with tcmalloc_minimal" ${HYDROMECH_
 if(HYDROMECH_TCMALLOC)
   find_library(TCMALLOC_MINIMAL_LIBRARY tcmalloc_minimal REQUIRED)
 endif()
-# The allocator of a program target (the CLI and the scale benchmark).
+# The allocator of a program target (the CLI and the scale benchmark), with its system
+# memory in transparent huge pages (solvers/cli/huge_pages.cpp).
 function(hydromech_use_tcmalloc target)
   if(HYDROMECH_TCMALLOC)
+    target_sources(${target} PRIVATE ${CMAKE_SOURCE_DIR}/solvers/cli/huge_pages.cpp)
     target_link_libraries(${target} PRIVATE ${TCMALLOC_MINIMAL_LIBRARY})
   endif()
 endfunction()
@@ -114,6 +116,7 @@ if(MPI_CXX_FOUND)
 endif()
 
 file(GLOB HYDROMECH_CLI_SOURCES CONFIGURE_DEPENDS solvers/cli/*.cpp)
+list(FILTER HYDROMECH_CLI_SOURCES EXCLUDE REGEX "huge_pages\\.cpp$")  # with tcmalloc only (above)
 add_executable(hydromech ${HYDROMECH_CLI_SOURCES})
 target_link_libraries(hydromech PRIVATE hydromech_solvers hydromech_netlists hydromech_components)
 hydromech_use_tcmalloc(hydromech)
