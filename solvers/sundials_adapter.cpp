@@ -41,6 +41,7 @@ SundialsWorkspace::SundialsWorkspace(const core::ReducedDae& dae) : net_(dae.net
 void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   if (SUNContext_Create(nullptr, &ctx_) != 0) throw core::SolverError("cannot create a SUNDIALS context");
   template_ = N_VNew_Serial(n, ctx_);
+  if (template_ != nullptr) N_VEnableFusedOps_Serial(template_, SUNTRUE);
   matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(nnz, 1), CSC_MAT, ctx_);
   klu_ = SUNLinSol_KLU(template_, matrix_, ctx_);
   if (template_ == nullptr || matrix_ == nullptr || klu_ == nullptr) {
