@@ -3,6 +3,9 @@
 #include <klu.h>
 #include <sunlinsol/sunlinsol_klu.h>
 
+#include <nvector/nvector_serial.h>
+
+#include <cmath>
 #include <cstdlib>
 
 #include <algorithm>
@@ -30,6 +33,29 @@ int SetupKeepingAnalysis(SUNLinearSolver s, SUNMatrix a) {
   c->last_flag = c->numeric == nullptr ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;
   return c->last_flag;
 }
+
+// The weighted RMS norm, IDA's most frequent vector operation (the Newton test, the error
+// test and the order selection: about ten per step). SUNDIALS' serial version sums in one
+// chain, so each term waits for the previous addition (four cycles): 24 % of the mine-hoist
+// plant's run at 263 unknowns. Four partial sums run side by side; the result differs from
+// the single chain's only in rounding.
+sunrealtype WrmsNorm(N_Vector x, N_Vector w) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* wd = NV_DATA_S(w);
+  sunrealtype s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  sunindextype i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const sunrealtype a = xd[i] * wd[i], b = xd[i + 1] * wd[i + 1];
+    const sunrealtype c = xd[i + 2] * wd[i + 2], d = xd[i + 3] * wd[i + 3];
+    s0 += a * a;
+    s1 += b * b;
+    s2 += c * c;
+    s3 += d * d;
+  }
+  for (; i < n; ++i) s0 += (xd[i] * wd[i]) * (xd[i] * wd[i]);
+  return std::sqrt(((s0 + s1) + (s2 + s3)) / static_cast<sunrealtype>(n));
+}
 }  // namespace
 
 SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) { Allocate(net.size(), net.nnz()); }
@@ -41,7 +67,10 @@ SundialsWorkspace::SundialsWorkspace(const core::ReducedDae& dae) : net_(dae.net
 void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   if (SUNContext_Create(nullptr, &ctx_) != 0) throw core::SolverError("cannot create a SUNDIALS context");
   template_ = N_VNew_Serial(n, ctx_);
-  if (template_ != nullptr) N_VEnableFusedOps_Serial(template_, SUNTRUE);
+  if (template_ != nullptr) {
+    N_VEnableFusedOps_Serial(template_, SUNTRUE);
+    template_->ops->nvwrmsnorm = WrmsNorm;  // the clones IDA and KINSOL make share the table's entries
+  }
   matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(nnz, 1), CSC_MAT, ctx_);
   klu_ = SUNLinSol_KLU(template_, matrix_, ctx_);
   if (template_ == nullptr || matrix_ == nullptr || klu_ == nullptr) {
