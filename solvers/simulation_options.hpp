@@ -32,6 +32,13 @@ struct SimulationOptions {
   /// near the imaginary axis: a lightly damped ringing that lasts (a piston on its stop while the
   /// seal sticks) holds them at tiny steps, which order 2 (A-stable) takes in long ones.
   double max_order = 5;
+  /// Newton's convergence test inside a step: the corrector's estimated remaining error at most
+  /// this share of the error test's tolerance (IDA's epcon; its default 0.33). Ours is smaller:
+  /// with a Jacobian kept for hundreds of steps, one iteration passed IDA's test with an error
+  /// that then entered the truncation-error estimate, and a stiff network (a small port volume,
+  /// a controller's algebraic error) sat at order 1 and a constant microsecond step for seconds
+  /// (docs/performance.md, "Newton's share of the error test").
+  double newton_coefficient = 0.05;
 };
 
 /// The low-order dwell after an event at the run's tolerance: the unresolved ringing it
@@ -75,6 +82,9 @@ inline const std::vector<SimulationOption>& SimulationOptionTable() {
       {"max_order", "--max-order", "1",
        "largest BDF order, 1-5 (default 5; 2 is A-stable: for a lightly damped ringing that holds orders 3-5 at tiny steps)",
        K::kReal, B::kBdfOrder, &O::max_order},
+      {"newton_coefficient", "--newton-coefficient", "1",
+       "Newton's remaining error in a step, as a share of the error test's tolerance (default 0.05; IDA's own 0.33)",
+       K::kReal, B::kPositive, &O::newton_coefficient},
       {"init", "--init", "", "steady (the steady state at t0, or the steady motion at the start velocities) or given (the start values)", K::kInit},
       {"reduce", "--reduce", "", "remove constants and dangling unknowns before integrating (default; off: --no-reduce)",
        K::kSwitch, B::kAny, nullptr, &O::reduce, "--no-reduce"},

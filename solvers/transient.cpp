@@ -261,6 +261,7 @@ void TransientRun::ConfigureIda() {
   Check(IDASetMaxNumSteps(mem, 1000000), "IDASetMaxNumSteps", ida);
   if (o_.max_step > 0.0) Check(IDASetMaxStep(mem, o_.max_step), "IDASetMaxStep", ida);
   Check(IDASetMaxOrd(mem, MaxOrder()), "IDASetMaxOrd", ida);
+  Check(IDASetNonlinConvCoef(mem, o_.newton_coefficient), "IDASetNonlinConvCoef", ida);
   // Consistent initial conditions after a jump (breakpoint, event, start from start values):
   // more Newton iterations and Jacobians than IDA's defaults (10, 4).
   Check(IDASetMaxNumItersIC(mem, 30), "IDASetMaxNumItersIC", ida);

@@ -19,7 +19,12 @@
 namespace hydromech {
 namespace {
 
-long Steps(double delay, double rtol, double low_order_after_events, double max_order = 5) {
+// IDA's own Newton coefficient, under which IDA follows the stop's ringing at order 5 (the
+// dwell's and max_order's case); the default (0.05) keeps it out of the ringing by itself.
+constexpr double kIdaNewtonCoefficient = 0.33;
+
+long Steps(double delay, double rtol, double low_order_after_events, double max_order = 5,
+           double newton_coefficient = kIdaNewtonCoefficient) {
   const netlists::LoadedNetlist net = netlists::LoadNetlistFile(
       std::string(HYDROMECH_SOURCE_DIR) + "/netlists/reduced_brake_system.json",
       {{"u.points", reference::Scenario1PointsJson(delay)}, {"u.interpolation", "\"hold\""}}, DefaultRegistry());
@@ -29,19 +34,42 @@ long Steps(double delay, double rtol, double low_order_after_events, double max_
   o.output_interval = 0.01;
   o.low_order_after_events = low_order_after_events;
   o.max_order = max_order;
+  o.newton_coefficient = newton_coefficient;
   return solvers::Simulate(*net.network, o, [](double, const double*, const double*, const core::Discrete&) {})
       .steps;
+}
+
+// Steps summed over the input's steps 13, 14 and 15 ms later than scenario 1: where a run's
+// steps fall against the ringing decides much of its cost, so one run is not a measure.
+long StepsOverDelays(double low_order_after_events, double newton_coefficient) {
+  long sum = 0;
+  for (const double delay : {13e-3, 14e-3, 15e-3}) sum += Steps(delay, 1e-4, low_order_after_events, 5, newton_coefficient);
+  return sum;
+}
+
+// The Newton coefficient (simulation.newton_coefficient): with IDA's 0.33 one Newton iteration
+// on a kept Jacobian leaves an error that enters the truncation-error estimate, and IDA
+// follows the ringing on the stop at tiny steps; the default 0.05 halves the steps without a
+// dwell (docs/performance.md, "Newton's share of the error test").
+TEST(Transient, NewtonCoefficientKeepsTheNewtonErrorOutOfTheErrorTest) {
+  const double ours = solvers::SimulationOptions{}.newton_coefficient;
+  EXPECT_EQ(ours, 0.05);  // the default
+  EXPECT_LT(3 * StepsOverDelays(0.0, ours), 2 * StepsOverDelays(0.0, kIdaNewtonCoefficient));
+  solvers::SimulationOptions o;
+  o.newton_coefficient = 0.0;
+  EXPECT_THROW(solvers::Validate(o), core::InputError);
 }
 
 TEST(Transient, LowOrderAfterEventsDampsTheRingingOfAnUndampedStop) {
   EXPECT_EQ(solvers::SimulationOptions{}.low_order_after_events, 0.02);  // the default
   for (const double delay : {13e-3, 14e-3, 15e-3}) {
-    const long with = Steps(delay, 1e-4, 0.02);
-    EXPECT_LT(with, 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
-    if (delay == 13e-3) {
-      EXPECT_LT(3 * with, Steps(delay, 1e-4, 0.0));  // without it IDA follows the ringing
-    }
+    EXPECT_LT(Steps(delay, 1e-4, 0.02), 40000) << "input steps " << delay * 1e3 << " ms later than scenario 1";
   }
+  // Without it IDA follows the ringing (at IDA's Newton coefficient, where it does most).
+  EXPECT_LT(2 * StepsOverDelays(0.02, kIdaNewtonCoefficient), StepsOverDelays(0.0, kIdaNewtonCoefficient));
+  // With the default coefficient it still pays.
+  const double ours = solvers::SimulationOptions{}.newton_coefficient;
+  EXPECT_LT(StepsOverDelays(0.02, ours), StepsOverDelays(0.0, ours));
 }
 
 // "max_order" caps the BDF order for the whole run: at 2 (A-stable) the ringing on the stop
