@@ -113,6 +113,23 @@ TEST(ParseUnit, RejectsMalformedExpressions) {
   }
 }
 
+// Successful parses are memoised per thread (core/units.cpp): a failure stays a failure,
+// and a text parses to the same value before and after the memo fills and is cleared.
+TEST(ParseQuantity, TheMemoKeepsValuesAndFailuresAlike) {
+  const Quantity first = ParseQuantity("4.44 L");
+  EXPECT_THROW(ParseQuantity("4.44 furlong"), InputError);
+  EXPECT_THROW(ParseQuantity("4.44 furlong"), InputError);  // not memoised as a success
+  for (int i = 0; i < 10000; ++i) ParseQuantity(std::to_string(i) + " bar");  // beyond the memo's 4096
+  const Quantity again = ParseQuantity("4.44 L");
+  EXPECT_EQ(again.si, first.si);
+  EXPECT_EQ(again.dim, first.dim);
+  EXPECT_TRUE(again.has_unit);
+  EXPECT_DOUBLE_EQ(ParseQuantity("9999 bar").si, 9999e5);
+  EXPECT_EQ(ParseUnit("bar").scale, 1e5);
+  EXPECT_THROW(ParseUnit("furlong"), InputError);
+  EXPECT_THROW(ParseUnit("furlong"), InputError);
+}
+
 TEST(ParseQuantity, BareNumbersHaveNoUnit) {
   struct Case {
     const char* text;
