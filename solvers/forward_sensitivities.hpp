@@ -22,6 +22,8 @@ class ForwardSensitivities;
 struct IdaUserData {
   const SundialsWorkspace* workspace = nullptr;
   ForwardSensitivities* sensitivities = nullptr;
+  double rtol = 0.0;              // the error weights' (a plain run's IdaErrorWeights)
+  const double* atol = nullptr;   // per unknown
 };
 
 class ForwardSensitivities {

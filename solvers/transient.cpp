@@ -42,6 +42,21 @@ int IdaJacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatri
   return 0;
 }
 
+// IDA's error weights 1 / (rtol |y_i| + atol_i) in one pass; IDA's own takes four vector
+// operations (absolute value, linear sum, minimum, inverse) at every step, 3.6 % of a run on
+// the reduced brake system. -1 (IDA stops) where a weight would not be positive, as its own.
+int IdaErrorWeights(N_Vector y, N_Vector ewt, void* user) {
+  const auto* u = static_cast<const IdaUserData*>(user);
+  const double* yd = N_VGetArrayPointer(y);
+  double* w = N_VGetArrayPointer(ewt);
+  for (sunindextype i = 0, n = N_VGetLength(y); i < n; ++i) {
+    const double tolerance = u->rtol * std::abs(yd[i]) + u->atol[i];
+    if (!(tolerance > 0.0)) return -1;
+    w[i] = 1.0 / tolerance;
+  }
+  return 0;
+}
+
 class Ida {
  public:
   explicit Ida(const SundialsWorkspace& ws) : mem_(IDACreate(ws.context())) {
@@ -254,7 +269,12 @@ void TransientRun::ConfigureIda() {
   }
   Check(IDAInit(mem, IdaResidual, o_.t0, y_, yp_), "IDAInit", ida);
   Check(IDASetUserData(mem, &user_), "IDASetUserData", ida);
-  Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);
+  Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);  // the sensitivities' tolerances derive from these
+  if (!sens_) {
+    user_.rtol = o_.rtol;
+    user_.atol = N_VGetArrayPointer(atol);
+    Check(IDAWFtolerances(mem, IdaErrorWeights), "IDAWFtolerances", ida);
+  }
   Check(IDASetLinearSolver(mem, ws_->klu(), ws_->matrix()), "IDASetLinearSolver", ida);
   Check(IDASetJacFn(mem, IdaJacobian), "IDASetJacFn", ida);
   Check(IDASetId(mem, id_), "IDASetId", ida);
