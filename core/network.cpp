@@ -379,19 +379,34 @@ void Network::Gather(int i, const double* y, const double* yp) const {
   }
 }
 
-void Network::Residual(double t, const double* y, const double* yp, double* f, const Discrete* d) const {
+// Instance i's equations added into f.
+void Network::AddResidual(int i, double t, bool left, const double* y, const double* yp, double* f,
+                          const Discrete* d) const {
+  const auto m = View(i);
+  Gather(i, y, yp);
+  instances_[i].component->EvalResidual(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), lf_.data());
+  const int nl = static_cast<int>(m.var.size());
+  for (int r = 0; r < nl; ++r) {
+    if (m.row[r] >= 0) f[m.row[r]] += m.weight[r] * lf_[r];
+  }
+}
+
+void Network::Residual(double t, const double* y, const double* yp, double* f, const Discrete* d,
+                       const std::vector<int>* only) const {
   const int n = size();
   const bool left = d != nullptr && d->LeftLimit(t);
   for (int r = 0; r < n; ++r) f[r] = 0.0;
-  for (int i = 0; i < num_instances(); ++i) {
-    const auto m = View(i);
-    Prefetch(i + kPrefetchAhead);
-    Gather(i, y, yp);
-    instances_[i].component->EvalResidual(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), lf_.data());
-    const int nl = static_cast<int>(m.var.size());
-    for (int r = 0; r < nl; ++r) {
-      if (m.row[r] >= 0) f[m.row[r]] += m.weight[r] * lf_[r];
+  if (only == nullptr) {
+    for (int i = 0; i < num_instances(); ++i) {
+      Prefetch(i + kPrefetchAhead);
+      AddResidual(i, t, left, y, yp, f, d);
     }
+    return;
+  }
+  const size_t count = only->size();
+  for (size_t k = 0; k < count; ++k) {
+    if (k + kPrefetchAhead < count) Prefetch((*only)[k + kPrefetchAhead]);
+    AddResidual((*only)[k], t, left, y, yp, f, d);
   }
 }
 

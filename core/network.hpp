@@ -74,7 +74,9 @@ class Network {
   const std::vector<double>& differential() const { return differential_; }
 
   /// F(t, y, y'); `d`: the held modes and the left limit (nullptr: free modes, t not a left limit).
-  void Residual(double t, const double* y, const double* yp, double* f, const Discrete* d = nullptr) const;
+  /// `only`: the contributions of these instances alone (rows no listed instance feeds are 0).
+  void Residual(double t, const double* y, const double* yp, double* f, const Discrete* d = nullptr,
+                const std::vector<int>* only = nullptr) const;
   /// values[k] = alpha dF/dy + beta dF/dy' at the pattern's k-th entry.
   void Jacobian(double t, const double* y, const double* yp, double alpha, double beta, double* values,
                 const Discrete* d = nullptr) const;
@@ -146,6 +148,8 @@ class Network {
   int FindInstance(const std::string& name) const;  // -1 if none
   /// Global variable index of a local slot of an instance (-1: unconnected input).
   int LocalVariable(int instance, int local) const { return var_store_[maps_[instance].slot + local]; }
+  /// The global row a local equation adds into (-1: none).
+  int LocalRow(int instance, int local) const { return row_store_[maps_[instance].slot + local]; }
 
  private:
   /// A run of one of the network's flat arrays (the instances' slots side by side: one
@@ -197,6 +201,7 @@ class Network {
   bool Weak(int i, int r, int k) const;
   void CheckDeclaredPatterns(const double* y, const double* yp) const;
   void Gather(int i, const double* y, const double* yp) const;
+  void AddResidual(int i, double t, bool left, const double* y, const double* yp, double* f, const Discrete* d) const;
   // The component objects lie apart on the heap, and loading one is most of an instance's
   // cost in a large network's residual: fetch the object's first lines a few instances ahead.
   static constexpr int kPrefetchAhead = 4;

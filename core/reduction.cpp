@@ -136,6 +136,16 @@ ReducedDae::ReducedDae(const Network& net, double t0, const std::vector<double>&
   // Square by construction: each step removes one unknown and one row.
   std::vector<int> reduced_row(n, -1);
   for (size_t k = 0; k < rows_.size(); ++k) reduced_row[rows_[k]] = static_cast<int>(k);
+  // The instances that feed a remaining row; the others (a tank, a fixed flange, a source
+  // whose flow is dangling) only feed removed rows, and the integrator's residual skips them.
+  for (int i = 0; i < net.num_instances(); ++i) {
+    for (int k = 0; k < net.component(i).num_locals(); ++k) {
+      if (const int r = net.LocalRow(i, k); r >= 0 && reduced_row[r] >= 0) {
+        active_.push_back(i);
+        break;
+      }
+    }
+  }
   col_ptr_.assign(vars_.size() + 1, 0);
   for (size_t c = 0; c < vars_.size(); ++c) {
     const int j = vars_[c];
@@ -174,7 +184,7 @@ void ReducedDae::Scatter(const double* yr, const double* ypr) const {
 void ReducedDae::Residual(double t, const double* yr, const double* ypr, double* fr, const Discrete* d) const {
   if (identity_) return net_.Residual(t, yr, ypr, fr, d);
   Scatter(yr, ypr);
-  net_.Residual(t, y_.data(), yp_.data(), f_.data(), d);
+  net_.Residual(t, y_.data(), yp_.data(), f_.data(), d, &active_);
   for (size_t k = 0; k < rows_.size(); ++k) fr[k] = f_[rows_[k]];
 }
 

@@ -60,6 +60,7 @@ class ReducedDae {
     int row, var;
   };
   std::vector<Dangling> dangling_;        // in removal order
+  std::vector<int> active_;               // instances feeding a remaining row (Residual evaluates only these)
   std::vector<Index> dangling_position_;  // full CSC position of (row, var)
   std::vector<double> nominal_, differential_;
   std::vector<Index> col_ptr_, row_index_, full_position_;  // reduced nnz -> full nnz
