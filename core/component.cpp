@@ -317,14 +317,8 @@ Parameters BuildParameters(const Declaration& decl, const std::string& instance,
                            const GivenValues& given, std::shared_ptr<const Fluid> fluid) {
   Parameters p(instance, path);
   p.SetFluid(std::move(fluid));
-  const auto known = [&](const std::string& name) {
-    for (const ParamDecl& d : decl.params) {
-      if (d.name == name) return true;
-    }
-    return false;
-  };
   const auto check_known = [&](const std::string& name) {
-    if (known(name)) return;
+    if (ParamIndex(decl, name) >= 0) return;
     std::string names;
     std::vector<std::string> candidates;
     for (const ParamDecl& d : decl.params) names += " " + d.name, candidates.push_back(d.name);
