@@ -269,8 +269,9 @@ void TransientRun::ConfigureIda() {
   }
   Check(IDAInit(mem, IdaResidual, o_.t0, y_, yp_), "IDAInit", ida);
   Check(IDASetUserData(mem, &user_), "IDASetUserData", ida);
-  Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);  // the sensitivities' tolerances derive from these
-  if (!sens_) {
+  if (sens_) {
+    Check(IDASVtolerances(mem, o_.rtol, atol), "IDASVtolerances", ida);  // the sensitivities' tolerances derive from these
+  } else {
     user_.rtol = o_.rtol;
     user_.atol = N_VGetArrayPointer(atol);
     Check(IDAWFtolerances(mem, IdaErrorWeights), "IDAWFtolerances", ida);
