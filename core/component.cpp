@@ -169,6 +169,18 @@ ComponentBase::ComponentBase(const Declaration& decl, const Parameters& params)
   }
 }
 
+void ComponentBase::LocalJacobians(double t, bool left, const double* modes, const double* y, const double* yp,
+                                   double* dy, double* dyp, Jet* work, Jet* f) const {
+  const int n = num_locals();
+  for (int c0 = 0; c0 < 2 * n; c0 += kDualWidth) {
+    EvalJets(t, left, modes, y, yp, 1.0, 1.0, c0, n, work, f);
+    for (int c = c0; c < std::min(2 * n, c0 + kDualWidth); ++c) {
+      double* out = c < n ? dy + c : dyp + (c - n);
+      for (int r = 0; r < n; ++r) out[static_cast<size_t>(r) * n] = f[r].d[c - c0];
+    }
+  }
+}
+
 void ComponentBase::CheckAlternatives() const {
   const std::string where = path();
   const auto given = [&](const std::string& m) -> std::optional<bool> {

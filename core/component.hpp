@@ -343,10 +343,17 @@ class ComponentBase {
   /// The guards of the held modes only (Locals::guards_only); f is scratch, not a residual.
   virtual void EvalGuards(double t, bool left, const double* modes, const double* y, const double* yp, double* f,
                           double* guards) const = 0;
-  /// F and the directional derivatives alpha dF/dy_j + beta dF/dy'_j for the
-  /// local columns j = col0 .. col0+kDualWidth-1. `work` holds 2 num_locals jets.
+  /// F and kDualWidth directional derivatives. Lane l seeds alpha at y_j for j = col0 + l
+  /// and beta at y'_j for j = col0 + l - yp_shift. yp_shift 0: the columns of
+  /// alpha dF/dy + beta dF/dy' (IDA's iteration matrix); yp_shift num_locals: dF/dy and
+  /// dF/dy' side by side as one row of 2 num_locals columns (LocalJacobians).
+  /// `work` holds 2 num_locals jets.
   virtual void EvalJets(double t, bool left, const double* modes, const double* y, const double* yp, double alpha,
-                        double beta, int col0, Jet* work, Jet* f) const = 0;
+                        double beta, int col0, int yp_shift, Jet* work, Jet* f) const = 0;
+  /// dF/dy and dF/dy' of the locals at one point, each dense and row-major (nl x nl), in
+  /// ceil(2 nl / kDualWidth) evaluations. `work` holds 2 num_locals jets, f num_locals.
+  void LocalJacobians(double t, bool left, const double* modes, const double* y, const double* yp, double* dy,
+                      double* dyp, Jet* work, Jet* f) const;
 
   /// Modes consistent with a state (at the start, after a re-initialisation).
   /// `free_guards`: the guards of a free evaluation. Default: each Switch on where
@@ -462,7 +469,7 @@ class Component : public ComponentBase {
   }
 
   void EvalJets(double t, bool left, const double* modes, const double* y, const double* yp, double alpha,
-                double beta, int col0, Jet* work, Jet* f) const final {
+                double beta, int col0, int yp_shift, Jet* work, Jet* f) const final {
     const int n = num_locals();
     Jet* jy = work;
     Jet* jyp = work + n;
@@ -471,10 +478,8 @@ class Component : public ComponentBase {
       jyp[i] = Jet(yp[i]);
       f[i] = Jet(0.0);
       const int k = i - col0;
-      if (k >= 0 && k < kDualWidth) {
-        jy[i].d[k] = alpha;
-        jyp[i].d[k] = beta;
-      }
+      if (k >= 0 && k < kDualWidth) jy[i].d[k] = alpha;
+      if (k + yp_shift >= 0 && k + yp_shift < kDualWidth) jyp[i].d[k + yp_shift] = beta;
     }
     Locals<Jet> x(jy, jyp, num_ports(), t, left, modes);
     Equations<Jet> eq(f, num_ports());

@@ -341,28 +341,36 @@ bool Network::Weak(int i, int r, int k) const {
   return std::find(m.weak.begin(), m.weak.end(), code) != m.weak.end();
 }
 
-// An exact derivative outside a component's declared pattern would be dropped from the
-// Jacobian without a word: reject the component at the sampled points (an InternalError,
-// the component's bug).
-void Network::CheckDeclaredPatterns(const double* y, const double* yp) const {
+// dF/dy and dF/dy' at one point into the CSC values, from one jet evaluation per instance
+// where both fit the lanes. An exact derivative outside a component's declared pattern
+// would be dropped from the Jacobian without a word: the component is rejected (an
+// InternalError, the component's bug).
+void Network::SampleJacobians(const double* y, const double* yp, double* vy, double* vyp) const {
+  std::fill(vy, vy + nnz(), 0.0);
+  std::fill(vyp, vyp + nnz(), 0.0);
+  const size_t block = static_cast<size_t>(max_locals_) * max_locals_;
+  std::vector<double> dy(block), dyp(block);
   for (int i = 0; i < num_instances(); ++i) {
     const ComponentBase& c = *instances_[i].component;
     const auto m = View(i);
     const int nl = c.num_locals();
-    if (std::find(m.pos.begin(), m.pos.end(), kOutsidePattern) == m.pos.end()) continue;
     Gather(i, y, yp);
-    for (int pass = 0; pass < 2; ++pass) {
-      for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
-        c.EvalJets(0.0, false, nullptr, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
-                   jwork_.data(), jf_.data());
-        for (int r = 0; r < nl; ++r) {
-          for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
-            const double v = jf_[r].d[k - col0];
-            if (m.pos[r * nl + k] != kOutsidePattern || v == 0.0 || !std::isfinite(v)) continue;
-            throw InternalError(c.declaration().type + " (" + instances_[i].component->path() + "): equation slot " +
-                                LocalName(c, r) + " depends on " + LocalName(c, k) + (pass == 0 ? "" : "'") +
+    c.LocalJacobians(0.0, false, nullptr, ly_.data(), lyp_.data(), dy.data(), dyp.data(), jwork_.data(), jf_.data());
+    for (int r = 0; r < nl; ++r) {
+      for (int k = 0; k < nl; ++k) {
+        const size_t rk = static_cast<size_t>(r) * nl + k;
+        const Index pos = m.pos[rk];
+        if (pos == kOutsidePattern) {
+          for (int pass = 0; pass < 2; ++pass) {
+            const double v = pass == 0 ? dy[rk] : dyp[rk];
+            if (v == 0.0 || !std::isfinite(v)) continue;
+            throw InternalError(c.declaration().type + " (" + c.path() + "): equation slot " + LocalName(c, r) +
+                                " depends on " + LocalName(c, k) + (pass == 0 ? "" : "'") +
                                 " outside its declared pattern (DeclarePattern)");
           }
+        } else if (pos >= 0 && m.row[r] >= 0) {
+          vy[pos] += m.weight[r] * dy[rk];
+          vyp[pos] += m.weight[r] * dyp[rk];
         }
       }
     }
@@ -421,7 +429,7 @@ void Network::Jacobian(double t, const double* y, const double* yp, double alpha
     Prefetch(i + kPrefetchAhead);
     Gather(i, y, yp);
     for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
-      c.EvalJets(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), alpha, beta, col0, jwork_.data(), jf_.data());
+      c.EvalJets(t, left, ModesOf(i, d), ly_.data(), lyp_.data(), alpha, beta, col0, 0, jwork_.data(), jf_.data());
       const int ncols = std::min(kDualWidth, nl - col0);
       for (int r = 0; r < nl; ++r) {
         if (m.row[r] < 0) continue;
@@ -453,23 +461,19 @@ void Network::ProbeStructure() {
   std::vector<char> has_derivative(n, 0);
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> vals(nnz());
+  std::vector<double> vals_y(nnz()), vals_yp(nnz());
   std::vector<char> nz_y(nnz(), 0), nz_yp(nnz(), 0);  // sampled nonzeros of dF/dy and dF/dy'
+  const auto nonzero = [](double v) { return v != 0.0 && std::isfinite(v); };
   for (int sample = 0; sample < 3; ++sample) {
     for (int j = 0; j < n; ++j) {
       y[j] = base[j] + nominal_[j] * u(rng);
       yp[j] = nominal_[j] * u(rng);
     }
-    CheckDeclaredPatterns(y.data(), yp.data());
-    for (int pass = 0; pass < 2; ++pass) {
-      Jacobian(0.0, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, vals.data());
-      for (int j = 0; j < n; ++j) {
-        for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
-          if (vals[k] != 0.0 && std::isfinite(vals[k])) {
-            (pass == 0 ? nz_y : nz_yp)[k] = 1;
-            if (pass == 1) has_derivative[j] = 1;
-          }
-        }
+    SampleJacobians(y.data(), yp.data(), vals_y.data(), vals_yp.data());
+    for (int j = 0; j < n; ++j) {
+      for (Index k = col_ptr_[j]; k < col_ptr_[j + 1]; ++k) {
+        if (nonzero(vals_y[k])) nz_y[k] = 1;
+        if (nonzero(vals_yp[k])) nz_yp[k] = has_derivative[j] = 1;
       }
     }
   }
@@ -635,23 +639,19 @@ Network::TerminationBlocks Network::BlocksOf(const double* y_in, const std::vect
     b.at[i + 1] = b.at[i] + (needed[i] ? static_cast<size_t>(c.num_ports()) * c.num_locals() : 0);
   }
   b.jy.assign(b.at.back(), 0.0), b.jyp.assign(b.at.back(), 0.0), b.jcol.assign(b.at.back(), 0.0);
+  std::vector<double> dy(static_cast<size_t>(max_locals_) * max_locals_), dyp(dy.size());
   for (int i = 0; i < num_instances(); ++i) {
     if (!needed[i]) continue;
     const ComponentBase& c = *instances_[i].component;
     const int nl = c.num_locals(), np = c.num_ports();
     Gather(i, y.data(), yp.data());
-    for (int pass = 0; pass < 2; ++pass) {
-      for (int col0 = 0; col0 < nl; col0 += kDualWidth) {
-        c.EvalJets(0.0, false, nullptr, ly_.data(), lyp_.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
-                   jwork_.data(), jf_.data());
-        for (int k = col0; k < std::min(nl, col0 + kDualWidth); ++k) {
-          for (int r = 0; r < nl; ++r) {
-            double v = jf_[r].d[k - col0];
-            if (!std::isfinite(v)) v = 0.0;
-            if (r < np) (pass == 0 ? b.jy : b.jyp)[b.at[i] + static_cast<size_t>(r) * nl + k] = v;
-            if (pass == 0 && k < np) b.jcol[b.at[i] + static_cast<size_t>(r) * np + k] = v;
-          }
-        }
+    c.LocalJacobians(0.0, false, nullptr, ly_.data(), lyp_.data(), dy.data(), dyp.data(), jwork_.data(), jf_.data());
+    const auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    for (int r = 0; r < nl; ++r) {
+      for (int k = 0; k < nl; ++k) {
+        const size_t rk = static_cast<size_t>(r) * nl + k;
+        if (r < np) b.jy[b.at[i] + rk] = finite(dy[rk]), b.jyp[b.at[i] + rk] = finite(dyp[rk]);
+        if (k < np) b.jcol[b.at[i] + static_cast<size_t>(r) * np + k] = finite(dy[rk]);
       }
     }
   }

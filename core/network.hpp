@@ -199,7 +199,7 @@ class Network {
   static constexpr Index kOutsidePattern = -2;  // the component declares no dependence
   static constexpr Index kInPattern = -3;       // (while building) in the pattern, position not yet known
   bool Weak(int i, int r, int k) const;
-  void CheckDeclaredPatterns(const double* y, const double* yp) const;
+  void SampleJacobians(const double* y, const double* yp, double* vy, double* vyp) const;
   void Gather(int i, const double* y, const double* yp) const;
   void AddResidual(int i, double t, bool left, const double* y, const double* yp, double* f, const Discrete* d) const;
   // The component objects lie apart on the heap, and loading one is most of an instance's

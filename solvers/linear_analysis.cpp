@@ -169,16 +169,13 @@ void OutputRow(const core::Network& net, const core::Network::Probe& probe, cons
     }
   }
   std::vector<core::Jet> work(2 * static_cast<size_t>(nl)), f(nl);
+  std::vector<double> dy(static_cast<size_t>(nl) * nl), dyp(dy.size());
+  comp.LocalJacobians(sys.t, false, nullptr, ly.data(), lyp.data(), dy.data(), dyp.data(), work.data(), f.data());
   const double w = scale * net.count(i);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int col0 = 0; col0 < nl; col0 += core::kDualWidth) {
-      comp.EvalJets(sys.t, false, nullptr, ly.data(), lyp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0, col0,
-                    work.data(), f.data());
-      for (int k = col0; k < std::min(nl, col0 + core::kDualWidth); ++k) {
-        const int j = net.LocalVariable(i, k);
-        if (j >= 0) (pass == 0 ? c : c_dot)[j] += w * f[probe.port].d[k - col0];
-      }
-    }
+  const size_t row = static_cast<size_t>(probe.port) * nl;
+  for (int k = 0; k < nl; ++k) {
+    const int j = net.LocalVariable(i, k);
+    if (j >= 0) c[j] += w * dy[row + k], c_dot[j] += w * dyp[row + k];
   }
 }
 

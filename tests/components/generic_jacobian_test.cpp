@@ -216,10 +216,13 @@ void ExpectJacobianMatches(const std::string& type, const core::ComponentBase& c
   std::vector<double> f(n), size;
   std::vector<core::Jet> work(2 * n), jf(n);
   c.EvalResidual(w.t, w.left, w.modes, y.data(), yp.data(), f.data());
+  // dF/dy and dF/dy' side by side (the set-up's and the linear analysis' seeding).
+  std::vector<double> dy(static_cast<size_t>(n) * n), dyp(dy.size());
+  c.LocalJacobians(w.t, w.left, w.modes, y.data(), yp.data(), dy.data(), dyp.data(), work.data(), jf.data());
   for (int pass = 0; pass < 2; ++pass) {
     for (int col = 0; col < n; ++col) {
       c.EvalJets(w.t, w.left, w.modes, y.data(), yp.data(), pass == 0 ? 1.0 : 0.0, pass == 0 ? 0.0 : 1.0,
-                 col - col % core::kDualWidth, work.data(), jf.data());
+                 col - col % core::kDualWidth, 0, work.data(), jf.data());
       const double h = 1e-6 * std::max(std::abs((pass == 0 ? y : yp)[col]), Nominal(c, col));
       const std::vector<double> d = Differences(c, w, y, yp, pass, col, h, &size);
       const std::vector<double> d_half = Differences(c, w, y, yp, pass, col, 0.5 * h, nullptr);
@@ -229,6 +232,9 @@ void ExpectJacobianMatches(const std::string& type, const core::ComponentBase& c
         EXPECT_NEAR(jf[r].v, f[r], 1e-12 * (std::abs(f[r]) + size[r]))
             << "jet value differs from the double residual, row " << r << ", " << w.what;
         const double ad = jf[r].d[col % core::kDualWidth];
+        const double side_by_side = (pass == 0 ? dy : dyp)[static_cast<size_t>(r) * n + col];
+        EXPECT_NEAR(side_by_side, ad, 1e-14 * std::abs(ad))
+            << type << (pass == 0 ? " dF/dy" : " dF/dy'") << " side by side, row " << r << " col " << col;
         const double floor = 1e-9 * (std::abs(f[r]) + size[r]) / Nominal(c, col) + 1e-300;
         // Central differences err by h^2 f'''/6, more than 1e-6 inside a narrow smoothing
         // zone (a C1 stop 1e-6 m wide); the Richardson extrapolation with h/2 cancels that.
