@@ -56,6 +56,66 @@ sunrealtype WrmsNorm(N_Vector x, N_Vector w) {
   for (; i < n; ++i) s0 += (xd[i] * wd[i]) * (xd[i] * wd[i]);
   return std::sqrt(((s0 + s1) + (s2 + s3)) / static_cast<sunrealtype>(n));
 }
+
+// IDA's other frequent vector operations (the predictor's linear combination, the Newton
+// update, the corrections of phi), as one branch-free loop each. SUNDIALS' serial versions
+// dispatch among a dozen special cases to a helper per case, which at a few to a few hundred
+// unknowns costs more than the arithmetic. The results are SUNDIALS' bit for bit: the special
+// cases differ from a x + b y only where SUNDIALS writes a (x + y) or a (x - y), kept here, and
+// in multiplications by 1 or -1, which are exact. The predictor sums in SUNDIALS' order.
+void LinearSum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  const sunrealtype* yd = NV_DATA_S(y);
+  sunrealtype* zd = NV_DATA_S(z);
+  if (a == b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+  } else if (a == -b) {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+  } else {
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
+}
+
+void Scale(sunrealtype c, N_Vector x, N_Vector z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  sunrealtype* zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = c * xd[i];
+}
+
+int LinearCombination(int nvec, sunrealtype* c, N_Vector* x, N_Vector z) {
+  if (nvec == 1) return Scale(c[0], x[0], z), 0;
+  if (nvec == 2) return LinearSum(c[0], x[0], c[1], x[1], z), 0;
+  constexpr int kMaxTerms = 8;  // IDA's predictor: order + 1 <= 6 terms
+  if (nvec > kMaxTerms) return N_VLinearCombination_Serial(nvec, c, x, z);
+  const sunindextype n = NV_LENGTH_S(z);
+  const sunrealtype* xd[kMaxTerms];
+  for (int k = 0; k < nvec; ++k) xd[k] = NV_DATA_S(x[k]);
+  sunrealtype* zd = NV_DATA_S(z);
+  for (sunindextype i = 0; i < n; ++i) {
+    sunrealtype sum = c[0] * xd[0][i];
+    for (int k = 1; k < nvec; ++k) sum += c[k] * xd[k][i];
+    zd[i] = sum;
+  }
+  return 0;
+}
+
+int LinearSumVectorArray(int nvec, sunrealtype a, N_Vector* x, sunrealtype b, N_Vector* y, N_Vector* z) {
+  for (int k = 0; k < nvec; ++k) LinearSum(a, x[k], b, y[k], z[k]);
+  return 0;
+}
+
+int ScaleAddMulti(int nvec, sunrealtype* a, N_Vector x, N_Vector* y, N_Vector* z) {
+  const sunindextype n = NV_LENGTH_S(x);
+  const sunrealtype* xd = NV_DATA_S(x);
+  for (int k = 0; k < nvec; ++k) {
+    const sunrealtype* yd = NV_DATA_S(y[k]);
+    sunrealtype* zd = NV_DATA_S(z[k]);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a[k] * xd[i] + yd[i];
+  }
+  return 0;
+}
 }  // namespace
 
 SundialsWorkspace::SundialsWorkspace(const core::Network& net) : net_(net) { Allocate(net.size(), net.nnz()); }
@@ -70,6 +130,11 @@ void SundialsWorkspace::Allocate(sunindextype n, sunindextype nnz) {
   if (template_ != nullptr) {
     N_VEnableFusedOps_Serial(template_, SUNTRUE);
     template_->ops->nvwrmsnorm = WrmsNorm;  // the clones IDA and KINSOL make share the table's entries
+    template_->ops->nvlinearsum = LinearSum;
+    template_->ops->nvscale = Scale;
+    template_->ops->nvlinearcombination = LinearCombination;
+    template_->ops->nvlinearsumvectorarray = LinearSumVectorArray;
+    template_->ops->nvscaleaddmulti = ScaleAddMulti;
   }
   matrix_ = SUNSparseMatrix(n, n, std::max<sunindextype>(nnz, 1), CSC_MAT, ctx_);
   klu_ = SUNLinSol_KLU(template_, matrix_, ctx_);
