@@ -77,13 +77,14 @@ const Json& OptionalObject(const Json& obj, const std::string& key, const std::s
   return v == nullptr ? kEmpty : ExpectObject(*v, Member(path, key), what);
 }
 
+void CheckConnection(const Json& conn, const std::string& path) {
+  if (!conn.is_array() || conn.empty()) FailType(conn, path, "a list of \"instance.port\" strings");
+  for (std::size_t k = 0; k < conn.size(); ++k) ExpectString(conn[k], Element(path, k), "\"instance.port\"");
+}
+
 void CheckConnectionList(const Json& conns, const std::string& path) {
   ExpectArray(conns, path, "an array of lists of \"instance.port\"");
-  for (std::size_t i = 0; i < conns.size(); ++i) {
-    const std::string ip = Element(path, i);
-    if (!conns[i].is_array() || conns[i].empty()) FailType(conns[i], ip, "a list of \"instance.port\" strings");
-    for (std::size_t k = 0; k < conns[i].size(); ++k) ExpectString(conns[i][k], Element(ip, k), "\"instance.port\"");
-  }
+  for (std::size_t i = 0; i < conns.size(); ++i) CheckConnection(conns[i], Element(path, i));
 }
 
 namespace {
@@ -94,7 +95,7 @@ namespace {
 /// repeated key is bad input, and the path of the value being parsed is known for errors.
 class DomBuilder {
  public:
-  explicit DomBuilder(const std::string& source) : source_(source) {}
+  DomBuilder(const std::string& source, SectionSink* sink) : source_(source), sink_(sink) {}
   Json& root() { return root_; }
 
   bool null() { return Put(Json(nullptr)); }
@@ -158,6 +159,7 @@ class DomBuilder {
   struct Frame {
     Json* value = nullptr;
     bool array = false;
+    bool streamed = false;  // a section whose members go to the sink
     std::string key;
     std::size_t count = 0;
     std::vector<std::pair<std::string, Json>> members;
@@ -197,11 +199,24 @@ class DomBuilder {
     f.members.emplace_back(f.key, std::move(v));  // f.key stays for Path(); no search (keys are checked in key())
     return &f.members.back().second;
   }
-  /// A scalar: placed, and the array's index moves on.
+  /// A scalar: placed (or given to the sink), and the array's index moves on.
   bool Put(Json&& v) {
-    Place(std::move(v));
+    if (depth_ > 0 && Top().streamed) {
+      sink_->Take(Top().key, Top().count, std::move(v));
+    } else {
+      Place(std::move(v));
+    }
     if (depth_ > 0 && Top().array) ++Top().count;
     return true;
+  }
+  /// The document's members before the top-level value now opening (the last member).
+  Json Before() const {
+    const auto& m = frames_[0].members;
+    Json before(Json::value_t::object);
+    auto& o = before.get_ref<Json::object_t&>();
+    o.reserve(m.size());
+    for (std::size_t k = 0; k + 1 < m.size(); ++k) o.emplace_back(m[k].first, m[k].second);
+    return before;
   }
   bool Open(Json&& v, bool array) {
     if (depth_ >= static_cast<std::size_t>(kMaxJsonDepth)) {
@@ -209,10 +224,12 @@ class DomBuilder {
                        std::to_string(kMaxJsonDepth) + " levels");
     }
     Json* placed = Place(std::move(v));  // the parent's index moves on when it closes
+    const bool streamed = depth_ == 1 && sink_ != nullptr && !Top().array && sink_->Open(Top().key, array, Before());
     if (depth_ == frames_.size()) frames_.emplace_back();
     Frame& f = frames_[depth_++];  // a frame of this depth keeps its members' capacity
     f.value = placed;
     f.array = array;
+    f.streamed = streamed;
     f.key.clear();
     f.count = 0;
     return true;
@@ -231,11 +248,26 @@ class DomBuilder {
       if (f.members.capacity() > kKeptCapacity) f.members = {};  // a large object's buffer goes now
     }
     --depth_;
+    if (depth_ > 0 && Top().streamed) Hand(Top());
     if (depth_ > 0 && Top().array) ++Top().count;
     return true;
   }
+  /// The member of a streamed section that just closed, out of the document into the sink.
+  void Hand(Frame& section) {
+    Json v;
+    if (section.array) {
+      auto& a = section.value->get_ref<Json::array_t&>();
+      v = std::move(a.back());
+      a.pop_back();
+    } else {
+      v = std::move(section.members.back().second);
+      section.members.pop_back();
+    }
+    sink_->Take(section.key, section.count, std::move(v));
+  }
   Frame& Top() { return frames_[depth_ - 1]; }
   const std::string& source_;
+  SectionSink* sink_ = nullptr;
   const std::string* text_ = nullptr;
   Json root_;
   std::vector<Frame> frames_;  // frames_[0, depth_) are open; deeper ones wait to be reused
@@ -250,8 +282,8 @@ std::string WithoutPrefix(const std::string& what) {
 
 }  // namespace
 
-Json ParseJson(const std::string& text, const std::string& source) {
-  DomBuilder builder(source);
+Json ParseJson(const std::string& text, const std::string& source, SectionSink* sink) {
+  DomBuilder builder(source, sink);
   builder.set_text(text);
   try {
     Json::sax_parse(text, &builder, nlohmann::detail::input_format_t::json, /*strict=*/true, /*ignore_comments=*/true);

@@ -58,11 +58,29 @@ void CheckKeys(const Json& obj, const std::string& path, const std::set<std::str
 
 /// A list of connections [["a.p", "b.q"], ...]: each a non-empty array of strings.
 void CheckConnectionList(const Json& conns, const std::string& path);
+/// One connection of such a list, at `path`.
+void CheckConnection(const Json& conn, const std::string& path);
+
+/// Takes a document's large top-level sections member by member as the parser completes
+/// each, instead of the document keeping them: a loader builds from them while the text is
+/// parsed, and the document is never whole in memory (ParseJson with a sink).
+class SectionSink {
+ public:
+  virtual ~SectionSink() = default;
+  /// The value of the top-level key `key` starts, an object or an array; `before` holds the
+  /// document's members that precede it, complete. True: hand its members to Take (the
+  /// document keeps the section, empty).
+  virtual bool Open(const std::string& key, bool array, const Json& before) = 0;
+  /// A member of the open section: its key (an object's) or index (an array's) and value.
+  virtual void Take(const std::string& key, std::size_t index, Json&& value) = 0;
+};
 
 /// Parses a document; // and /* */ comments are allowed. Errors:
 /// "<source>:<line>:<col>: malformed JSON: ..." for syntax, "<source>: <JSON path>: ..."
 /// for a number beyond the range of double or nesting deeper than kMaxJsonDepth.
-Json ParseJson(const std::string& text, const std::string& source);
+/// With a sink, the sections it opens go to it and stay empty in the document; a repeated
+/// key among a section's members is then the sink's to find.
+Json ParseJson(const std::string& text, const std::string& source, SectionSink* sink = nullptr);
 
 /// A file a spec names, relative to the spec's folder `dir`: its absolute, normalised path.
 std::string PathIn(const std::string& dir, const std::string& file);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -228,13 +229,15 @@ struct Builder {
     const Json& comps = Require(root, "components", "");
     ExpectObject(comps, "components", "an object {name: {type, params}}");
     for (auto& member : root["components"].items()) {
-      AddComponent(member.key(), member.value(), Member("components", member.key()), "", scope, 1.0, "");
+      AddTopComponent(member.key(), member.value(), scope);
       member.value() = nullptr;
     }
     if (const Json* conns = Find(root, "connections")) AddConnections(*conns, "connections", "");
     root.erase("components");
     root.erase("connections");
-    by_name = core::NameIndex(instances);  // after the last instance: what Resolve searches
+  }
+  void AddTopComponent(const std::string& name, const Json& comp, const Scope& scope) {
+    AddComponent(name, comp, Member("components", name), "", scope, 1.0, "");
   }
 
   void AddComponent(const std::string& name, const Json& comp, const std::string& cpath, const std::string& prefix,
@@ -319,11 +322,18 @@ struct Builder {
 
   void AddConnections(const Json& conns, const std::string& cp, const std::string& prefix) {
     CheckConnectionList(conns, cp);
+    const int list = AddList(cp);
+    for (size_t i = 0; i < conns.size(); ++i) AddConnection(conns[i], list, i, prefix);
+  }
+  int AddList(const std::string& cp) {
     lists.push_back(cp);
-    for (size_t i = 0; i < conns.size(); ++i) {
-      connections.push_back({port_names.size(), static_cast<int>(conns[i].size()), static_cast<int>(lists.size()) - 1, i});
-      for (const Json& port : conns[i]) port_names.push_back(prefix + port.get<std::string>());
-    }
+    return static_cast<int>(lists.size()) - 1;
+  }
+  /// Element i of connection list `list`, checked (CheckConnection).
+  void AddConnection(const Json& conn, int list, size_t i, const std::string& prefix) {
+    CheckConnection(conn, Element(lists[list], i));
+    connections.push_back({port_names.size(), static_cast<int>(conn.size()), list, i});
+    for (const Json& port : conn) port_names.push_back(prefix + port.get<std::string>());
   }
 
   /// A subcircuit may not contain itself, directly or through others, and nests at most kMaxSubcircuitDepth deep.
@@ -884,31 +894,9 @@ Override ParseOverride(const std::string& arg) {
 
 namespace {
 
-LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector<Override>& overrides,
-                         const core::Registry& registry, const std::string& base_dir);
-
-}  // namespace
-
-LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Override>& overrides,
-                              const core::Registry& registry) {
-  Json root;
-  {  // the text is parsed and gone before the network is built
-    const std::string text = ReadFile(path, "netlist");
-    root = ParseJson(text, path);
-  }
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  return LoadParsed(std::move(root), path, overrides, registry, dir.empty() ? "." : dir);
-}
-
-LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
-                              const core::Registry& registry, const std::string& base_dir) {
-  return LoadParsed(ParseJson(text, source), source, overrides, registry, base_dir);
-}
-
-namespace {
-
-LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector<Override>& overrides,
-                         const core::Registry& registry, const std::string& base_dir) {
+// The top level up to the components: the checks, "extends", the overrides, the
+// parameters, fluids and subcircuits.
+void Prepare(Json& root, const std::string& source, const std::vector<Override>& overrides, Scope& top, Builder& b) {
   if (!root.is_object()) throw InputError(source + ": the netlist must be a JSON object");
   if (root.contains("ports")) {
     throw InputError(source + ": ports: this is a subcircuit definition, not a netlist: name the file in a netlist's "
@@ -916,18 +904,19 @@ LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector
   }
   CheckKeys(root, "", KeyNames(NetlistKeys()));
   std::vector<ExtendsLink> chain{LinkOf(source)};
-  root = ResolveExtends(std::move(root), base_dir, chain);
+  root = ResolveExtends(std::move(root), b.base_dir, chain);
   ApplyOverrides(root, overrides);
+  LoadParameters(root, top);
+  LoadFluids(root, top, b.fluids);
+  LoadSubcircuits(root, b.base_dir, b.subcircuits);
+}
 
+// The top level from the nodes on, once every instance and connection is in.
+LoadedNetlist Finish(const Json& root, const Scope& top, Builder& b) {
   LoadedNetlist out;
   out.name = OptionalString(root, "name", "");
   out.description = OptionalString(root, "description", "");
-  Scope top;
-  LoadParameters(root, top);
-  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}, {}};
-  LoadFluids(root, top, b.fluids);
-  LoadSubcircuits(root, base_dir, b.subcircuits);
-  b.AddTopCircuit(root, top);
+  b.by_name = core::NameIndex(b.instances);  // after the last instance: what Resolve searches
   std::vector<core::ConnectionSpec> nodes = NodesOf(b);  // before the instances move into the network
   b.subcircuits.clear();
   b.connections = {};
@@ -945,6 +934,134 @@ LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector
   return out;
 }
 
+LoadedNetlist LoadParsed(Json root, const std::string& source, const std::vector<Override>& overrides,
+                         const core::Registry& registry, const std::string& base_dir) {
+  Scope top;
+  Builder b{registry, base_dir, {}, {}, {}, {}, {}, {}, {}};
+  Prepare(root, source, overrides, top, b);
+  b.AddTopCircuit(root, top);
+  return Finish(root, top, b);
+}
+
+// Builds the top circuit while the text is parsed (a SectionSink): the document is never
+// whole in memory. A netlist of 1e5 nodes held 100 MB as a document, and faulting that memory
+// in was a fifth of its set-up. Only for the usual order, where what the components depend on
+// comes first ("parameters", "fluids" and "subcircuits" before "components"), nothing is
+// inherited ("extends") and no --set names a component (it would change one already built);
+// the top connections stream when they follow the components, as AddTopCircuit adds them.
+// Anything else, and any bad input while parsing, goes to LoadParsed, which names the first
+// error in the document's order; once complete, the instances and connections are LoadParsed's.
+class StreamingLoad final : public SectionSink {
+ public:
+  StreamingLoad(const std::string& source, const std::vector<Override>& overrides, const core::Registry& registry,
+                const std::string& base_dir)
+      : source_(source), overrides_(overrides), b_{registry, base_dir, {}, {}, {}, {}, {}, {}, {}} {}
+
+  static bool Applies(const std::vector<Override>& overrides) {
+    return std::none_of(overrides.begin(), overrides.end(),
+                        [](const Override& o) { return o.name.find('.') != std::string::npos; });
+  }
+
+  bool Open(const std::string& key, bool array, const Json& before) override {
+    if (key == "components" && !array && section_ == kNone && !before.contains("extends")) {
+      Json head = before;
+      Prepare(head, source_, overrides_, top_, b_);
+      section_ = kComponents;
+      return true;
+    }
+    if (key == "connections" && array && section_ == kComponents) {
+      list_ = b_.AddList("connections");
+      section_ = kConnections;
+      return true;
+    }
+    return false;
+  }
+
+  void Take(const std::string& key, std::size_t index, Json&& value) override {
+    if (section_ == kConnections) {
+      b_.AddConnection(value, list_, index, "");
+    } else {
+      names_.push_back(std::hash<std::string>{}(key));
+      b_.AddTopComponent(key, value, top_);
+    }
+  }
+
+  /// Whether the document, parsed, is one this load takes: the order above, no component name
+  /// twice (equal hashes: LoadParsed decides). Then its remaining keys are checked.
+  bool Complete(const Json& root) {
+    if (section_ == kNone) return false;
+    bool after = false;
+    for (const auto& [key, value] : root.items()) {
+      if (key == "extends" || key == "disconnect" || key == "ports") return false;
+      after |= key == "components";
+      if (after && (key == "parameters" || key == "fluids" || key == "subcircuits")) return false;
+    }
+    std::sort(names_.begin(), names_.end());
+    if (std::adjacent_find(names_.begin(), names_.end()) != names_.end()) return false;
+    CheckKeys(root, "", KeyNames(NetlistKeys()));
+    return true;
+  }
+
+  LoadedNetlist Build(Json& root) {
+    if (const Json* conns = Find(root, "connections"); conns != nullptr && list_ < 0) {
+      b_.AddConnections(*conns, "connections", "");
+    }
+    root.erase("components");
+    root.erase("connections");
+    return Finish(root, top_, b_);
+  }
+
+ private:
+  enum Section { kNone, kComponents, kConnections };
+  const std::string& source_;
+  const std::vector<Override>& overrides_;
+  Scope top_;
+  Builder b_;
+  Section section_ = kNone;
+  int list_ = -1;              // the top connections' list, when they stream
+  std::vector<size_t> names_;  // hashes of the components' names
+};
+
+LoadedNetlist LoadText(std::string text, const std::string& source, const std::vector<Override>& overrides,
+                       const core::Registry& registry, const std::string& base_dir) {
+  try {
+    if (auto out = LoadNetlistStreamed(text, source, overrides, registry, base_dir)) return std::move(*out);
+  } catch (const InputError&) {
+    if (text.empty()) throw;  // released: the document was taken, and the error is the document's way's too
+  }
+  Json root = ParseJson(text, source);
+  text = {};  // gone before the network is built
+  return LoadParsed(std::move(root), source, overrides, registry, base_dir);
+}
+
 }  // namespace
+
+LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Override>& overrides,
+                              const core::Registry& registry) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return LoadText(ReadFile(path, "netlist"), path, overrides, registry, dir.empty() ? "." : dir);
+}
+
+LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
+                              const core::Registry& registry, const std::string& base_dir) {
+  return LoadText(text, source, overrides, registry, base_dir);
+}
+
+LoadedNetlist LoadNetlistDocument(const std::string& text, const std::string& source,
+                                  const std::vector<Override>& overrides, const core::Registry& registry,
+                                  const std::string& base_dir) {
+  return LoadParsed(ParseJson(text, source), source, overrides, registry, base_dir);
+}
+
+std::optional<LoadedNetlist> LoadNetlistStreamed(std::string& text, const std::string& source,
+                                                 const std::vector<Override>& overrides,
+                                                 const core::Registry& registry, const std::string& base_dir) {
+  if (!StreamingLoad::Applies(overrides)) return std::nullopt;
+  StreamingLoad load(source, overrides, registry, base_dir);
+  Json root = ParseJson(text, source, &load);
+  if (!load.Complete(root)) return std::nullopt;
+  text = {};  // gone before the network is built
+  return load.Build(root);
+}
 
 }  // namespace hydromech::netlists

@@ -3,6 +3,7 @@
 // nodes and a Network. nlohmann-json stays in this layer.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,22 @@ LoadedNetlist LoadNetlistFile(const std::string& path, const std::vector<Overrid
                               const core::Registry& registry);
 LoadedNetlist LoadNetlistText(const std::string& text, const std::string& source, const std::vector<Override>& overrides,
                               const core::Registry& registry, const std::string& base_dir = ".");
+
+/// The two ways LoadNetlistText reads a netlist, for tests that compare them. The document
+/// first, then the network (LoadNetlistDocument); or the top circuit built while the text is
+/// parsed, never the whole document in memory (LoadNetlistStreamed: a 1e5-node netlist's
+/// document was 100 MB). The streamed way takes the usual order only: "parameters",
+/// "fluids" and "subcircuits" before "components", no "extends", no --set of a component;
+/// for another document it returns nullopt. It throws InputError where what it has read so
+/// far is bad (an error, or a name defined further on); LoadNetlistText then reads the
+/// document, which names the first error in the document's order. `text` is released once
+/// the document is taken, and an error after that is the document's way's too.
+LoadedNetlist LoadNetlistDocument(const std::string& text, const std::string& source,
+                                  const std::vector<Override>& overrides, const core::Registry& registry,
+                                  const std::string& base_dir = ".");
+std::optional<LoadedNetlist> LoadNetlistStreamed(std::string& text, const std::string& source,
+                                                 const std::vector<Override>& overrides,
+                                                 const core::Registry& registry, const std::string& base_dir = ".");
 
 /// An output name as netlists and the CLI write it: a probe name (core::Network::FindProbe)
 /// or "der(NAME)", its time derivative. Throws core::InputError naming the unknown part.
