@@ -13,7 +13,18 @@ namespace hydromech::hydraulic {
 ///   q    = OrificeFlow(dp_o, A_o) = OrificeFlow(p_M - p_b, A_c)
 /// The internal unknown is the metering drop dp_m = p_a - p_M itself, not p_M: the
 /// compensator area is steep in it, and p_M near the supply pressure would carry the
-/// rounding of p_a into A_c.
+/// rounding of p_a into A_c. Its equation compares the metering drop with the drop the
+/// compensator's flow needs through the metering orifice, not the two flows:
+///   dp_m = OrificeDrop(q, A_o),   q = OrificeFlow(p_a - dp_m - p_b, A_c)
+/// (the same solutions: OrificeDrop inverts OrificeFlow). q falls as dp_m rises (the drop left
+/// for the compensator shrinks, and it closes), so the residual's slope in dp_m is at least 1
+/// everywhere; beyond the laminar zone it is (A_c/A_o)^2 (p_a - p_b - dp_m), at most 9 times
+/// the compensator's own drop. A balance of the flows is a difference of square roots whose
+/// slope changes by orders of magnitude near zero flow: there IDA's Newton iteration diverged
+/// when valve 15 closed behind valve 8 (the plant's hoisting stop, h -> 1e-12 s); a balance of
+/// the drops across the compensator grows as 1/A_c^2 as it closes, and diverged in regulation.
+/// Both ports carry q, so the valve conserves the flow at every iterate. A metering area from
+/// the input is taken at least A_leak (a drop needs an open orifice).
 /// Regulated flow above the minimum drop dp_set (1 + (A_o/A_c,max)^2) approx.: the metering
 /// drop stays within [dp_set, dp_set + dp_range], so q is between OrificeFlow(dp_set, A_o) and
 /// q_set = OrificeFlow(dp_set + dp_range, A_o) (A_o sized from q_set when given). Below it, or
@@ -58,7 +69,8 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
       .doc = "Pressure-compensated flow control valve (docs/hydraulic-laws.md; valve 8 of fig. 2.2): metering orifice a -> M "
              "(A_o), normally open compensator M -> b with A_c = A_leak + (A_c_max - A_leak)(1 - X_s), "
              "X = (p_a - p_M - dp_set)/dp_range; OrificeFlow(p_a - p_M, A_o) = OrificeFlow(p_M - p_b, A_c) "
-             "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown). "
+             "(3.99) determines the metering drop dp_m = p_a - p_M (internal unknown; solved as "
+             "dp_m = OrificeDrop(q, A_o) with q = OrificeFlow(p_M - p_b, A_c)). "
              "Holds q_set = OrificeFlow(dp_set + dp_range, A_o) within sqrt(1 + dp_range/dp_set) above the "
              "minimum drop; an orifice below it and in reverse.",
       .ports = {kA, kB, kArea},
@@ -72,16 +84,19 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
 
   template <typename T>
   void Residual(const core::Locals<T>& x, core::Equations<T>& eq) const {
-    const T area = Connected(kArea) ? x.in(kArea) : T(a_o_);
+    T area = Connected(kArea) ? x.in(kArea) : T(a_o_);
+    if (area < a_leak_) area = T(a_leak_);
     const T& dp_o = x.var(kDpM);
     // The compensator's closing X: its area falls from A_c_max (X <= 0) to A_leak (X >= 1).
     const T closing = ValveArea(x, T((dp_o - dp_set_) / dp_range_), 0.0, 1.0, f_, kClosed, kOpen);
-    const T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - closing);
-    const T q_o = law_(dp_o, area);
-    const T q_c = law_(x.p(kA) - dp_o - x.p(kB), a_c);
-    eq.internal(kDpM) = (q_o - q_c) / q_scale_;
-    eq.flow(kA) = q_o;
-    eq.flow(kB) = -q_c;
+    // Held open or regulating past the closed end (f = 0, until the event), the extrapolated
+    // area would fall below the leakage: the compensator is closed there.
+    T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - closing);
+    if (a_c < a_leak_) a_c = T(a_leak_);
+    const T q = law_(x.p(kA) - dp_o - x.p(kB), a_c);
+    eq.internal(kDpM) = (dp_o - law_.Drop(q, area)) / dp_set_;
+    eq.flow(kA) = q;
+    eq.flow(kB) = -q;
   }
 
   bool UsesModes() const override { return f_ == 0.0; }

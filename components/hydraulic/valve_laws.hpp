@@ -25,6 +25,21 @@ T OrificeFlow(const T& dp, const T& area, double rho, double mu, double Cd, doub
          (sqrt(mu * mu * k1 * k1 + 8.0 * k2 * rho * dh * dh * abs(dp)) + k1 * mu);
 }
 
+/// The same law solved for the drop: dp = 2 k1 mu q / (pi Dh^3) + 8 k2 rho q |q| / (pi^2 Dh^4),
+/// the laminar term (xi = k1/Re) plus the turbulent one (xi = k2) of 3.93-3.98, which
+/// OrificeFlow inverts exactly. Linear plus quadratic in q: smooth and with a slope of at least
+/// 2 k1 mu / (pi Dh^3) everywhere, where the flow's slope in dp falls like 1/sqrt(dp).
+/// The area must be positive.
+template <typename T>
+T OrificeDrop(const T& q, const T& area, double rho, double mu, double Cd, double delta) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double k1 = 1.0 / (delta * delta);
+  const double k2 = 1.0 / (Cd * Cd);
+  const T dh = sqrt(4.0 / kPi * area);
+  const T dh3 = dh * dh * dh;
+  return 2.0 * k1 * mu * q / (kPi * dh3) + 8.0 * k2 * rho * q * abs(q) / (kPi * kPi * dh3 * dh);
+}
+
 /// Simscape R2023a "Numerical Smoothing" of a normalised opening X (docs/hydraulic-laws.md):
 /// the unique C1 quadratic-linear-quadratic blend of the clamp to [0, 1] with
 /// smoothing factor f in (0, 1] (f = 0: the plain clamp):
@@ -108,6 +123,10 @@ struct FlowLaw {
   template <typename T>
   T operator()(const T& dp, const T& area) const {
     return OrificeFlow(dp, area, rho, mu, cd, delta);
+  }
+  template <typename T>
+  T Drop(const T& q, const T& area) const {
+    return OrificeDrop(q, area, rho, mu, cd, delta);
   }
   double AreaFor(double q, double dp) const { return AreaForFlow(q, dp, rho, mu, cd, delta); }
 };

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "solvers/metrics.hpp"
@@ -112,6 +114,38 @@ TEST(Plant, OneChannelLostCostsAQuarterOfTheHoldingCapacity) {
   EXPECT_GT(lost.metrics.at("holding"), 1.0);
   EXPECT_LT(std::abs(all.metrics.at("slip")), 1e-3);
   EXPECT_LT(std::abs(lost.metrics.at("slip")), 1e-3);
+}
+
+// The hoisting stop with each channel's flow control valve 8 ahead of valve 15 (the other
+// order of fig. 2.2's discharge path): when valve 15 closes behind valve 8 the flow into the
+// passage between them dies away. With the valve's flows balanced (before 2026-12-18) IDA's
+// Newton iteration diverged there (IDA_CONV_FAIL at h = 1e-12 s); the balance of the metering
+// drops (docs/hydraulic-laws.md) stops like the plant's own order.
+TEST(Plant, FlowControlValveAheadOfValve15Stops) {
+  std::string channel = netlists::ReadFile(Plant("channel.json"), "test");
+  const std::pair<std::string, std::string> swaps[] = {
+      {R"(["cv18.b", "acc6.a", "servo.P", "v15.a"])", R"(["cv18.b", "acc6.a", "servo.P", "fcv8.a"])"},
+      {R"(["v15.b", "fcv8.a", "n15.a"])", R"(["fcv8.b", "v15.a", "n15.a"])"},
+      {R"(["servo.T", "v16.b", "rv10.b", "fcv8.b"])", R"(["servo.T", "v16.b", "rv10.b", "v15.b"])"}};
+  for (const auto& [from, to] : swaps) {
+    const size_t at = channel.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    channel.replace(at, from.size(), to);
+  }
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "hydromech_channel_fcv8_first.json";
+  std::ofstream(file) << channel;
+  std::string plant = netlists::ReadFile(Plant("mine_hoist.json"), "test");
+  const std::string entry = R"("plant.Channel": "channel.json")";
+  const size_t at = plant.find(entry);
+  ASSERT_NE(at, std::string::npos);
+  plant.replace(at, entry.size(), R"("plant.Channel": ")" + file.string() + "\"");
+  const PlantRun r = Simulate(netlists::LoadNetlistText(plant, "mine_hoist (valve 8 ahead of 15)", {{"dir", "-1"}},
+                                                        DefaultRegistry(), Plant("")));
+  std::filesystem::remove(file);
+  EXPECT_NEAR(r.metrics.at("a_reg"), 1.5, 0.1);
+  EXPECT_GT(r.metrics.at("margin_min"), 0.0);
+  EXPECT_GT(r.metrics.at("s_stop"), 40.0);
+  EXPECT_LT(r.metrics.at("s_stop"), 60.0);
 }
 
 }  // namespace

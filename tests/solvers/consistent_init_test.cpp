@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "core/reduction.hpp"
@@ -13,21 +14,25 @@
 namespace hydromech {
 namespace {
 
-// An accumulator at 150 bar discharged through a flow control valve (10 l/min) to tank,
-// started with the metering drop at 0 (`init: given`): on the laminar side of the
-// orifice's square root, where each Newton step moves the drop a fraction of the way.
-netlists::LoadedNetlist Discharge() {
+// An accumulator at 150 bar discharged to tank through `path` (its components, joined to
+// "acc.a" and "tank.a" by `connections`), started from the given values (`init: given`).
+netlists::LoadedNetlist Discharge(const std::string& path, const std::string& connections, const std::string& outputs) {
   return testing::Load(R"({
     "fluids": {"oil": {"rho": 876, "nu": "46 cSt", "beta_l": "1.8 GPa", "air": "none"}},
     "components": {
       "acc": {"type": "hydraulic.Accumulator", "params": {"V0": "4 L", "p_pre": "90 bar", "p0": "150 bar"}},
-      "fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min"}},
-      "tank": {"type": "hydraulic.Tank"}
-    },
-    "connections": [["acc.a", "fcv.a"], ["fcv.b", "tank.a"]],
+      "tank": {"type": "hydraulic.Tank"}, )" + path + R"(},
+    "connections": )" + connections + R"(,
     "simulation": {"t_end": 12, "rtol": 1e-8, "atol": 1e-8, "output_interval": "0.5 s", "init": "given"},
-    "outputs": ["acc.V", "acc.a.p", "fcv.a.q", "fcv.dp_m"]
+    "outputs": ["acc.V", "acc.a.p")" + outputs + R"(]
   })");
+}
+
+// Through a flow control valve (10 l/min), the metering drop started at 0: on the laminar
+// side of the orifice's square root, where each Newton step moves the drop a fraction of the way.
+netlists::LoadedNetlist Discharge() {
+  return Discharge(R"("fcv": {"type": "hydraulic.FlowControlValve", "params": {"q_set": "10 l/min"}})",
+                   R"([["acc.a", "fcv.a"], ["fcv.b", "tank.a"]])", R"(, "fcv.a.q", "fcv.dp_m")");
 }
 
 // From the start values, on the reduced DAE (the tank's flow, whose weight dominated
@@ -65,10 +70,19 @@ TEST(ConsistentInit, ExactNewtonSettlesAMeteringDropStartedAtZero) {
   EXPECT_NEAR(value("acc.V"), y0[nw.FindProbe("acc.V").index], 1e-15);
 }
 
+// Through two orifices in series, the node between them started at 0: the balance of two
+// square roots at that node, where IDACalcIC's modified Newton gives up. (The flow control
+// valve compares drops instead, which IDACalcIC solves.)
+netlists::LoadedNetlist OrificePairDischarge() {
+  return Discharge(R"("o1": {"type": "hydraulic.Orifice", "params": {"A": "1 mm^2"}},
+      "o2": {"type": "hydraulic.Orifice", "params": {"A": "3 mm^2"}})",
+                   R"([["acc.a", "o1.a"], ["o1.b", "o2.a"], ["o2.b", "tank.a"]])", "");
+}
+
 // The whole run with the reduction (which failed at t = 0 with IDA_CONV_FAIL before the
 // fallback) agrees with the whole network's.
 TEST(ConsistentInit, ReducedDischargeStartsThroughTheFallbackAndAgrees) {
-  const auto net = Discharge();
+  const auto net = OrificePairDischarge();
   const auto [full, reduced, full_stats, reduced_stats] = testing::SimulateWholeAndReduced(net, testing::OptionsOf(net));
   EXPECT_GE(reduced_stats.exact_newton_inits, 1);
   EXPECT_LT(reduced_stats.unknowns, full_stats.unknowns);
