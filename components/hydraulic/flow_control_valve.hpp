@@ -23,8 +23,11 @@ namespace hydromech::hydraulic {
 /// slope changes by orders of magnitude near zero flow: there IDA's Newton iteration diverged
 /// when valve 15 closed behind valve 8 (the plant's hoisting stop, h -> 1e-12 s); a balance of
 /// the drops across the compensator grows as 1/A_c^2 as it closes, and diverged in regulation.
-/// Both ports carry q, so the valve conserves the flow at every iterate. A metering area from
-/// the input is taken at least A_leak (a drop needs an open orifice).
+/// Both ports carry the metering orifice's flow OrificeFlow(dp_m, A_o) (q at the solution), so
+/// the valve conserves the flow at every iterate and its nodes see a flow smooth in dp_m; the
+/// compensator's flow, steep in dp_m as it closes, stays inside the valve's own equation (with
+/// it on the ports, 1 of 600 random emergency stops failed at the tank node). A metering area
+/// from the input is taken at least A_leak (a drop needs an open orifice).
 /// Regulated flow above the minimum drop dp_set (1 + (A_o/A_c,max)^2) approx.: the metering
 /// drop stays within [dp_set, dp_set + dp_range], so q is between OrificeFlow(dp_set, A_o) and
 /// q_set = OrificeFlow(dp_set + dp_range, A_o) (A_o sized from q_set when given). Below it, or
@@ -93,8 +96,9 @@ class FlowControlValve final : public core::Component<FlowControlValve> {
     // area would fall below the leakage: the compensator is closed there.
     T a_c = a_leak_ + (a_c_max_ - a_leak_) * (1.0 - closing);
     if (a_c < a_leak_) a_c = T(a_leak_);
-    const T q = law_(x.p(kA) - dp_o - x.p(kB), a_c);
-    eq.internal(kDpM) = (dp_o - law_.Drop(q, area)) / dp_set_;
+    const T q_c = law_(x.p(kA) - dp_o - x.p(kB), a_c);
+    eq.internal(kDpM) = (dp_o - law_.Drop(q_c, area)) / dp_set_;
+    const T q = law_(dp_o, area);  // the metering orifice's flow: q_c at the solution, and smooth in dp_m
     eq.flow(kA) = q;
     eq.flow(kB) = -q;
   }

@@ -71,6 +71,36 @@ TEST(FlowControlValve, IsAnOrificePairBelowTheMinimumDropAndInReverse) {
   }
 }
 
+// The valve's own equation, dp_m = OrificeDrop(q_c, A_o) scaled by dp_set, rises in dp_m at
+// least as fast as dp_m / dp_set, from zero flow through regulation to the closed compensator
+// and in reverse: q_c falls as dp_m rises. That holds where the two orifices' drops have one
+// sign, which every solution has (dp_m = OrificeDrop(q_c, A_o) and q_c carry the sign of the
+// compensator's drop). (The balance of the two flows, which it replaced, has a slope in dp_m
+// that changes by orders of magnitude near zero flow.) The ports carry the metering orifice's flow.
+TEST(FlowControlValve, MeteringDropEquationRisesAtLeastAsFastAsTheDrop) {
+  for (const double f : {0.0, 0.05}) {
+    const auto fcv = MakeComponent<hydraulic::FlowControlValve>({{{"q_set", kQset}, {"f", f}}, {}, {}});
+    const double a_o = fcv.metering_area(), dp_set = 5e5;
+    for (const double pa : {0.0, 1e3, 2e5, 5.3e5, 6e5, 20e5, 145e5, 300e5}) {
+      for (const double pb : {0.0, 0.5 * pa, pa, pa + 1e3, pa + 20e5}) {
+        for (double dp = -25e5; dp <= 25e5; dp += 0.0137e5) {
+          const double dp_c = pa - dp - pb;
+          if (dp * dp_c < 0.0) continue;
+          const double h = 1e-3 * std::max(1.0, std::abs(dp)) * 1e-3;
+          // locals: p_a, p_b, the area input, dp_m; rows: q_a, q_b, (area), the valve's equation
+          const auto lo = testing::Residual(fcv, {pa, pb, 0.0, dp - h});
+          const auto hi = testing::Residual(fcv, {pa, pb, 0.0, dp + h});
+          const double slope = (hi[3] - lo[3]) / (2.0 * h) * dp_set;
+          ASSERT_GT(slope, 1.0 - 1e-6) << "f " << f << ", p_a " << pa << ", p_b " << pb << ", dp_m " << dp;
+          const auto mid = testing::Residual(fcv, {pa, pb, 0.0, dp});
+          ASSERT_DOUBLE_EQ(mid[0], Q(dp, a_o));
+          ASSERT_DOUBLE_EQ(mid[1], -Q(dp, a_o));
+        }
+      }
+    }
+  }
+}
+
 // An accumulator at 150 bar discharged through the valve to tank; f: its smoothing.
 testing::Trajectory Discharge(double f, solvers::SolverStats* stats = nullptr) {
   const auto net = testing::Load(R"({
