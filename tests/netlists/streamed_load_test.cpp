@@ -150,7 +150,9 @@ TEST(StreamedLoad, BadInputIsNamedAsTheDocumentNamesIt) {
       {bad_port, "has no port 'c'"},
       {Chain(kUsual, R"(, "parameters": {"Q": 1})"), "the key appears twice"},
   };
-  for (const auto& [text, expected] : cases) {
+  for (const auto& c : cases) {
+    const std::string& text = c.first;  // a name of its own: clang's lambdas cannot capture a structured binding
+    const std::string& expected = c.second;
     const std::string error = ErrorOf([&] { netlists::LoadNetlistText(text, "bad", {}, DefaultRegistry()); });
     EXPECT_NE(error.find(expected), std::string::npos) << error;
     EXPECT_EQ(error, ErrorOf([&] { netlists::LoadNetlistDocument(text, "bad", {}, DefaultRegistry()); }));
