@@ -82,8 +82,12 @@ void CheckConnection(const Json& conn, const std::string& path) {
   for (std::size_t k = 0; k < conn.size(); ++k) ExpectString(conn[k], Element(path, k), "\"instance.port\"");
 }
 
+const Json& ExpectConnectionList(const Json& conns, const std::string& path) {
+  return ExpectArray(conns, path, "an array of lists of \"instance.port\"");
+}
+
 void CheckConnectionList(const Json& conns, const std::string& path) {
-  ExpectArray(conns, path, "an array of lists of \"instance.port\"");
+  ExpectConnectionList(conns, path);
   for (std::size_t i = 0; i < conns.size(); ++i) CheckConnection(conns[i], Element(path, i));
 }
 
@@ -224,7 +228,7 @@ class DomBuilder {
                        std::to_string(kMaxJsonDepth) + " levels");
     }
     Json* placed = Place(std::move(v));  // the parent's index moves on when it closes
-    const bool streamed = depth_ == 1 && sink_ != nullptr && !Top().array && sink_->Open(Top().key, array, Before());
+    const bool streamed = depth_ == 1 && sink_ != nullptr && !Top().array && sink_->Open(Top().key, array, [this] { return Before(); });
     if (depth_ == frames_.size()) frames_.emplace_back();
     Frame& f = frames_[depth_++];  // a frame of this depth keeps its members' capacity
     f.value = placed;

@@ -6,6 +6,7 @@
 // number or quantity, got an object"), never an nlohmann exception (CLI exit 2, not 1).
 // nlohmann-json stays in netlists/: include this header from netlists/*.cpp and tests only.
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -58,6 +59,8 @@ void CheckKeys(const Json& obj, const std::string& path, const std::set<std::str
 
 /// A list of connections [["a.p", "b.q"], ...]: each a non-empty array of strings.
 void CheckConnectionList(const Json& conns, const std::string& path);
+/// The list itself an array (its connections unchecked).
+const Json& ExpectConnectionList(const Json& conns, const std::string& path);
 /// One connection of such a list, at `path`.
 void CheckConnection(const Json& conn, const std::string& path);
 
@@ -67,10 +70,10 @@ void CheckConnection(const Json& conn, const std::string& path);
 class SectionSink {
  public:
   virtual ~SectionSink() = default;
-  /// The value of the top-level key `key` starts, an object or an array; `before` holds the
-  /// document's members that precede it, complete. True: hand its members to Take (the
-  /// document keeps the section, empty).
-  virtual bool Open(const std::string& key, bool array, const Json& before) = 0;
+  /// The value of the top-level key `key` starts, an object or an array; `before()` gives the
+  /// document's members that precede it, complete (a copy, made when asked). True: hand its
+  /// members to Take (the document keeps the section, empty).
+  virtual bool Open(const std::string& key, bool array, const std::function<Json()>& before) = 0;
   /// A member of the open section: its key (an object's) or index (an array's) and value.
   virtual void Take(const std::string& key, std::size_t index, Json&& value) = 0;
 };

@@ -321,7 +321,7 @@ struct Builder {
   }
 
   void AddConnections(const Json& conns, const std::string& cp, const std::string& prefix) {
-    CheckConnectionList(conns, cp);
+    ExpectConnectionList(conns, cp);  // each connection is checked as it is added
     const int list = AddList(cp);
     for (size_t i = 0; i < conns.size(); ++i) AddConnection(conns[i], list, i, prefix);
   }
@@ -962,9 +962,10 @@ class StreamingLoad final : public SectionSink {
                         [](const Override& o) { return o.name.find('.') != std::string::npos; });
   }
 
-  bool Open(const std::string& key, bool array, const Json& before) override {
-    if (key == "components" && !array && section_ == kNone && !before.contains("extends")) {
-      Json head = before;
+  bool Open(const std::string& key, bool array, const std::function<Json()>& before) override {
+    if (key == "components" && !array && section_ == kNone) {
+      Json head = before();
+      if (head.contains("extends")) return false;
       Prepare(head, source_, overrides_, top_, b_);
       section_ = kComponents;
       return true;
